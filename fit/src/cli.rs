@@ -1,0 +1,148 @@
+//! The command line of `flarefit`: argument types (clap) and dispatch to the commands.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+
+use crate::commands;
+
+/// flarefit: physically based lens-flare ghosts as sparse polynomials.
+#[derive(Debug, Parser)]
+#[command(name = "flarefit", version, about, propagate_version = true)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The commands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Lens prescriptions: information, ghosts, drawing, import.
+    Lens {
+        /// What to do with the lens.
+        #[command(subcommand)]
+        command: LensCommand,
+    },
+    /// Fit a lens: trace training data per ghost, run the greedy sparse search, write a table.
+    Fit(commands::fit_command::FitArguments),
+    /// Fit many lenses into a directory of tables; skips tables already up to date.
+    Batch(commands::batch_command::BatchArguments),
+    /// Write a lens's training data (one file per ghost and a manifest).
+    Dataset(commands::dataset_command::DatasetArguments),
+    /// Coefficient tables.
+    Table {
+        /// What to do with the table.
+        #[command(subcommand)]
+        command: TableCommand,
+    },
+    /// Trace one ray through a lens (plain path or one ghost).
+    Trace(commands::trace_one_ray::TraceArguments),
+    /// Benchmarks that print ratios measured side by side in one run.
+    Bench {
+        /// Which benchmark.
+        #[command(subcommand)]
+        command: BenchCommand,
+    },
+}
+
+/// `flarefit lens ...`
+#[derive(Debug, Subcommand)]
+pub enum LensCommand {
+    /// The interface table, focal lengths, f-number, entrance pupil and ghost count.
+    Info {
+        /// A lens file path or library name, `@position` for a zoom (e.g. `canon-zoom@long`).
+        lens: String,
+        /// Print JSON instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
+    /// The ghosts (a, b) with an on-axis intensity estimate, brightest first.
+    Ghosts(commands::lens_ghosts::GhostsArguments),
+    /// Draw the cross-section with a fan of rays (plain or ghost path) as SVG.
+    Draw(commands::lens_draw::DrawArguments),
+    /// Convert a lens from another format into flarefit's TOML.
+    Import(commands::lens_import::ImportArguments),
+    /// List the built-in lens library.
+    List,
+}
+
+/// `flarefit table ...`
+#[derive(Debug, Subcommand)]
+pub enum TableCommand {
+    /// The ghosts, terms, errors and bytes of a table.
+    Info {
+        /// The table file.
+        table: PathBuf,
+        /// Print JSON.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+/// `flarefit bench ...`
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Rays per second of the exact tracer, single thread and all cores.
+    Trace {
+        /// The lens (default: canon-zoom@long).
+        #[arg(default_value = "canon-zoom@long")]
+        lens: String,
+        /// Rays per measurement.
+        #[arg(long, default_value_t = 200_000)]
+        rays: usize,
+    },
+}
+
+/// Runs a parsed command line.
+pub fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::Lens { command } => match command {
+            LensCommand::Info { lens, json } => commands::lens_info::run(&lens, json),
+            LensCommand::Ghosts(arguments) => commands::lens_ghosts::run(&arguments),
+            LensCommand::Draw(arguments) => commands::lens_draw::run(&arguments),
+            LensCommand::Import(arguments) => commands::lens_import::run(&arguments),
+            LensCommand::List => commands::lens_info::list_library(),
+        },
+        Command::Fit(arguments) => commands::fit_command::run(&arguments),
+        Command::Batch(arguments) => commands::batch_command::run(&arguments),
+        Command::Dataset(arguments) => commands::dataset_command::run(&arguments),
+        Command::Table { command } => match command {
+            TableCommand::Info { table, json } => commands::table_info::run(&table, json),
+        },
+        Command::Trace(arguments) => commands::trace_one_ray::run(&arguments),
+        Command::Bench { command } => match command {
+            BenchCommand::Trace { lens, rays } => commands::bench_trace::run(&lens, rays),
+        },
+    }
+}
+
+/// Parses `A,B` into two numbers.
+pub fn parse_pair<T: std::str::FromStr>(text: &str) -> Result<[T; 2], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    match parts.as_slice() {
+        [a, b] => Ok([
+            a.parse().map_err(|_| format!("`{a}` is not a number"))?,
+            b.parse().map_err(|_| format!("`{b}` is not a number"))?,
+        ]),
+        _ => Err(format!("`{text}`: expected two comma-separated numbers, like 3,1")),
+    }
+}
+
+/// Parses `X,Y,Z` into three numbers.
+pub fn parse_triple(text: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() != 3 {
+        return Err(format!("`{text}`: expected three comma-separated numbers, like 0,5,-10"));
+    }
+    let mut out = [0.0; 3];
+    for (slot, part) in out.iter_mut().zip(parts) {
+        let value: f64 = part.parse().map_err(|_| format!("`{part}` is not a number"))?;
+        if !value.is_finite() {
+            return Err(format!("`{part}` is not finite"));
+        }
+        *slot = value;
+    }
+    Ok(out)
+}

@@ -1,0 +1,75 @@
+//! `flarefit dataset LENS --out DIR`: writes the training data, one file per ghost plus a
+//! manifest, for inspection and for `flarefit fit --dataset DIR`.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use flarefit_lenses::{enumerate_ghosts, GhostRule};
+use flarefit_schemas::dataset::{DatasetManifest, GhostDataset};
+use rayon::prelude::*;
+
+use super::fit_command::FitOptions;
+use crate::fitting::block_source::BlockSource;
+use crate::fitting::lens_fit::table_header;
+use crate::lens_argument::resolve_lens_argument;
+use crate::training::GhostTracer;
+
+/// Arguments of `flarefit dataset`.
+#[derive(Debug, Args)]
+pub struct DatasetArguments {
+    /// A lens file path or library name, `@position` for a zoom.
+    pub lens: String,
+    /// The directory to write (created if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Config and overrides (as for `fit`).
+    #[command(flatten)]
+    pub options: FitOptions,
+}
+
+/// Traces and writes the dataset, ghost by ghost.
+pub fn run(arguments: &DatasetArguments) -> Result<()> {
+    let resolved = resolve_lens_argument(&arguments.lens)?;
+    let config = arguments.options.resolve(true)?;
+    let system = &resolved.system;
+    let header = table_header(&resolved.file, resolved.position.as_deref(), system, &config);
+    std::fs::create_dir_all(&arguments.out).with_context(|| format!("creating {}", arguments.out.display()))?;
+    let rule = if config.all_pairs { GhostRule::AllPairs } else { GhostRule::SameSideOfStop };
+    let ghosts = enumerate_ghosts(system, rule);
+    let mut manifest = DatasetManifest::new(
+        header.lens_name.clone(),
+        header.lens_hash,
+        header.fit_config_toml.clone(),
+        header.generator.clone(),
+        header.wavelengths_nm.clone(),
+        header.zone_angles_deg.clone(),
+    );
+    let progress = arguments.options.progress(&system.name);
+    progress.ghosts.set_length(ghosts.len() as u64);
+    let zone_angles: Vec<f64> = header.zone_angles_deg.iter().map(|&a| a as f64).collect();
+    for ghost in ghosts {
+        let source = BlockSource::traced(GhostTracer::new(system, ghost, &config.wavelengths_nm), &zone_angles, config.grid, config.probe_grid);
+        let pairs: Vec<(usize, usize)> = (0..zone_angles.len()).flat_map(|z| (0..config.wavelengths_nm.len()).map(move |w| (z, w))).collect();
+        let blocks = pairs
+            .par_iter()
+            .map(|&(z, w)| source.block(z, w).map(|b| b.into_owned()))
+            .collect::<Result<Vec<_>>>()?;
+        let dataset = GhostDataset {
+            lens_name: header.lens_name.clone(),
+            lens_hash: header.lens_hash,
+            interfaces: [ghost.a as u16, ghost.b as u16],
+            wavelengths_nm: header.wavelengths_nm.clone(),
+            zone_angles_deg: header.zone_angles_deg.clone(),
+            blocks,
+        };
+        manifest.write_ghost(&arguments.out, &dataset)?;
+        progress.ghosts.inc(1);
+    }
+    progress.ghosts.finish_and_clear();
+    let path = manifest.save(&arguments.out)?;
+    if !arguments.options.quiet {
+        println!("wrote {} ghost files and {}", manifest.ghosts.len(), path.display());
+    }
+    Ok(())
+}

@@ -1,0 +1,183 @@
+//! `flarefit fit [LENS] [--config FIT.toml] [--out TABLE]`: lens in, coefficient table out.
+//! With no lens it fits the bundled default lens with the quick preset.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use flarefit_schemas::fit_config::FitConfig;
+use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use crate::fitting::{fit_lens, FitProgress, LensFitReport};
+use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+
+/// The lens `flarefit fit` uses when none is named.
+pub const DEFAULT_LENS: &str = "heliar-tronnier";
+
+/// Named starting points for the fit config.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Preset {
+    /// 21 zones over 0–40°, 48² grid: a demonstration in well under two minutes.
+    Quick,
+    /// The reference defaults: 241 zones over 0–60°, 3 wavelengths, 80² grid.
+    Reference,
+}
+
+/// Config and output overrides shared by `fit`, `batch` and `dataset`.
+#[derive(Debug, Args, Clone)]
+pub struct FitOptions {
+    /// A fit config TOML file (keys absent from it take the preset's values).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Starting point when no config file is given (default: quick without a lens, reference with one).
+    #[arg(long, value_enum)]
+    pub preset: Option<Preset>,
+    /// Most terms per output.
+    #[arg(long)]
+    pub max_terms: Option<usize>,
+    /// Largest exponent per input.
+    #[arg(long)]
+    pub max_exponent: Option<u8>,
+    /// Number of angle zones.
+    #[arg(long)]
+    pub zones: Option<usize>,
+    /// Largest zone angle, degrees.
+    #[arg(long)]
+    pub max_angle: Option<f64>,
+    /// Wavelengths, nm, comma separated.
+    #[arg(long, value_delimiter = ',')]
+    pub wavelengths: Vec<f64>,
+    /// Samples per side of each zone's grid.
+    #[arg(long)]
+    pub grid: Option<usize>,
+    /// Seed of the subsampling.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// No progress bars and no report.
+    #[arg(long, short)]
+    pub quiet: bool,
+}
+
+impl FitOptions {
+    /// The effective config: file or preset, then flags.
+    pub fn resolve(&self, lens_given: bool) -> Result<FitConfig> {
+        let mut config = match &self.config {
+            Some(path) => {
+                let text = std::fs::read_to_string(path).with_context(|| format!("reading fit config {}", path.display()))?;
+                FitConfig::from_toml_str(&text, &path.display().to_string())?
+            }
+            None => match self.preset.unwrap_or(if lens_given { Preset::Reference } else { Preset::Quick }) {
+                Preset::Quick => FitConfig::quick_preset(),
+                Preset::Reference => FitConfig::default(),
+            },
+        };
+        if let Some(v) = self.max_terms {
+            config.search.max_terms = v;
+        }
+        if let Some(v) = self.max_exponent {
+            config.search.max_exponent = v;
+        }
+        if let Some(v) = self.zones {
+            config.zones.count = v;
+        }
+        if let Some(v) = self.max_angle {
+            config.zones.max_deg = v;
+        }
+        if !self.wavelengths.is_empty() {
+            config.wavelengths_nm = self.wavelengths.clone();
+        }
+        if let Some(v) = self.grid {
+            config.grid = v;
+        }
+        if let Some(v) = self.seed {
+            config.seed = v;
+        }
+        config.validate().map_err(|v| anyhow::anyhow!("fit options: {} = {}: {}", v.field, v.value, v.problem))?;
+        Ok(config)
+    }
+
+    /// Progress bars for one lens, or hidden ones when quiet or not on a terminal.
+    pub fn progress(&self, lens: &str) -> FitProgress {
+        if self.quiet || !std::io::stderr().is_terminal() {
+            return FitProgress::hidden();
+        }
+        let multi = MultiProgress::with_draw_target(ProgressDrawTarget::stderr());
+        let ghosts = multi.add(ProgressBar::new(0));
+        ghosts.set_style(
+            ProgressStyle::with_template(&format!("{lens} {{bar:30}} {{pos}}/{{len}} ghosts  {{msg}}  ETA {{eta}}")).unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        let zones = multi.add(ProgressBar::new(0));
+        zones.set_style(ProgressStyle::with_template("  zones {bar:30} {pos}/{len}  ETA {eta}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+        FitProgress { ghosts, zones }
+    }
+}
+
+/// Arguments of `flarefit fit`.
+#[derive(Debug, Args)]
+pub struct FitArguments {
+    /// A lens file path or library name, `@position` for a zoom (default: heliar-tronnier, quick preset).
+    pub lens: Option<String>,
+    /// The table to write (default: `<lens>.fft` in the current directory).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Read training data written by `flarefit dataset` instead of tracing.
+    #[arg(long)]
+    pub dataset: Option<PathBuf>,
+    /// Config and overrides.
+    #[command(flatten)]
+    pub options: FitOptions,
+}
+
+/// The default table path of a lens: `<name>[@position].fft`.
+pub fn default_table_path(resolved: &ResolvedLens) -> PathBuf {
+    PathBuf::from(format!("{}.fft", resolved.system.name.replace('@', "-")))
+}
+
+/// Fits `resolved` with `config` and writes the table and its JSON sidecar atomically.
+pub fn fit_and_write(resolved: &ResolvedLens, config: &FitConfig, out: &Path, dataset: Option<&Path>, options: &FitOptions) -> Result<LensFitReport> {
+    let progress = options.progress(&resolved.system.name);
+    let (table, report) = fit_lens(&resolved.file, resolved.position.as_deref(), &resolved.system, config, dataset, &progress)?;
+    table.save(out)?;
+    table.write_sidecar(out)?;
+    Ok(report)
+}
+
+/// Prints the short report of a fit.
+pub fn print_report(name: &str, out: &Path, report: &LensFitReport, config: &FitConfig, sensor_width_mm: f64) -> Result<()> {
+    let bytes = std::fs::metadata(out).map(|m| m.len()).unwrap_or(0);
+    let ghosts = report.ghosts.len().max(1);
+    let pixel_mm = sensor_width_mm / 1920.0;
+    let median = report.median_sensor_rmse_mm();
+    let worst = report.ghosts.iter().map(|(_, g)| g.worst_sensor_rmse_mm).fold(0.0, f64::max);
+    let flagged: usize = report.ghosts.iter().map(|(_, g)| g.flagged_zones).sum();
+    let terms = report.mean_terms();
+    println!("{name}: {} ghosts × {} zones × {} wavelengths in {:.1} s", report.ghosts.len(), config.zones.count, config.wavelengths_nm.len(), report.seconds);
+    println!(
+        "  mean terms per output: x_a {:.1}, y_a {:.1}, x_s {:.1}, y_s {:.1}, tau {:.1}, rho {:.1}",
+        terms[0], terms[1], terms[2], terms[3], terms[4], terms[5]
+    );
+    println!(
+        "  sensor RMSE (valid rays): median {:.2e} mm ({:.3} px at 1920 px across), worst zone {:.2e} mm ({:.2} px)",
+        median,
+        median / pixel_mm,
+        worst,
+        worst / pixel_mm
+    );
+    println!("  flagged zones: {flagged}");
+    println!("  wrote {} ({} bytes, {:.1} KB per ghost) and its .json summary", out.display(), bytes, bytes as f64 / ghosts as f64 / 1000.0);
+    Ok(())
+}
+
+/// Runs `flarefit fit`.
+pub fn run(arguments: &FitArguments) -> Result<()> {
+    let lens = arguments.lens.as_deref().unwrap_or(DEFAULT_LENS);
+    let resolved = resolve_lens_argument(lens)?;
+    let config = arguments.options.resolve(arguments.lens.is_some())?;
+    let out = arguments.out.clone().unwrap_or_else(|| default_table_path(&resolved));
+    let report = fit_and_write(&resolved, &config, &out, arguments.dataset.as_deref(), &arguments.options)?;
+    if !arguments.options.quiet {
+        print_report(&resolved.system.name, &out, &report, &config, resolved.system.sensor_size_mm[0])?;
+    }
+    Ok(())
+}

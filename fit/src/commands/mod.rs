@@ -1,0 +1,12 @@
+//! One module per `flarefit` command. Each exposes `run(...)` and prints its own output.
+
+pub mod batch_command;
+pub mod bench_trace;
+pub mod dataset_command;
+pub mod fit_command;
+pub mod lens_draw;
+pub mod lens_ghosts;
+pub mod lens_import;
+pub mod lens_info;
+pub mod table_info;
+pub mod trace_one_ray;

@@ -1,0 +1,176 @@
+//! Fitting one ghost: choose each output's monomials on the selection zones, fit every zone,
+//! repair zones without data from their neighbours, and assemble the ghost's table.
+
+use anyhow::{Context, Result};
+use flarefit_schemas::coefficient_table::{GhostTableParts, OUTPUT_COUNT, OUTPUT_NAMES};
+use flarefit_schemas::fit_config::FitConfig;
+use flarefit_schemas::coefficient_table::ZoneFlag;
+use rayon::prelude::*;
+
+use super::block_source::BlockSource;
+use super::deterministic_subsample::{derived_seed, subsample_indices};
+use super::output_systems::output_system;
+use super::zone_fit::{fit_zone, ZoneFit};
+use crate::solver::{greedy_fit, GreedyConfig, Monomial, Parity, SystemFlag};
+
+/// Below this share of valid rays a zone is flagged (the "at least half").
+const FEW_VALID_FRACTION: f64 = 0.5;
+
+/// What fitting one ghost gave.
+#[derive(Debug, Clone)]
+pub struct GhostFitReport {
+    /// Terms per output.
+    pub terms: [usize; OUTPUT_COUNT],
+    /// Median over zones of the sensor RMSE (the larger of x and y), mm.
+    pub median_sensor_rmse_mm: f64,
+    /// Largest sensor RMSE of any zone with valid rays, mm.
+    pub worst_sensor_rmse_mm: f64,
+    /// Zones flagged for any reason.
+    pub flagged_zones: usize,
+}
+
+/// The solver settings of each output: the search config with that output's stop error
+/// and, when symmetry is on, x outputs odd in x_p and the others even.
+pub fn solver_configs(config: &FitConfig) -> Vec<GreedyConfig> {
+    (0..OUTPUT_COUNT)
+        .map(|output| GreedyConfig {
+            max_terms: config.search.max_terms,
+            max_exponent: config.search.max_exponent,
+            stop_rmse: config.search.stop_rmse[output],
+            accept_margin: config.search.accept_margin,
+            parity_in_first_input: config.search.use_symmetry.then(|| {
+                if OUTPUT_NAMES[output].starts_with('x') {
+                    Parity::Odd
+                } else {
+                    Parity::Even
+                }
+            }),
+            ..GreedyConfig::default()
+        })
+        .collect()
+}
+
+/// Evenly spread zone indices used to choose the monomials (first and last included).
+pub fn selection_zones(zone_count: usize, wanted: usize) -> Vec<usize> {
+    let wanted = wanted.clamp(1, zone_count.max(1));
+    if wanted == 1 || zone_count <= 1 {
+        return vec![zone_count / 2];
+    }
+    let mut zones: Vec<usize> = (0..wanted).map(|i| (i * (zone_count - 1) + (wanted - 1) / 2) / (wanted - 1)).collect();
+    zones.dedup();
+    zones
+}
+
+/// Chooses the monomial set of every output on the selection zones.
+fn choose_monomials(source: &BlockSource<'_>, ghost_key: u64, config: &FitConfig, solver: &[GreedyConfig]) -> Result<Vec<Vec<Monomial>>> {
+    let zones = selection_zones(source.zone_count(), config.search.selection_zones);
+    let wavelengths = config.wavelengths_nm.len();
+    let pairs: Vec<(usize, usize)> = zones.iter().flat_map(|&z| (0..wavelengths).map(move |w| (z, w))).collect();
+    let blocks = pairs
+        .par_iter()
+        .map(|&(zone, wavelength)| source.block(zone, wavelength).map(|b| b.into_owned()))
+        .collect::<Result<Vec<_>>>()?;
+    let mut sets = Vec::with_capacity(OUTPUT_COUNT);
+    for output in 0..OUTPUT_COUNT {
+        let systems: Vec<_> = blocks
+            .iter()
+            .zip(&pairs)
+            .map(|(block, &(zone, wavelength))| {
+                let seed = derived_seed(config.seed, &[ghost_key, zone as u64, wavelength as u64]);
+                let indices = subsample_indices(block.samples.len(), config.search.selection_samples, seed);
+                output_system(block, output, &config.weights, Some(&indices))
+            })
+            .filter(|system| !system.targets.is_empty())
+            .collect();
+        if systems.is_empty() {
+            // No data anywhere: a single admissible term whose coefficients come out zero.
+            let exponents = if solver[output].parity_in_first_input == Some(Parity::Odd) { [1, 0, 0, 0] } else { [0, 0, 0, 0] };
+            sets.push(vec![Monomial::new(exponents)]);
+            continue;
+        }
+        let fit = greedy_fit(&systems, &solver[output]).with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))?;
+        sets.push(fit.monomials);
+    }
+    Ok(sets)
+}
+
+/// The ghost's distinct monomials, sorted, and each output's indices into them.
+fn merge_monomial_sets(sets: &[Vec<Monomial>]) -> (Vec<[u8; 4]>, Vec<Vec<u16>>) {
+    let mut all: Vec<[u8; 4]> = sets.iter().flatten().map(|m| m.exponents).collect();
+    all.sort_unstable();
+    all.dedup();
+    let terms = sets
+        .iter()
+        .map(|set| set.iter().map(|m| all.binary_search(&m.exponents).unwrap_or(0) as u16).collect())
+        .collect();
+    (all, terms)
+}
+
+/// The flag of a zone from its fit.
+fn zone_flag(fit: &ZoneFit, ridge_lambda: f64) -> ZoneFlag {
+    if fit.valid_fraction < FEW_VALID_FRACTION {
+        return ZoneFlag::FewValidSamples { valid_fraction: fit.valid_fraction as f32 };
+    }
+    if fit.flags.iter().any(|f| matches!(f, SystemFlag::IllConditioned { .. } | SystemFlag::UnderSampled { .. })) {
+        return ZoneFlag::Regularized { lambda: ridge_lambda as f32 };
+    }
+    ZoneFlag::Ok
+}
+
+/// Fits one ghost: its table parts and a summary. Its interfaces seed its subsamples.
+pub fn fit_ghost(source: &BlockSource<'_>, interfaces: [u16; 2], config: &FitConfig, on_zone: &(dyn Fn() + Sync)) -> Result<(GhostTableParts, GhostFitReport)> {
+    let solver = solver_configs(config);
+    let ghost_key = ((interfaces[0] as u64) << 16) | interfaces[1] as u64;
+    let sets = choose_monomials(source, ghost_key, config, &solver)?;
+    let zone_count = source.zone_count();
+    let mut fits = (0..zone_count)
+        .into_par_iter()
+        .map(|zone| {
+            let fit = fit_zone(source, zone, &sets, config, &solver);
+            on_zone();
+            fit
+        })
+        .collect::<Result<Vec<ZoneFit>>>()?;
+    let mut flags: Vec<ZoneFlag> = fits.iter().map(|f| zone_flag(f, solver[0].ridge_lambda)).collect();
+    // Zones without a single valid ray take the coefficients of the nearest zone with some.
+    let with_data: Vec<usize> = (0..zone_count).filter(|&z| fits[z].valid_fraction > 0.0).collect();
+    if !with_data.is_empty() {
+        for zone in 0..zone_count {
+            if fits[zone].valid_fraction > 0.0 {
+                continue;
+            }
+            let nearest = *with_data.iter().min_by_key(|&&z| (z as i64 - zone as i64).abs()).unwrap_or(&zone);
+            fits[zone].coefficients = fits[nearest].coefficients.clone();
+            flags[zone] = ZoneFlag::UsedNeighbour { zone: nearest as u16 };
+        }
+    }
+    let flagged_zones = flags.iter().filter(|f| !matches!(f, ZoneFlag::Ok)).count();
+    let (monomials, output_terms) = merge_monomial_sets(&sets);
+    let mut sensor_rmse: Vec<f64> = fits.iter().filter(|f| f.valid_fraction > 0.0).map(|f| f.rmse[2].max(f.rmse[3])).collect();
+    sensor_rmse.sort_by(f64::total_cmp);
+    let median = sensor_rmse.get(sensor_rmse.len() / 2).copied().unwrap_or(0.0);
+    let worst = sensor_rmse.last().copied().unwrap_or(0.0);
+    let parts = GhostTableParts {
+        interfaces,
+        domains: (0..zone_count).map(|z| source.domain(z)).collect::<Result<_>>()?,
+        monomials,
+        output_terms,
+        coefficients: fits
+            .iter()
+            .map(|f| f.coefficients.iter().map(|w| w.iter().map(|o| o.iter().map(|&c| c as f32).collect()).collect()).collect())
+            .collect(),
+        rmse: fits.iter().map(|f| f.rmse.map(|r| r as f32)).collect(),
+        zone_flags: flags,
+        zone_condition: fits.iter().map(|f| f.condition.min(f32::MAX as f64) as f32).collect(),
+        peak_tau: fits.iter().map(|f| f.peak_tau).fold(0.0, f64::max) as f32,
+        energy_rank: fits.iter().map(|f| f.flux_mm2).fold(0.0, f64::max) as f32,
+        valid_fraction: fits.iter().map(|f| f.valid_fraction as f32).collect(),
+    };
+    let report = GhostFitReport {
+        terms: std::array::from_fn(|o| sets[o].len()),
+        median_sensor_rmse_mm: median,
+        worst_sensor_rmse_mm: worst,
+        flagged_zones,
+    };
+    Ok((parts, report))
+}

@@ -1,0 +1,14 @@
+//! The fitting pipeline: for each ghost, choose one monomial set per output on a few
+//! selection zones (greedy sparse search), then fit coefficients in every zone and
+//! wavelength, stream the ghost into the table, and move on. The problem (ghosts, zones,
+//! rays) lives here; the solver in [`crate::solver`] knows nothing of lenses.
+
+pub mod block_source;
+pub mod deterministic_subsample;
+pub mod ghost_fit;
+pub mod lens_fit;
+pub mod output_systems;
+pub mod zone_fit;
+
+pub use ghost_fit::{fit_ghost, GhostFitReport};
+pub use lens_fit::{fit_lens, FitProgress, LensFitReport};

@@ -1,0 +1,82 @@
+//! Coefficients of one zone: every wavelength and output of the zone, fitted by weighted
+//! least squares on the ghost's fixed monomial sets, with the zone's diagnostics.
+
+use anyhow::Result;
+use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
+use flarefit_schemas::dataset::DatasetBlock;
+use flarefit_schemas::fit_config::FitConfig;
+
+use super::block_source::BlockSource;
+use super::output_systems::output_system;
+use crate::solver::{evaluate_polynomial, fit_coefficients, GreedyConfig, Monomial, SystemFlag};
+use crate::training::sample_classification::is_valid_class;
+
+/// The fit of one zone.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ZoneFit {
+    /// coefficients[wavelength][output][term].
+    pub coefficients: Vec<Vec<Vec<f64>>>,
+    /// RMSE over the valid rays, per output, the largest over wavelengths (output units).
+    pub rmse: [f64; OUTPUT_COUNT],
+    /// Valid rays over all rays, mean over wavelengths.
+    pub valid_fraction: f64,
+    /// Largest condition number of the zone's systems.
+    pub condition: f64,
+    /// Solver flags raised in the zone.
+    pub flags: Vec<SystemFlag>,
+    /// Transmitted ghost flux Σ τ · cell area over valid rays, mm², mean over wavelengths.
+    pub flux_mm2: f64,
+    /// Largest τ of a valid ray.
+    pub peak_tau: f64,
+}
+
+/// RMSE of the polynomial of `output` over the valid samples of `block`.
+pub fn valid_rmse(block: &DatasetBlock, output: usize, monomials: &[Monomial], coefficients: &[f64]) -> f64 {
+    let (mut sum, mut count) = (0.0, 0usize);
+    for sample in block.samples.iter().filter(|s| is_valid_class(s.class)) {
+        let error = evaluate_polynomial(monomials, coefficients, &sample.inputs) - sample.outputs[output];
+        sum += error * error;
+        count += 1;
+    }
+    if count == 0 {
+        0.0
+    } else {
+        (sum / count as f64).sqrt()
+    }
+}
+
+/// Fits zone `zone` of `source` with the monomial set of each output.
+pub fn fit_zone(source: &BlockSource<'_>, zone: usize, sets: &[Vec<Monomial>], config: &FitConfig, solver: &[GreedyConfig]) -> Result<ZoneFit> {
+    let wavelengths = config.wavelengths_nm.len();
+    let mut fit = ZoneFit {
+        coefficients: Vec::with_capacity(wavelengths),
+        rmse: [0.0; OUTPUT_COUNT],
+        valid_fraction: 0.0,
+        condition: 1.0,
+        flags: Vec::new(),
+        flux_mm2: 0.0,
+        peak_tau: 0.0,
+    };
+    for wavelength in 0..wavelengths {
+        let block = source.block(zone, wavelength)?;
+        let n = block.grid as f64;
+        let d = &block.domain;
+        let cell_area = (d.x_max_mm - d.x_min_mm) as f64 * (d.y_max_mm - d.y_min_mm) as f64 / ((n - 1.0).max(1.0)).powi(2);
+        let valid: Vec<_> = block.samples.iter().filter(|s| is_valid_class(s.class)).collect();
+        fit.valid_fraction += valid.len() as f64 / block.samples.len().max(1) as f64 / wavelengths as f64;
+        fit.flux_mm2 += valid.iter().map(|s| s.outputs[4]).sum::<f64>() * cell_area / wavelengths as f64;
+        fit.peak_tau = valid.iter().map(|s| s.outputs[4]).fold(fit.peak_tau, f64::max);
+        let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
+        for (output, set) in sets.iter().enumerate() {
+            let system = output_system(&block, output, &config.weights, None);
+            let result = fit_coefficients(std::slice::from_ref(&system), set, &solver[output])?;
+            let coefficients = result.coefficients.into_iter().next().unwrap_or_else(|| vec![0.0; set.len()]);
+            fit.rmse[output] = fit.rmse[output].max(valid_rmse(&block, output, set, &coefficients));
+            fit.condition = result.condition_numbers.iter().copied().filter(|c| c.is_finite()).fold(fit.condition, f64::max);
+            fit.flags.extend(result.flags.into_iter().flatten());
+            per_output.push(coefficients);
+        }
+        fit.coefficients.push(per_output);
+    }
+    Ok(fit)
+}

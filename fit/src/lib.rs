@@ -1,0 +1,9 @@
+//! flarefit: training data generation, the greedy sparse polynomial fitter, and the commands
+//! of the `flarefit` binary.
+
+pub mod cli;
+pub mod commands;
+pub mod fitting;
+pub mod lens_argument;
+pub mod solver;
+pub mod training;

@@ -1,0 +1,47 @@
+//! Problem-independent greedy sparse polynomial solver, after Bodonyi, Csoba & Kunkli
+//! (2025), "Real-time ray transfer for lens flare rendering using sparse polynomials".
+//!
+//! For one ghost and one scalar output, every system θ (incidence-angle zone ×
+//! wavelength) has samples with inputs u ∈ R⁴ (scaled to about [−1, 1]), targets y and
+//! weights w ≥ 0. All systems share one monomial set {v_k(u) = Π_j u_j^{l_kj}}; each has
+//! its own coefficients from weighted least squares. The search minimizes
+//! Ω = Σ_θ ω(θ)² / |Θ| with ω(θ) = Σ_r w(r) (ŷ(r) − y(r))² / |θ|.
+//!
+//! Numerics: f64 throughout; Householder QR of √w·V, updated one column at a time for
+//! scoring (never the normal equations); Givens rotations on the small R factor for term
+//! removal; Tikhonov regularization (still by QR) for ill-conditioned, under-sampled and
+//! empty systems, which are flagged; deterministic whatever the thread count.
+//!
+//! Entry points: [`greedy_fit`], [`greedy_fit_from`] and [`fit_coefficients`].
+
+mod candidate_scoring;
+mod fit_system;
+mod fixed_set_fit;
+mod greedy_config;
+mod greedy_moves;
+mod greedy_result;
+mod greedy_search;
+mod incremental_qr;
+mod monomial;
+mod objective;
+mod parity;
+mod power_table;
+mod prepared_system;
+mod set_evaluation;
+mod solver_error;
+mod system_flag;
+mod vector_kernels;
+mod weighted_least_squares;
+
+pub use fit_system::FitSystem;
+pub use fixed_set_fit::fit_coefficients;
+pub use greedy_config::{GreedyConfig, MAX_SUPPORTED_EXPONENT};
+pub use greedy_result::{AcceptedMove, CoefficientFit, GreedyFit, MoveKind, StopReason};
+pub use greedy_search::{greedy_fit, greedy_fit_from};
+pub use monomial::{evaluate_polynomial, Monomial, INPUT_COUNT};
+pub use parity::Parity;
+pub use solver_error::{FitSystemError, SolverError};
+pub use system_flag::SystemFlag;
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,99 @@
+//! A validated system reduced to its samples with w > 0, with the power table, √w and
+//! √w·y precomputed: everything the least-squares kernels read.
+
+use super::fit_system::FitSystem;
+use super::monomial::{Monomial, INPUT_COUNT};
+use super::power_table::PowerTable;
+use super::solver_error::FitSystemError;
+use super::vector_kernels::squared_norm;
+
+/// Largest value allowed for norm bounds, leaving headroom for sums over a few columns.
+const MAGNITUDE_LIMIT: f64 = f64::MAX / 1e12;
+
+/// The weighted least-squares data of one system (rows = samples with w > 0).
+#[derive(Clone, Debug)]
+pub(crate) struct PreparedSystem {
+    powers: PowerTable,
+    sqrt_weights: Vec<f64>,
+    weighted_targets: Vec<f64>,
+}
+
+impl PreparedSystem {
+    /// Validates `system` and keeps its samples with w > 0.
+    pub(crate) fn new(system: &FitSystem, max_exponent: u8) -> Result<PreparedSystem, FitSystemError> {
+        system.validate()?;
+        let kept: Vec<usize> = (0..system.sample_count()).filter(|&r| system.weights[r] > 0.0).collect();
+        let inputs: Vec<[f64; INPUT_COUNT]> = kept.iter().map(|&r| system.inputs[r]).collect();
+        let sqrt_weights: Vec<f64> = kept.iter().map(|&r| system.weights[r].sqrt()).collect();
+        let weighted_targets: Vec<f64> =
+            kept.iter().zip(&sqrt_weights).map(|(&r, s)| s * system.targets[r]).collect();
+        let powers = PowerTable::new(&inputs, max_exponent);
+
+        let largest_power = powers.max_abs();
+        if !(largest_power <= MAGNITUDE_LIMIT) {
+            return Err(FitSystemError::MagnitudeOverflow {
+                quantity: "largest input power |u_j|^e",
+                value: largest_power,
+            });
+        }
+        // Every monomial is a product of at most four stored powers, so its weighted column
+        // has squared norm at most Σ w · largest_power^8.
+        let weight_sum = squared_norm(&sqrt_weights);
+        let column_bound = weight_sum * largest_power.max(1.0).powi(8);
+        if !(column_bound <= MAGNITUDE_LIMIT) {
+            return Err(FitSystemError::MagnitudeOverflow {
+                quantity: "bound on a weighted column's squared norm",
+                value: column_bound,
+            });
+        }
+        let target_energy = squared_norm(&weighted_targets);
+        if !(target_energy <= MAGNITUDE_LIMIT) {
+            return Err(FitSystemError::MagnitudeOverflow {
+                quantity: "sum of w * y^2",
+                value: target_energy,
+            });
+        }
+        Ok(PreparedSystem {
+            powers,
+            sqrt_weights,
+            weighted_targets,
+        })
+    }
+
+    /// Number of samples with w > 0 (|θ|).
+    pub(crate) fn rows(&self) -> usize {
+        self.sqrt_weights.len()
+    }
+
+    /// √w · y.
+    pub(crate) fn weighted_targets(&self) -> &[f64] {
+        &self.weighted_targets
+    }
+
+    /// Writes the weighted design column √w · v(u) of `monomial` into `out`.
+    pub(crate) fn fill_weighted_column(&self, monomial: &Monomial, out: &mut [f64]) {
+        self.powers.fill_scaled_column(monomial, &self.sqrt_weights, out);
+    }
+}
+
+/// Prepares every system in parallel; the error reported is the first in system order.
+pub(crate) fn prepare_systems(
+    systems: &[super::fit_system::FitSystem],
+    max_exponent: u8,
+) -> Result<Vec<PreparedSystem>, super::solver_error::SolverError> {
+    use rayon::prelude::*;
+    if systems.is_empty() {
+        return Err(super::solver_error::SolverError::NoSystems);
+    }
+    let prepared: Vec<Result<PreparedSystem, FitSystemError>> = systems
+        .par_iter()
+        .map(|system| PreparedSystem::new(system, max_exponent))
+        .collect();
+    prepared
+        .into_iter()
+        .enumerate()
+        .map(|(index, result)| {
+            result.map_err(|error| super::solver_error::SolverError::InvalidSystem { system: index, error })
+        })
+        .collect()
+}

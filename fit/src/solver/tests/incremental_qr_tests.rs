@@ -1,0 +1,116 @@
+//! The incremental Householder QR against nalgebra's from-scratch QR and SVD solutions.
+
+use super::synthetic::Random;
+use crate::solver::incremental_qr::{AppendOutcome, IncrementalQr};
+use nalgebra::{DMatrix, DVector};
+
+/// A rows × columns matrix with entries of very different column scales, and a rhs.
+fn random_problem(seed: u64, rows: usize, columns: usize) -> (DMatrix<f64>, DVector<f64>) {
+    let mut random = Random::new(seed);
+    let matrix = DMatrix::from_fn(rows, columns, |_, j| random.uniform(-1.0, 1.0) * 10f64.powi((j % 3) as i32 - 1));
+    let rhs = DVector::from_fn(rows, |_, _| random.normal());
+    (matrix, rhs)
+}
+
+fn max_abs(values: impl Iterator<Item = f64>) -> f64 {
+    values.fold(0.0, |m, v| m.max(v.abs()))
+}
+
+/// Appends columns one at a time; after each, the solution and residual must match an SVD
+/// solve of the leading columns, and R must match a from-scratch QR up to row signs.
+fn check_incremental_against_scratch(seed: u64, rows: usize, columns: usize) {
+    let (matrix, rhs) = random_problem(seed, rows, columns);
+    let mut qr = IncrementalQr::new(rhs.as_slice(), columns);
+    for k in 1..=columns {
+        let mut column: Vec<f64> = matrix.column(k - 1).iter().copied().collect();
+        assert_eq!(qr.append(&mut column, 0.0), AppendOutcome::Appended);
+        assert_eq!(qr.rank(), k);
+
+        let leading = matrix.columns(0, k).into_owned();
+        let svd = leading.clone().svd(true, true);
+        let reference = svd.solve(&rhs, 0.0).unwrap();
+        let solution = qr.solve();
+        let scale = max_abs(reference.iter().copied());
+        for (x, r) in solution.iter().zip(reference.iter()) {
+            assert!((x - r).abs() <= 1e-12 * scale, "seed {seed} k {k}: {x} vs {r}");
+        }
+        let residual = &rhs - &leading * &reference;
+        let rss = residual.norm_squared();
+        assert!(
+            (qr.residual_sum_of_squares() - rss).abs() <= 1e-12 * rss + 1e-24 * rhs.norm_squared(),
+            "seed {seed} k {k}: rss {} vs {rss}",
+            qr.residual_sum_of_squares()
+        );
+
+        let scratch_r = leading.clone().qr().r();
+        for i in 0..k {
+            let sign = (qr.r(i, i) / scratch_r[(i, i)]).signum();
+            for j in 0..k {
+                let column_norm = leading.column(j).norm();
+                let difference = (qr.r(i, j) - sign * scratch_r[(i, j)]).abs();
+                assert!(difference <= 1e-12 * column_norm, "seed {seed} k {k}: R[{i},{j}]");
+            }
+        }
+    }
+}
+
+#[test]
+fn incremental_qr_matches_from_scratch_qr_and_svd() {
+    for (seed, rows, columns) in [(1, 40, 5), (2, 200, 8), (3, 9, 9), (4, 1000, 12)] {
+        check_incremental_against_scratch(seed, rows, columns);
+    }
+}
+
+#[test]
+fn apply_transpose_is_orthogonal_and_reproduces_r() {
+    let (matrix, rhs) = random_problem(7, 50, 4);
+    let mut qr = IncrementalQr::new(rhs.as_slice(), 4);
+    for j in 0..4 {
+        let mut column: Vec<f64> = matrix.column(j).iter().copied().collect();
+        qr.append(&mut column, 0.0);
+    }
+    // Qᵀ of an original column is that column of R, with zeros below.
+    for j in 0..4 {
+        let mut column: Vec<f64> = matrix.column(j).iter().copied().collect();
+        let norm = column.iter().map(|v| v * v).sum::<f64>().sqrt();
+        qr.apply_transpose(&mut column);
+        for (i, value) in column.iter().enumerate() {
+            let expected = if i < 4 { qr.r(i, j) } else { 0.0 };
+            assert!((value - expected).abs() <= 1e-13 * norm, "column {j} row {i}");
+        }
+        let transformed_norm = column.iter().map(|v| v * v).sum::<f64>().sqrt();
+        assert!((transformed_norm - norm).abs() <= 1e-13 * norm);
+    }
+    let rhs_norm = rhs.norm_squared();
+    let transformed = qr.transformed_rhs().iter().map(|v| v * v).sum::<f64>();
+    assert!((transformed - rhs_norm).abs() <= 1e-13 * rhs_norm);
+}
+
+#[test]
+fn dependent_columns_are_refused() {
+    let (matrix, rhs) = random_problem(9, 30, 2);
+    let mut qr = IncrementalQr::new(rhs.as_slice(), 4);
+    for j in 0..2 {
+        let mut column: Vec<f64> = matrix.column(j).iter().copied().collect();
+        assert_eq!(qr.append(&mut column, 1e-10), AppendOutcome::Appended);
+    }
+    // A combination of the first two columns, with a perturbation far below the tolerance.
+    let mut combination: Vec<f64> =
+        (0..30).map(|i| 2.0 * matrix[(i, 0)] - 3.0 * matrix[(i, 1)] + 1e-14 * (i as f64).sin()).collect();
+    assert_eq!(qr.append(&mut combination, 1e-10), AppendOutcome::Dependent);
+    let mut zero = vec![0.0; 30];
+    assert_eq!(qr.append(&mut zero, 0.0), AppendOutcome::Dependent);
+    assert_eq!(qr.rank(), 2);
+    // With a perturbation well above the tolerance it is accepted.
+    let mut perturbed: Vec<f64> =
+        (0..30).map(|i| 2.0 * matrix[(i, 0)] - 3.0 * matrix[(i, 1)] + 1e-6 * (i as f64).sin()).collect();
+    assert_eq!(qr.append(&mut perturbed, 1e-10), AppendOutcome::Appended);
+    // No rows left: a 2-row problem takes at most two columns.
+    let mut small = IncrementalQr::new(&[1.0, 2.0], 3);
+    for column in [[1.0, 0.0], [1.0, 1.0], [0.3, -0.2]] {
+        let mut c = column.to_vec();
+        let expected = if small.rank() < 2 { AppendOutcome::Appended } else { AppendOutcome::Dependent };
+        assert_eq!(small.append(&mut c, 0.0), expected);
+    }
+    assert_eq!(small.residual_sum_of_squares(), 0.0);
+}

@@ -1,0 +1,58 @@
+//! The fitted coefficient table: for every ghost of a lens, sparse polynomials in the
+//! normalized entrance-plane position that predict the per-ray outputs, one coefficient
+//! set per angle zone and wavelength.
+//!
+//! File layout: `b"FLRFTBL\0" | format version u32 (1) | payload length u64 | payload |
+//! CRC-32 u32` of everything before it, all little endian; the payload is the bincode
+//! encoding (see [`crate::codec`]) of [`CoefficientTable`].
+//!
+//! Loading checks, in order and before trusting anything: the file size, magic, version,
+//! payload length against the real byte count, CRC, bincode decoding under a byte limit
+//! derived from the payload length, then every semantic rule (array lengths against zones ×
+//! wavelengths × outputs × terms, exponent bounds, term indices, finite values, sorted and
+//! evenly spaced zone angles). Every failure is a [`TableError`] naming the file and the
+//! field; no input bytes make it panic.
+//!
+//! Size: the only array sized zones × wavelengths × terms is `coefficients` (4-byte f32);
+//! per zone a ghost stores a domain, 6 RMSE values, a flag, a condition number and a valid
+//! fraction (52 to 56 bytes).
+
+mod coefficient_table_file;
+mod ghost_table;
+mod ghost_table_parts;
+mod outputs;
+mod sampling_domain;
+mod table_error;
+mod table_header;
+mod table_summary;
+mod validation_problem;
+mod zone_flag;
+
+#[cfg(test)]
+mod test_tables;
+#[cfg(test)]
+mod tests_corruption;
+#[cfg(test)]
+mod tests_round_trip;
+#[cfg(test)]
+mod tests_size;
+
+pub use coefficient_table_file::{
+    CoefficientTable, IN_MEMORY_TABLE_NAME, MAX_TABLE_PAYLOAD_BYTES, TABLE_FILE_EXTENSION,
+    TABLE_FRAME,
+};
+pub use ghost_table::{GhostTable, MAX_MONOMIALS, MAX_MONOMIAL_EXPONENT};
+pub use ghost_table_parts::GhostTableParts;
+pub use outputs::{Output, INPUT_NAMES, OUTPUT_COUNT, OUTPUT_NAMES};
+pub use sampling_domain::SamplingDomain;
+pub use table_error::TableError;
+pub use table_header::{
+    uniform_zone_angles_deg, TableHeader, MAX_WAVELENGTHS, MAX_ZONES, MAX_ZONE_ANGLE_DEG,
+    ZONE_ANGLE_TOLERANCE,
+};
+pub use table_summary::sidecar_path;
+pub use validation_problem::ValidationProblem;
+pub use zone_flag::ZoneFlag;
+
+pub(crate) use table_header::{validate_wavelengths, validate_zone_angles};
+pub(crate) use validation_problem::{require, require_finite, require_in_range, require_length};

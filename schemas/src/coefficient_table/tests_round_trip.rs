@@ -1,0 +1,244 @@
+//! Round trips, determinism, accessors and the sidecar summary.
+
+use super::test_tables::{ghost, ghost_parts, header, reference_table, small_table};
+use super::*;
+use crate::codec::FRAME_OVERHEAD_BYTES;
+
+#[test]
+fn bytes_round_trip_to_an_equal_table() {
+    let table = small_table();
+    let bytes = table.to_bytes().unwrap();
+    assert_eq!(
+        CoefficientTable::from_bytes(&bytes, "memory").unwrap(),
+        table
+    );
+}
+
+#[test]
+fn file_round_trip_to_an_equal_table() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().join("small.fft");
+    let table = small_table();
+    table.save(&path).unwrap();
+    assert_eq!(CoefficientTable::load(&path).unwrap(), table);
+    assert_eq!(std::fs::read(&path).unwrap(), table.to_bytes().unwrap());
+}
+
+#[test]
+fn same_table_gives_the_same_bytes() {
+    let first = small_table().to_bytes().unwrap();
+    let second = small_table().to_bytes().unwrap();
+    assert_eq!(first, second);
+    let reloaded = CoefficientTable::from_bytes(&first, "memory").unwrap();
+    assert_eq!(reloaded.to_bytes().unwrap(), first);
+}
+
+#[test]
+fn byte_size_is_the_length_of_the_bytes() {
+    for table in [small_table(), reference_table([5, 5, 5, 5, 5, 5])] {
+        assert_eq!(table.byte_size().unwrap(), table.to_bytes().unwrap().len());
+    }
+}
+
+#[test]
+fn file_starts_with_magic_version_and_payload_length() {
+    let bytes = small_table().to_bytes().unwrap();
+    assert_eq!(&bytes[..8], b"FLRFTBL\0");
+    assert_eq!(bytes[8..12], 1u32.to_le_bytes());
+    let payload = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
+    assert_eq!(payload as usize, bytes.len() - FRAME_OVERHEAD_BYTES);
+    let crc = u32::from_le_bytes(bytes[bytes.len() - 4..].try_into().unwrap());
+    assert_eq!(crc, crc32fast::hash(&bytes[..bytes.len() - 4]));
+}
+
+#[test]
+fn coefficients_of_returns_the_nested_values() {
+    let header = header(4, &[450.0, 550.0, 650.0]);
+    let terms = [3, 1, 4, 2, 1, 5];
+    let parts = ghost_parts(&header, [6, 2], terms);
+    let nested = parts.coefficients.clone();
+    let ghost = GhostTable::from_parts(parts, &header).unwrap();
+    assert_eq!(ghost.wavelength_count(), 3);
+    for (zone, per_wavelength) in nested.iter().enumerate() {
+        for (wavelength, per_output) in per_wavelength.iter().enumerate() {
+            for (output, expected) in per_output.iter().enumerate() {
+                assert_eq!(
+                    ghost.coefficients_of(zone, wavelength, output),
+                    Some(&expected[..])
+                );
+                assert_eq!(expected.len(), terms[output]);
+            }
+        }
+    }
+    assert_eq!(ghost.coefficients_of(4, 0, 0), None);
+    assert_eq!(ghost.coefficients_of(0, 3, 0), None);
+    assert_eq!(ghost.coefficients_of(0, 0, 6), None);
+}
+
+#[test]
+fn rmse_and_monomials_accessors_follow_the_layout() {
+    let header = header(3, &[550.0]);
+    let parts = ghost_parts(&header, [6, 2], [1, 2, 3, 1, 1, 1]);
+    let expected_rmse = parts.rmse.clone();
+    let ghost = GhostTable::from_parts(parts, &header).unwrap();
+    for (zone, per_output) in expected_rmse.iter().enumerate() {
+        for (output, value) in per_output.iter().enumerate() {
+            assert_eq!(ghost.rmse_of(zone, output), Some(*value));
+        }
+    }
+    assert_eq!(ghost.rmse_of(3, 0), None);
+    assert_eq!(ghost.rmse_of(0, 6), None);
+    assert_eq!(
+        ghost.monomials_of(2),
+        Some(vec![[0, 0, 0, 0], [0, 0, 0, 1], [0, 0, 1, 0]])
+    );
+    assert_eq!(ghost.monomials_of(6), None);
+}
+
+#[test]
+fn from_parts_rejects_a_ragged_nested_array() {
+    let header = header(3, &[486.13, 656.27]);
+    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2]);
+    parts.coefficients[2][1][3].pop();
+    let problem = GhostTable::from_parts(parts, &header).unwrap_err();
+    assert!(
+        matches!(&problem, ValidationProblem::LengthMismatch { field, expected: 3, found: 2, .. }
+            if field == "ghost (4,1).coefficients[2][1][3]"),
+        "{problem}"
+    );
+    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2]);
+    parts.coefficients[1].pop();
+    assert!(matches!(
+        GhostTable::from_parts(parts, &header),
+        Err(ValidationProblem::LengthMismatch {
+            expected: 2,
+            found: 1,
+            ..
+        })
+    ));
+}
+
+#[test]
+fn ghost_lookup_by_interfaces() {
+    let table = small_table();
+    assert_eq!(
+        table.ghost(7, 5).map(|ghost| ghost.interfaces),
+        Some([7, 5])
+    );
+    assert!(table.ghost(5, 7).is_none());
+}
+
+#[test]
+fn saving_an_invalid_table_keeps_the_old_file() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().join("kept.fft");
+    let table = small_table();
+    table.save(&path).unwrap();
+    let before = std::fs::read(&path).unwrap();
+    let mut broken = table.clone();
+    broken.ghosts[0].coefficients[0] = f32::NAN;
+    let error = broken.save(&path).unwrap_err();
+    assert!(matches!(
+        error,
+        TableError::Invalid {
+            problem: ValidationProblem::NonFinite { .. },
+            ..
+        }
+    ));
+    assert!(
+        error
+            .to_string()
+            .starts_with(&format!("table `{}`: ", path.display())),
+        "{error}"
+    );
+    assert_eq!(std::fs::read(&path).unwrap(), before);
+    assert_eq!(std::fs::read_dir(directory.path()).unwrap().count(), 1);
+}
+
+#[test]
+fn sidecar_summary_describes_the_table() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().join("small.fft");
+    let table = small_table();
+    table.save(&path).unwrap();
+    let sidecar = table.write_sidecar(&path).unwrap();
+    assert_eq!(sidecar, directory.path().join("small.fft.json"));
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&sidecar).unwrap()).unwrap();
+    assert_eq!(summary, table.to_summary_json().unwrap());
+    assert_eq!(summary["lens"]["name"], "heliar-tronnier-1900");
+    assert_eq!(
+        summary["lens"]["hash_sha256"],
+        crate::codec::hash_to_hex(&table.header.lens_hash)
+    );
+    assert_eq!(summary["bytes"], std::fs::metadata(&path).unwrap().len());
+    assert_eq!(summary["zones"]["count"], 3);
+    assert_eq!(summary["zones"]["spacing_deg"], 30.0);
+    assert_eq!(
+        summary["wavelengths_nm"],
+        serde_json::json!([486.13, 656.27])
+    );
+    assert_eq!(summary["ghost_count"], 2);
+    let first = &summary["ghosts"][0];
+    assert_eq!(first["interfaces"], serde_json::json!([4, 1]));
+    assert_eq!(first["bytes"], table.ghosts[0].byte_size().unwrap());
+    assert_eq!(first["terms_per_output"]["x_s"], 3);
+    assert_eq!(first["terms_per_output"]["tau"], 1);
+    assert_eq!(first["monomials"], 3);
+    let largest_tau_rmse = (0..3)
+        .map(|zone| table.ghosts[0].rmse_of(zone, 4).unwrap())
+        .fold(0.0, f32::max);
+    assert_eq!(
+        first["rmse"]["tau"]["max"].as_f64().unwrap() as f32,
+        largest_tau_rmse
+    );
+    assert_eq!(first["zone_flags"]["ok"], 1);
+    assert_eq!(first["zone_flags"]["few_valid_samples"], 1);
+    assert_eq!(first["zone_flags"]["ill_conditioned"], 1);
+    assert_eq!(
+        summary["rmse_max_over_ghosts"]["rho"]["max"]
+            .as_f64()
+            .unwrap() as f32,
+        8e-4
+    );
+}
+
+#[test]
+fn sidecar_name_appends_json_to_the_whole_file_name() {
+    assert_eq!(
+        sidecar_path(std::path::Path::new("out/heliar.fft")),
+        std::path::Path::new("out/heliar.fft.json")
+    );
+}
+
+#[test]
+fn summary_is_deterministic_text() {
+    let first = serde_json::to_string(&small_table().to_summary_json().unwrap()).unwrap();
+    let second = serde_json::to_string(&small_table().to_summary_json().unwrap()).unwrap();
+    assert_eq!(first, second);
+}
+
+#[test]
+fn table_without_ghosts_is_valid() {
+    let table = CoefficientTable {
+        header: header(1, &[550.0]),
+        ghosts: vec![],
+    };
+    let bytes = table.to_bytes().unwrap();
+    assert_eq!(
+        CoefficientTable::from_bytes(&bytes, "empty").unwrap(),
+        table
+    );
+}
+
+#[test]
+fn single_zone_table_has_zero_spacing() {
+    let header = header(1, &[550.0]);
+    assert_eq!(header.zone_spacing_deg, 0.0);
+    let ghost = ghost(&header, [2, 0], [1, 1, 1, 1, 1, 1]);
+    let table = CoefficientTable {
+        header,
+        ghosts: vec![ghost],
+    };
+    assert!(table.to_bytes().is_ok());
+}

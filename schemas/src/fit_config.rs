@@ -1,0 +1,323 @@
+//! The fit configuration: every knob of training-data generation and of the greedy search,
+//! as a TOML file (`flarefit fit LENS --config FIT.toml`). Absent keys take the defaults
+//! below; the defaults beat the public reference implementation's (DESIGN.md, "Fitting").
+
+use serde::{Deserialize, Serialize};
+
+use crate::lens::lens_error::RuleViolation;
+use crate::source_location::locate_field;
+
+/// The value of `format` in a fit config file.
+pub const FIT_CONFIG_FORMAT_NAME: &str = "flarefit-fit-config";
+
+/// Incidence-angle zones: `count` zone centres spread evenly over `[min_deg, max_deg]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ZoneConfig {
+    /// Smallest incidence angle, degrees.
+    pub min_deg: f64,
+    /// Largest incidence angle, degrees.
+    pub max_deg: f64,
+    /// Number of zone centres (≥ 1; 1 puts the single zone at `min_deg`).
+    pub count: usize,
+}
+
+impl Default for ZoneConfig {
+    fn default() -> Self {
+        ZoneConfig {
+            min_deg: 0.0,
+            max_deg: 60.0,
+            count: 241,
+        }
+    }
+}
+
+impl ZoneConfig {
+    /// The zone centre angles, degrees, increasing.
+    pub fn centres_deg(&self) -> Vec<f64> {
+        if self.count <= 1 {
+            return vec![self.min_deg];
+        }
+        let step = (self.max_deg - self.min_deg) / (self.count - 1) as f64;
+        (0..self.count).map(|i| self.min_deg + step * i as f64).collect()
+    }
+
+    /// Spacing between zone centres, degrees (0 for one zone).
+    pub fn spacing_deg(&self) -> f64 {
+        if self.count <= 1 {
+            0.0
+        } else {
+            (self.max_deg - self.min_deg) / (self.count - 1) as f64
+        }
+    }
+}
+
+/// Weights w_r of the validity classes (DESIGN.md: w(r) = w_r if y_min ≤ y(r) ≤ y_max, else
+/// `outside_range`), where [y_min, y_max] is the range of the output over the valid rays.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ClassWeights {
+    /// Valid rays whose grid neighbours are all valid.
+    pub interior: f64,
+    /// Valid rays next to an invalid one.
+    pub boundary: f64,
+    /// Clipped rays, fitted with their unclipped outputs.
+    pub exterior: f64,
+    /// Weight of an exterior ray whose output lies outside the valid rays' range.
+    pub outside_range: f64,
+}
+
+impl Default for ClassWeights {
+    fn default() -> Self {
+        ClassWeights {
+            interior: 1.0,
+            boundary: 1.0,
+            exterior: 0.25,
+            outside_range: 0.05,
+        }
+    }
+}
+
+/// The greedy search.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SearchConfig {
+    /// Most terms per output.
+    pub max_terms: usize,
+    /// Largest exponent of any input in any term.
+    pub max_exponent: u8,
+    /// Stop when every system's weighted RMSE of an output is at or below this, in the
+    /// output's units, in the order of [`crate::coefficient_table::OUTPUT_NAMES`]. Sensor positions are mm.
+    pub stop_rmse: [f64; 6],
+    /// A move is accepted only when it lowers Ω by at least this fraction.
+    pub accept_margin: f64,
+    /// How many zones (evenly spread) choose the monomials; all zones get coefficients.
+    pub selection_zones: usize,
+    /// Samples per zone used while choosing monomials (a fixed subsample of the grid).
+    pub selection_samples: usize,
+    /// Use the mirror symmetry of the lens: x outputs odd in x_p, the others even.
+    pub use_symmetry: bool,
+}
+
+impl Default for SearchConfig {
+    fn default() -> Self {
+        SearchConfig {
+            max_terms: 8,
+            max_exponent: 5,
+            stop_rmse: [2e-4, 2e-4, 5e-4, 5e-4, 1e-8, 1e-5],
+            accept_margin: 1e-3,
+            selection_zones: 13,
+            selection_samples: 1600,
+            use_symmetry: true,
+        }
+    }
+}
+
+/// The whole fit configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FitConfig {
+    /// Always [`FIT_CONFIG_FORMAT_NAME`].
+    pub format: String,
+    /// Format version, 1.
+    pub format_version: u32,
+    /// Incidence-angle zones.
+    pub zones: ZoneConfig,
+    /// Wavelengths, nm.
+    pub wavelengths_nm: Vec<f64>,
+    /// Samples per side of the entrance-plane grid of each zone.
+    pub grid: usize,
+    /// Probe samples per side when bounding the sampling domain.
+    pub probe_grid: usize,
+    /// Include ghosts with reflections on both sides of the stop.
+    pub all_pairs: bool,
+    /// Class weights.
+    pub weights: ClassWeights,
+    /// The greedy search.
+    pub search: SearchConfig,
+    /// Seed of every random choice (subsampling); same seed, same bytes.
+    pub seed: u64,
+}
+
+impl Default for FitConfig {
+    fn default() -> Self {
+        FitConfig {
+            format: FIT_CONFIG_FORMAT_NAME.to_string(),
+            format_version: 1,
+            zones: ZoneConfig::default(),
+            wavelengths_nm: vec![475.0, 550.0, 650.0],
+            grid: 80,
+            probe_grid: 48,
+            all_pairs: false,
+            weights: ClassWeights::default(),
+            search: SearchConfig::default(),
+            seed: 1,
+        }
+    }
+}
+
+/// A bad fit config.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("fit config `{file}`{}: {field}{}: {problem}", line.map_or(String::new(), |l| format!(", line {l}")), if value.is_empty() { String::new() } else { format!(" = {value}") })]
+pub struct FitConfigError {
+    /// The file.
+    pub file: String,
+    /// 1-based line, when known.
+    pub line: Option<usize>,
+    /// Field path.
+    pub field: String,
+    /// Offending value.
+    pub value: String,
+    /// The rule broken.
+    pub problem: String,
+}
+
+impl FitConfig {
+    /// The quick preset of `flarefit fit` with no arguments: under two minutes on 2 cores.
+    pub fn quick_preset() -> FitConfig {
+        FitConfig {
+            zones: ZoneConfig {
+                min_deg: 0.0,
+                max_deg: 40.0,
+                count: 21,
+            },
+            grid: 48,
+            probe_grid: 32,
+            search: SearchConfig {
+                selection_zones: 7,
+                selection_samples: 1200,
+                ..SearchConfig::default()
+            },
+            ..FitConfig::default()
+        }
+    }
+
+    /// Parses and validates a config held in `source`.
+    pub fn from_toml_str(source: &str, file: &str) -> Result<FitConfig, FitConfigError> {
+        let config: FitConfig = toml::from_str(source).map_err(|e| FitConfigError {
+            file: file.to_string(),
+            line: e.span().map(|s| crate::source_location::line_column_of_offset(source, s.start).line),
+            field: "(syntax)".to_string(),
+            value: String::new(),
+            problem: e.message().trim().to_string(),
+        })?;
+        config.validate().map_err(|v| FitConfigError {
+            file: file.to_string(),
+            line: locate_field(source, &v.field).map(|l| l.line),
+            field: v.field,
+            value: v.value,
+            problem: v.problem,
+        })?;
+        Ok(config)
+    }
+
+    /// The config as TOML (what the table records, and what the content hash covers).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    /// Checks every rule.
+    pub fn validate(&self) -> Result<(), RuleViolation> {
+        let finite_positive = |field: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(RuleViolation::new(field, v, "must be a finite number greater than 0"))
+            }
+        };
+        let finite_non_negative = |field: &str, v: f64| {
+            if v.is_finite() && v >= 0.0 {
+                Ok(())
+            } else {
+                Err(RuleViolation::new(field, v, "must be a finite number ≥ 0"))
+            }
+        };
+        if self.format != FIT_CONFIG_FORMAT_NAME {
+            return Err(RuleViolation::new("format", format!("{:?}", self.format), format!("must be \"{FIT_CONFIG_FORMAT_NAME}\"")));
+        }
+        if self.format_version != 1 {
+            return Err(RuleViolation::new("format_version", self.format_version, "this flarefit reads fit config version 1"));
+        }
+        let z = &self.zones;
+        if !(z.min_deg.is_finite() && z.max_deg.is_finite() && z.min_deg >= 0.0 && z.max_deg < 90.0 && z.min_deg <= z.max_deg) {
+            return Err(RuleViolation::new("zones.max_deg", z.max_deg, format!("zones need 0 ≤ min_deg ≤ max_deg < 90 (min_deg = {})", z.min_deg)));
+        }
+        if z.count == 0 || z.count > 10_000 || (z.count > 1 && z.min_deg == z.max_deg) {
+            return Err(RuleViolation::new("zones.count", z.count, "must be 1..=10000, and > 1 only for a non-empty angle range"));
+        }
+        if self.wavelengths_nm.is_empty() || self.wavelengths_nm.len() > 64 {
+            return Err(RuleViolation::new("wavelengths_nm", self.wavelengths_nm.len(), "give 1 to 64 wavelengths"));
+        }
+        for (i, w) in self.wavelengths_nm.iter().enumerate() {
+            if !(w.is_finite() && (200.0..=2000.0).contains(w)) {
+                return Err(RuleViolation::new(format!("wavelengths_nm[{i}]"), w, "must be between 200 and 2000 nm"));
+            }
+        }
+        if !(4..=1024).contains(&self.grid) {
+            return Err(RuleViolation::new("grid", self.grid, "samples per side must be 4..=1024"));
+        }
+        if !(8..=1024).contains(&self.probe_grid) {
+            return Err(RuleViolation::new("probe_grid", self.probe_grid, "probe samples per side must be 8..=1024"));
+        }
+        finite_non_negative("weights.interior", self.weights.interior)?;
+        finite_non_negative("weights.boundary", self.weights.boundary)?;
+        finite_non_negative("weights.exterior", self.weights.exterior)?;
+        finite_non_negative("weights.outside_range", self.weights.outside_range)?;
+        if self.weights.interior + self.weights.boundary == 0.0 {
+            return Err(RuleViolation::new("weights.interior", 0, "valid rays need a weight above 0"));
+        }
+        let s = &self.search;
+        if !(1..=64).contains(&s.max_terms) {
+            return Err(RuleViolation::new("search.max_terms", s.max_terms, "must be 1..=64"));
+        }
+        if !(1..=15).contains(&s.max_exponent) {
+            return Err(RuleViolation::new("search.max_exponent", s.max_exponent, "must be 1..=15"));
+        }
+        for (i, v) in s.stop_rmse.iter().enumerate() {
+            finite_non_negative(&format!("search.stop_rmse[{i}]"), *v)?;
+        }
+        finite_non_negative("search.accept_margin", s.accept_margin)?;
+        if s.selection_zones == 0 {
+            return Err(RuleViolation::new("search.selection_zones", 0, "must be at least 1"));
+        }
+        if s.selection_samples < 16 {
+            return Err(RuleViolation::new("search.selection_samples", s.selection_samples, "must be at least 16"));
+        }
+        finite_positive("zones.spacing", z.spacing_deg().max(f64::MIN_POSITIVE))?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_validate_and_round_trip() {
+        let config = FitConfig::default();
+        config.validate().unwrap();
+        FitConfig::quick_preset().validate().unwrap();
+        let text = config.to_toml_string();
+        assert_eq!(FitConfig::from_toml_str(&text, "x").unwrap(), config);
+        assert_eq!(config.zones.centres_deg().len(), 241);
+        assert!((config.zones.spacing_deg() - 0.25).abs() < 1e-12);
+    }
+
+    fn check_error(source: &str, field: &str, line: usize) {
+        let error = FitConfig::from_toml_str(source, "fit.toml").unwrap_err();
+        assert_eq!(error.field, field, "{error}");
+        assert_eq!(error.line, Some(line), "{error}");
+        assert!(error.to_string().starts_with("fit config `fit.toml`"));
+    }
+
+    #[test]
+    fn bad_values_name_their_field_and_line() {
+        check_error("grid = 2\n", "grid", 1);
+        check_error("seed = 3\n[search]\nmax_terms = 0\n", "search.max_terms", 3);
+        check_error("wavelengths_nm = [550.0, nan]\n", "wavelengths_nm[1]", 1);
+        check_error("[zones]\nmin_deg = 10.0\nmax_deg = 5.0\n", "zones.max_deg", 3);
+        check_error("[weights]\nexterior = -1.0\n", "weights.exterior", 2);
+        let error = FitConfig::from_toml_str("[search]\nmax_term = 3\n", "fit.toml").unwrap_err();
+        assert_eq!(error.line, Some(2), "{error}");
+    }
+}

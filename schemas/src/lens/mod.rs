@@ -1,0 +1,77 @@
+//! The lens prescription format: a TOML file, one per lens, that a person can write by hand.
+//!
+//! ```toml
+//! format = "flarefit-lens"
+//! format_version = 1
+//! name = "brendel-tessar"
+//!
+//! [provenance]
+//! source = "Brendel Tessar f/2.8, US 2,854,889"
+//!
+//! [sensor]
+//! width_mm = 36.0
+//! height_mm = 24.0
+//!
+//! [[interface]]
+//! radius_mm = 42.97        # > 0: centre of curvature on the sensor side; 0: flat
+//! thickness_mm = 9.8       # to the next vertex (last interface: to the sensor)
+//! semi_aperture_mm = 19.2  # clear radius
+//! n_d = 1.691              # medium after this interface; omitted = air
+//! v_d = 54.8
+//! ```
+//!
+//! Zoom lenses add `[zoom] positions = [...]` and give `thickness_mm = { short = .., long = .. }`.
+//! See [`lens_file`] for every field.
+
+pub mod glass_catalogue;
+pub mod lens_error;
+pub mod lens_file;
+pub mod lens_reference;
+pub mod lens_toml_writer;
+pub mod lens_validation;
+
+pub use lens_error::LensError;
+pub use lens_file::*;
+pub use lens_reference::LensReference;
+pub use lens_toml_writer::lens_file_to_toml;
+
+use std::path::Path;
+
+use crate::source_location::{line_column_of_offset, locate_field};
+
+/// Parses and validates a lens file held in `source`; `file` names it in errors.
+pub fn parse_lens_file(source: &str, file: &str) -> Result<LensFile, LensError> {
+    let lens: LensFile = toml::from_str(source).map_err(|error| LensError {
+        file: file.to_string(),
+        line: error
+            .span()
+            .map(|span| line_column_of_offset(source, span.start).line),
+        field: String::new(),
+        value: String::new(),
+        problem: error.message().trim().to_string(),
+    })?;
+    lens_validation::validate_lens_file(&lens).map_err(|violation| LensError {
+        file: file.to_string(),
+        line: locate_field(source, &violation.field).map(|l| l.line),
+        field: violation.field,
+        value: violation.value,
+        problem: violation.problem,
+    })?;
+    Ok(lens)
+}
+
+/// Reads, parses and validates the lens file at `path`.
+pub fn load_lens_file(path: &Path) -> Result<LensFile, LensError> {
+    let display = path.display().to_string();
+    let source = std::fs::read_to_string(path).map_err(|error| LensError {
+        file: display.clone(),
+        line: None,
+        field: String::new(),
+        value: String::new(),
+        problem: format!("cannot read: {error}"),
+    })?;
+    parse_lens_file(&source, &display)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,11 @@
+//! Every on-disk format of flarefit as serde types: lens prescription, training dataset,
+//! coefficient table, fit config and scene. Each format is versioned and validated, and its
+//! errors name the file, the field and the value.
+
+pub mod atomic_write;
+pub mod codec;
+pub mod coefficient_table;
+pub mod dataset;
+pub mod fit_config;
+pub mod lens;
+pub mod source_location;
