@@ -39,6 +39,8 @@ pub enum Command {
     },
     /// Trace one ray through a lens (plain path or one ghost).
     Trace(commands::trace_one_ray::TraceArguments),
+    /// Render one frame (or a contact sheet) of a table's ghosts, or the exact tracer's, to PNG or EXR.
+    Render(commands::render_command::RenderArguments),
     /// Benchmarks that print ratios measured side by side in one run.
     Bench {
         /// Which benchmark.
@@ -112,6 +114,7 @@ pub fn run(cli: Cli) -> Result<()> {
             TableCommand::Info { table, json } => commands::table_info::run(&table, json),
         },
         Command::Trace(arguments) => commands::trace_one_ray::run(&arguments),
+        Command::Render(arguments) => commands::render_command::run(&arguments),
         Command::Bench { command } => match command {
             BenchCommand::Trace { lens, rays } => commands::bench_trace::run(&lens, rays),
         },

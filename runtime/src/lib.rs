@@ -1,1 +1,52 @@
-//! runtime
+//! flarefit-runtime: what a game links to draw lens-flare ghosts from a fitted coefficient
+//! table. It never links the tracer.
+//!
+//! - [`FlareTable`] loads a table through the schemas crate's validated loader.
+//! - [`PreparedLight`] resolves a [`Light`] against the table: incidence clamped to the
+//!   fitted zones (reported, never extrapolated), zone weights ([`InterpolationMode`]).
+//! - [`evaluate_ray_grids`] is the CPU evaluator (f32 or f64): coefficients blended between
+//!   zones, a G × G [`RayGrid`] per light, ghost and wavelength, positions rotated by φ.
+//! - [`rasterize_ray_grids`] is the CPU rasterizer: every 2 × 2 neighbourhood of a grid is
+//!   a quad drawn additively with flux-conserving irradiance, faded by ρ and the iris, in
+//!   colour through CIE matching.
+//! - [`gpu`] holds the same two stages as WGSL passes recorded into an engine's encoder.
+
+pub mod cie_colour;
+pub mod coefficient_interpolation;
+pub mod cpu_evaluator;
+pub mod cpu_rasterizer;
+pub mod flare_table;
+pub mod hdr_image;
+pub mod iris;
+pub mod light;
+pub mod monomial_evaluation;
+pub mod precision_bound;
+pub mod prepared_light;
+pub mod quad_intensity;
+pub mod ray_grid;
+pub mod render_settings;
+pub mod runtime_error;
+pub mod scalar;
+pub mod spectral_weights;
+pub mod zone_interpolation;
+
+#[cfg(test)]
+mod test_tables;
+#[cfg(test)]
+mod tests_evaluator;
+#[cfg(test)]
+mod tests_rasterizer;
+
+pub use cpu_evaluator::{evaluate_ray_grids, GRID_SIZE_RANGE};
+pub use cpu_rasterizer::{rasterize_ray_grids, RasterStats};
+pub use flare_table::{FlareTable, GhostStructure};
+pub use hdr_image::HdrImage;
+pub use iris::Iris;
+pub use light::{Light, LightAngles, LightDirection};
+pub use prepared_light::{prepare_lights, PreparedLight};
+pub use ray_grid::{RayGrid, RayGridSlot, RaySample};
+pub use render_settings::{RenderSettings, SensorMapping};
+pub use runtime_error::RuntimeError;
+pub use scalar::EvalScalar;
+pub use spectral_weights::SpectralWeights;
+pub use zone_interpolation::{AngleClamp, InterpolationMode, ZoneWeights};

@@ -89,8 +89,7 @@ fn log_static_scene(rec: &RecordingStream, organism: &Organism) -> Result<()> {
         "world/organism/cells",
         &Points3D::new(organism.sensors.iter().map(|s| f32x3(&s.position)))
             .with_radii([0.03f32])
-            .with_colors([Color::from_unmultiplied_rgba(255, 200, 0, 255)])
-            .with_labels(organism.sensors.iter().map(|s| format!("cell {}", s.id))),
+            .with_colors([Color::from_unmultiplied_rgba(255, 200, 0, 255)]),
     )
     .map_err(recording_error)?;
     for sensor in &organism.sensors {
@@ -116,7 +115,7 @@ fn log_sensor_camera(rec: &RecordingStream, sensor: &SensoryCell) -> Result<()> 
     rec.log_static(
         path.as_str(),
         &Pinhole::from_focal_length_and_resolution([focal, focal], [width, height])
-            .with_image_plane_distance(0.5f32),
+            .with_image_plane_distance(0.2f32),
     )
     .map_err(recording_error)
 }
@@ -139,6 +138,7 @@ pub fn write_recording(
     let temporary = temporary_path(out);
     let rec = RecordingStreamBuilder::new("barytrack")
         .recording_id(format!("barytrack-{}", run.display()))
+        .recording_name(format!("barytrack {} ({method})", run.display()))
         .save(&temporary)
         .map_err(recording_error)?;
     let result = (|| -> Result<ViewSummary> {
@@ -241,7 +241,8 @@ pub fn write_recording(
             rec.log_static(
                 "world/bounds",
                 &Boxes3D::from_centers_and_half_sizes([f32x3(&center)], [f32x3(&half)])
-                    .with_colors([Color::from_unmultiplied_rgba(160, 160, 160, 255)]),
+                    .with_colors([Color::from_unmultiplied_rgba(160, 160, 160, 255)])
+                    .with_fill_mode(FillMode::MajorWireframe),
             )
             .map_err(recording_error)?;
         }

@@ -1,18 +1,20 @@
 //! `flarefit dataset LENS --out DIR`: writes the training data, one file per ghost plus a
 //! manifest, for inspection and for `flarefit fit --dataset DIR`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
 use flarefit_lenses::{enumerate_ghosts, GhostRule};
 use flarefit_schemas::dataset::{DatasetManifest, GhostDataset};
+use flarefit_schemas::fit_config::FitConfig;
 use rayon::prelude::*;
 
 use super::fit_command::FitOptions;
 use crate::fitting::block_source::BlockSource;
 use crate::fitting::lens_fit::table_header;
-use crate::lens_argument::resolve_lens_argument;
+use crate::fitting::FitProgress;
+use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
 use crate::training::GhostTracer;
 
 /// Arguments of `flarefit dataset`.
@@ -32,9 +34,20 @@ pub struct DatasetArguments {
 pub fn run(arguments: &DatasetArguments) -> Result<()> {
     let resolved = resolve_lens_argument(&arguments.lens)?;
     let config = arguments.options.resolve(true)?;
+    let progress = arguments.options.progress(&resolved.system.name);
+    let manifest = write_dataset(&resolved, &config, &arguments.out, &progress)?;
+    if !arguments.options.quiet {
+        println!("wrote {} ghost files and {}", manifest.ghosts.len(), DatasetManifest::path_in(&arguments.out).display());
+    }
+    Ok(())
+}
+
+/// Traces every ghost of `resolved` with `config` and writes one file per ghost plus the
+/// manifest into `directory`; one ghost's data is in memory at a time.
+pub fn write_dataset(resolved: &ResolvedLens, config: &FitConfig, directory: &Path, progress: &FitProgress) -> Result<DatasetManifest> {
     let system = &resolved.system;
-    let header = table_header(&resolved.file, resolved.position.as_deref(), system, &config);
-    std::fs::create_dir_all(&arguments.out).with_context(|| format!("creating {}", arguments.out.display()))?;
+    let header = table_header(&resolved.file, resolved.position.as_deref(), system, config);
+    std::fs::create_dir_all(directory).with_context(|| format!("creating {}", directory.display()))?;
     let rule = if config.all_pairs { GhostRule::AllPairs } else { GhostRule::SameSideOfStop };
     let ghosts = enumerate_ghosts(system, rule);
     let mut manifest = DatasetManifest::new(
@@ -45,7 +58,6 @@ pub fn run(arguments: &DatasetArguments) -> Result<()> {
         header.wavelengths_nm.clone(),
         header.zone_angles_deg.clone(),
     );
-    let progress = arguments.options.progress(&system.name);
     progress.ghosts.set_length(ghosts.len() as u64);
     let zone_angles: Vec<f64> = header.zone_angles_deg.iter().map(|&a| a as f64).collect();
     for ghost in ghosts {
@@ -63,13 +75,10 @@ pub fn run(arguments: &DatasetArguments) -> Result<()> {
             zone_angles_deg: header.zone_angles_deg.clone(),
             blocks,
         };
-        manifest.write_ghost(&arguments.out, &dataset)?;
+        manifest.write_ghost(directory, &dataset)?;
         progress.ghosts.inc(1);
     }
     progress.ghosts.finish_and_clear();
-    let path = manifest.save(&arguments.out)?;
-    if !arguments.options.quiet {
-        println!("wrote {} ghost files and {}", manifest.ghosts.len(), path.display());
-    }
-    Ok(())
+    manifest.save(directory)?;
+    Ok(manifest)
 }

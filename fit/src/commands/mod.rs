@@ -8,5 +8,6 @@ pub mod lens_draw;
 pub mod lens_ghosts;
 pub mod lens_import;
 pub mod lens_info;
+pub mod render_command;
 pub mod table_info;
 pub mod trace_one_ray;

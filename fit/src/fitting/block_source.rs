@@ -37,6 +37,7 @@ impl<'a> BlockSource<'a> {
                     theta,
                     tracer.entrance_z_mm,
                     tracer.front_semi_aperture_mm,
+                    tracer.sensor_half_mm,
                     probe_grid,
                 )
                 .domain

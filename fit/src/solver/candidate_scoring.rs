@@ -23,6 +23,7 @@ use super::incremental_qr::{AppendOutcome, IncrementalQr};
 use super::monomial::Monomial;
 use super::prepared_system::PreparedSystem;
 use super::vector_kernels::{avx2_available, dot_and_squared_norm, dot_four, squared_norm};
+use std::sync::OnceLock;
 
 /// Below this ‖a‖² − ‖h‖² relative to ‖a‖², the orthogonal part is recomputed through the
 /// reflectors (the subtraction would have lost more than about 8 of 16 digits).
@@ -39,17 +40,45 @@ pub(crate) struct ScoringState {
     /// dependent.
     positions: Vec<Option<usize>>,
     relative_tolerance: f64,
-    /// Q_k, n × k column-major: orthonormal basis of the factored columns.
-    basis: Vec<f64>,
+    /// Formed on first use: only the states of accepted sets are ever scored.
+    basis: OnceLock<OrthonormalBasis>,
+}
+
+/// The explicit orthonormal basis of a factored set and its residual vector.
+#[derive(Clone, Debug)]
+struct OrthonormalBasis {
+    /// Q_k, n × k column-major.
+    columns: Vec<f64>,
     /// e = b − Q_k (Qᵀ b)[..k], the weighted residual vector of the unregularized fit.
     residual: Vec<f64>,
+}
+
+impl OrthonormalBasis {
+    /// Q_k = H_0 ⋯ H_{k−1} [I; 0] and e = Q [0; (Qᵀ b)[k..]].
+    fn new(qr: &IncrementalQr) -> OrthonormalBasis {
+        let rows = qr.rows();
+        let rank = qr.rank();
+        let mut columns = Vec::with_capacity(rows * rank);
+        for i in 0..rank {
+            qr.push_basis_column(i, &mut columns);
+        }
+        let mut residual = qr.transformed_rhs().to_vec();
+        residual[..rank].fill(0.0);
+        qr.apply(&mut residual);
+        OrthonormalBasis { columns, residual }
+    }
 }
 
 impl ScoringState {
     /// Factors the weighted `columns` (`terms` columns of length `rhs.len()`, one after
     /// another) in order, against the weighted targets `rhs`; columns dependent on earlier
     /// ones (relative to 1 / condition_limit) are left out of the QR.
-    pub(crate) fn from_columns(rhs: &[f64], columns: &[f64], terms: usize, condition_limit: f64) -> ScoringState {
+    pub(crate) fn from_columns(
+        rhs: &[f64],
+        columns: &[f64],
+        terms: usize,
+        condition_limit: f64,
+    ) -> ScoringState {
         let rows = rhs.len();
         let relative_tolerance = 1.0 / condition_limit;
         let mut qr = IncrementalQr::new(rhs, terms);
@@ -58,36 +87,63 @@ impl ScoringState {
             .map(|k| {
                 column.copy_from_slice(&columns[k * rows..(k + 1) * rows]);
                 let position = qr.rank();
-                (qr.append(&mut column, relative_tolerance) == AppendOutcome::Appended).then_some(position)
+                (qr.append(&mut column, relative_tolerance) == AppendOutcome::Appended)
+                    .then_some(position)
             })
             .collect();
-        let rank = qr.rank();
-        let mut basis = vec![0.0; rows * rank];
-        for (i, q) in basis.chunks_exact_mut(rows.max(1)).enumerate().take(rank) {
-            q[i] = 1.0;
-            qr.apply(q);
-        }
-        let mut residual = qr.transformed_rhs().to_vec();
-        residual[..rank].fill(0.0);
-        qr.apply(&mut residual);
         ScoringState {
             qr,
             positions,
             relative_tolerance,
-            basis,
-            residual,
+            basis: OnceLock::new(),
         }
     }
 
     /// Builds the weighted columns of `monomials` for `system` and factors them.
     #[cfg(test)]
-    pub(crate) fn new(system: &PreparedSystem, monomials: &[Monomial], condition_limit: f64) -> ScoringState {
+    pub(crate) fn new(
+        system: &PreparedSystem,
+        monomials: &[Monomial],
+        condition_limit: f64,
+    ) -> ScoringState {
         let rows = system.rows();
         let mut columns = vec![0.0; rows * monomials.len()];
         for (k, monomial) in monomials.iter().enumerate() {
             system.fill_weighted_column(monomial, &mut columns[k * rows..(k + 1) * rows]);
         }
-        ScoringState::from_columns(system.weighted_targets(), &columns, monomials.len(), condition_limit)
+        ScoringState::from_columns(
+            system.weighted_targets(),
+            &columns,
+            monomials.len(),
+            condition_limit,
+        )
+    }
+
+    /// This state with the weighted `column` of a new term appended to the QR (one new
+    /// reflector, O(n·k)); the term is at `term_index` of the new set, later terms shift.
+    pub(crate) fn with_appended_term(&self, column: &[f64], term_index: usize) -> ScoringState {
+        let mut qr = self.qr.with_capacity(self.positions.len() + 1);
+        let mut scratch = column.to_vec();
+        let position = qr.rank();
+        let appended = qr.append(&mut scratch, self.relative_tolerance) == AppendOutcome::Appended;
+        let mut positions = self.positions.clone();
+        positions.insert(term_index, appended.then_some(position));
+        ScoringState {
+            qr,
+            positions,
+            relative_tolerance: self.relative_tolerance,
+            basis: OnceLock::new(),
+        }
+    }
+
+    /// The unregularized least-squares coefficient of each term, in set order (0 for a term
+    /// refused as dependent).
+    pub(crate) fn term_coefficients(&self) -> Vec<f64> {
+        let solution = self.qr.solve();
+        self.positions
+            .iter()
+            .map(|position| position.map_or(0.0, |p| solution[p]))
+            .collect()
     }
 
     /// The QR of the factored columns.
@@ -264,6 +320,7 @@ fn score_system_portable(
     let mut heads = vec![0.0; CANDIDATE_BLOCK * k];
     for block_start in (0..pool.len()).step_by(CANDIDATE_BLOCK) {
         let count = (pool.len() - block_start).min(CANDIDATE_BLOCK);
+        let basis = state.basis.get_or_init(|| OrthonormalBasis::new(qr));
         let mut norms_squared = [0.0; CANDIDATE_BLOCK];
         for slot in 0..CANDIDATE_BLOCK {
             let column = &mut block[slot * rows..(slot + 1) * rows];
@@ -274,9 +331,10 @@ fn score_system_portable(
                 column.fill(0.0);
             }
         }
-        let columns: [&[f64]; CANDIDATE_BLOCK] = std::array::from_fn(|slot| &block[slot * rows..(slot + 1) * rows]);
-        let residual_dots = dot_four(&state.residual, columns);
-        for (i, q) in state.basis.chunks_exact(rows.max(1)).enumerate().take(k) {
+        let columns: [&[f64]; CANDIDATE_BLOCK] =
+            std::array::from_fn(|slot| &block[slot * rows..(slot + 1) * rows]);
+        let residual_dots = dot_four(&basis.residual, columns);
+        for (i, q) in basis.columns.chunks_exact(rows.max(1)).enumerate().take(k) {
             let dots = dot_four(q, columns);
             for slot in 0..CANDIDATE_BLOCK {
                 heads[slot * k + i] = dots[slot];
@@ -303,8 +361,12 @@ fn score_system_portable(
                     Some(p) => {
                         let freed = deletions.freed_component(p, head);
                         let freed_rhs = deletions.freed_rhs[p];
-                        let gain =
-                            projection_gain(freed * freed_rhs + tz, freed * freed + tt, norm_squared, tolerance);
+                        let gain = projection_gain(
+                            freed * freed_rhs + tz,
+                            freed * freed + tt,
+                            norm_squared,
+                            tolerance,
+                        );
                         current + freed_rhs * freed_rhs - gain
                     }
                 };

@@ -55,7 +55,10 @@ impl FitSystem {
     /// Checks lengths, finiteness and the sign of the weights.
     pub fn validate(&self) -> Result<(), FitSystemError> {
         let expected = self.inputs.len();
-        for (field, found) in [("targets", self.targets.len()), ("weights", self.weights.len())] {
+        for (field, found) in [
+            ("targets", self.targets.len()),
+            ("weights", self.weights.len()),
+        ] {
             if found != expected {
                 return Err(FitSystemError::LengthMismatch {
                     field,
@@ -79,7 +82,11 @@ impl FitSystem {
                 value: self.targets[sample],
             });
         }
-        if let Some(sample) = self.weights.iter().position(|&w| !(w.is_finite() && w >= 0.0)) {
+        if let Some(sample) = self
+            .weights
+            .iter()
+            .position(|&w| !(w.is_finite() && w >= 0.0))
+        {
             return Err(FitSystemError::InvalidWeight {
                 sample,
                 value: self.weights[sample],
@@ -93,11 +100,19 @@ impl FitSystem {
 mod tests {
     use super::*;
 
-    fn check_invalid(inputs: Vec<[f64; 4]>, targets: Vec<f64>, weights: Vec<f64>, expected: FitSystemError) {
+    fn check_invalid(
+        inputs: Vec<[f64; 4]>,
+        targets: Vec<f64>,
+        weights: Vec<f64>,
+        expected: FitSystemError,
+    ) {
         let error = FitSystem::new(inputs, targets, weights).unwrap_err();
         // NaN never compares equal, so compare the rendered message as well as the variant.
         assert_eq!(error.to_string(), expected.to_string());
-        assert_eq!(std::mem::discriminant(&error), std::mem::discriminant(&expected));
+        assert_eq!(
+            std::mem::discriminant(&error),
+            std::mem::discriminant(&expected)
+        );
     }
 
     #[test]
@@ -107,37 +122,58 @@ mod tests {
             ok.clone(),
             vec![1.0],
             vec![1.0, 1.0],
-            FitSystemError::LengthMismatch { field: "targets", expected: 2, found: 1 },
+            FitSystemError::LengthMismatch {
+                field: "targets",
+                expected: 2,
+                found: 1,
+            },
         );
         check_invalid(
             ok.clone(),
             vec![1.0, 2.0],
             vec![1.0, 1.0, 1.0],
-            FitSystemError::LengthMismatch { field: "weights", expected: 2, found: 3 },
+            FitSystemError::LengthMismatch {
+                field: "weights",
+                expected: 2,
+                found: 3,
+            },
         );
         check_invalid(
             vec![[0.0; 4], [0.5, 0.5, f64::NAN, 0.5]],
             vec![1.0, 2.0],
             vec![1.0, 1.0],
-            FitSystemError::NonFiniteInput { sample: 1, input: 2, value: f64::NAN },
+            FitSystemError::NonFiniteInput {
+                sample: 1,
+                input: 2,
+                value: f64::NAN,
+            },
         );
         check_invalid(
             ok.clone(),
             vec![f64::INFINITY, 2.0],
             vec![1.0, 1.0],
-            FitSystemError::NonFiniteTarget { sample: 0, value: f64::INFINITY },
+            FitSystemError::NonFiniteTarget {
+                sample: 0,
+                value: f64::INFINITY,
+            },
         );
         check_invalid(
             ok.clone(),
             vec![1.0, 2.0],
             vec![1.0, -0.5],
-            FitSystemError::InvalidWeight { sample: 1, value: -0.5 },
+            FitSystemError::InvalidWeight {
+                sample: 1,
+                value: -0.5,
+            },
         );
         check_invalid(
             ok,
             vec![1.0, 2.0],
             vec![f64::NAN, 1.0],
-            FitSystemError::InvalidWeight { sample: 0, value: f64::NAN },
+            FitSystemError::InvalidWeight {
+                sample: 0,
+                value: f64::NAN,
+            },
         );
     }
 

@@ -19,7 +19,10 @@ pub(crate) fn solve_settings(config: &GreedyConfig) -> SolveSettings {
 }
 
 /// Checks that `monomials` is non-empty, free of duplicates and within `max_exponent`.
-pub(crate) fn validate_monomial_set(monomials: &[Monomial], max_exponent: u8) -> Result<(), SolverError> {
+pub(crate) fn validate_monomial_set(
+    monomials: &[Monomial],
+    max_exponent: u8,
+) -> Result<(), SolverError> {
     if monomials.is_empty() {
         return Err(SolverError::InvalidMonomialSet {
             reason: "the set is empty".to_string(),
@@ -42,11 +45,19 @@ pub(crate) fn validate_monomial_set(monomials: &[Monomial], max_exponent: u8) ->
 
 /// Turns a set evaluation into the public per-system result.
 pub(crate) fn coefficient_fit(evaluation: SetEvaluation) -> CoefficientFit {
-    let system_rmse = evaluation.system_omegas.iter().map(|&o| weighted_rmse(o)).collect();
+    let system_rmse = evaluation
+        .system_omegas
+        .iter()
+        .map(|&o| weighted_rmse(o))
+        .collect();
     let condition_numbers = evaluation.solutions.iter().map(|s| s.condition).collect();
     let flags = evaluation.solutions.iter().map(|s| s.flag).collect();
     CoefficientFit {
-        coefficients: evaluation.solutions.into_iter().map(|s| s.coefficients).collect(),
+        coefficients: evaluation
+            .solutions
+            .into_iter()
+            .map(|s| s.coefficients)
+            .collect(),
         system_rmse,
         omega: evaluation.omega,
         condition_numbers,

@@ -86,18 +86,36 @@ impl GreedyConfig {
             return Err(invalid("max_terms", self.max_terms, "must be at least 1"));
         }
         if self.max_exponent > MAX_SUPPORTED_EXPONENT {
-            return Err(invalid("max_exponent", self.max_exponent, "must be at most 15"));
+            return Err(invalid(
+                "max_exponent",
+                self.max_exponent,
+                "must be at most 15",
+            ));
         }
         if !(self.stop_rmse.is_finite() && self.stop_rmse >= 0.0) {
-            return Err(invalid("stop_rmse", self.stop_rmse, "must be finite and >= 0"));
+            return Err(invalid(
+                "stop_rmse",
+                self.stop_rmse,
+                "must be finite and >= 0",
+            ));
         }
         if !(self.accept_margin >= 0.0 && self.accept_margin < 1.0) {
-            return Err(invalid("accept_margin", self.accept_margin, "must be in [0, 1)"));
+            return Err(invalid(
+                "accept_margin",
+                self.accept_margin,
+                "must be in [0, 1)",
+            ));
         }
         if !(self.drop_tolerance.is_finite() && self.drop_tolerance >= 0.0) {
-            return Err(invalid("drop_tolerance", self.drop_tolerance, "must be finite and >= 0"));
+            return Err(invalid(
+                "drop_tolerance",
+                self.drop_tolerance,
+                "must be finite and >= 0",
+            ));
         }
-        if self.drop_tolerance > 0.0 && (1.0 - self.accept_margin) * (1.0 + self.drop_tolerance) >= 1.0 {
+        if self.drop_tolerance > 0.0
+            && (1.0 - self.accept_margin) * (1.0 + self.drop_tolerance) >= 1.0
+        {
             return Err(invalid(
                 "drop_tolerance",
                 self.drop_tolerance,
@@ -105,16 +123,28 @@ impl GreedyConfig {
             ));
         }
         if !(self.condition_limit.is_finite() && self.condition_limit > 1.0) {
-            return Err(invalid("condition_limit", self.condition_limit, "must be finite and > 1"));
+            return Err(invalid(
+                "condition_limit",
+                self.condition_limit,
+                "must be finite and > 1",
+            ));
         }
         if !(self.ridge_lambda.is_finite() && self.ridge_lambda > 0.0) {
-            return Err(invalid("ridge_lambda", self.ridge_lambda, "must be finite and > 0"));
+            return Err(invalid(
+                "ridge_lambda",
+                self.ridge_lambda,
+                "must be finite and > 0",
+            ));
         }
         if !(1..=3).contains(&self.max_reach) {
             return Err(invalid("max_reach", self.max_reach, "must be 1, 2 or 3"));
         }
         if self.verification_limit == 0 {
-            return Err(invalid("verification_limit", self.verification_limit, "must be at least 1"));
+            return Err(invalid(
+                "verification_limit",
+                self.verification_limit,
+                "must be at least 1",
+            ));
         }
         Ok(())
     }
@@ -166,7 +196,8 @@ mod tests {
         let text = serde_json::to_string(&config).unwrap();
         let back: GreedyConfig = serde_json::from_str(&text).unwrap();
         assert_eq!(back, config);
-        let partial: GreedyConfig = toml::from_str("max_terms = 6\nparity_in_first_input = \"Even\"").unwrap();
+        let partial: GreedyConfig =
+            toml::from_str("max_terms = 6\nparity_in_first_input = \"Even\"").unwrap();
         assert_eq!(partial.max_terms, 6);
         assert_eq!(partial.parity_in_first_input, Some(Parity::Even));
         assert_eq!(partial.max_exponent, 5);

@@ -44,7 +44,8 @@ pub(crate) struct CandidateMove {
 
 /// Whether `monomial` respects the exponent bound and the parity restriction.
 pub(crate) fn admissible(monomial: &Monomial, config: &GreedyConfig) -> bool {
-    monomial.max_exponent() <= config.max_exponent && parity_admits(config.parity_in_first_input, monomial)
+    monomial.max_exponent() <= config.max_exponent
+        && parity_admits(config.parity_in_first_input, monomial)
 }
 
 /// The exponent step of `variable` (2 for u_0 under a parity restriction, else 1).
@@ -115,7 +116,9 @@ pub(crate) fn candidate_ring(set: &[Monomial], reach: u8, config: &GreedyConfig)
         return pool;
     }
     let inner = candidate_pool(set, reach - 1, config);
-    pool.into_iter().filter(|m| inner.binary_search(m).is_err()).collect()
+    pool.into_iter()
+        .filter(|m| inner.binary_search(m).is_err())
+        .collect()
 }
 
 /// Drop moves, one per term (none for a single-term set).
@@ -159,14 +162,22 @@ fn in_place_kind(term: Monomial, candidate: Monomial, config: &GreedyConfig) -> 
 
 /// Moves that may lower Ω: adds (below the budget), in-place raises and lowers, and
 /// replacements of any term by any candidate (at the budget).
-pub(crate) fn improving_moves(set: &[Monomial], pool: &[Monomial], config: &GreedyConfig) -> Vec<CandidateMove> {
+pub(crate) fn improving_moves(
+    set: &[Monomial],
+    pool: &[Monomial],
+    config: &GreedyConfig,
+) -> Vec<CandidateMove> {
     let mut moves = Vec::new();
     let at_budget = set.len() >= config.max_terms;
     if !at_budget {
-        moves.extend(pool.iter().enumerate().map(|(candidate, &added)| CandidateMove {
-            kind: MoveKind::AddTerm { added },
-            source: ScoreSource::Add(candidate),
-        }));
+        moves.extend(
+            pool.iter()
+                .enumerate()
+                .map(|(candidate, &added)| CandidateMove {
+                    kind: MoveKind::AddTerm { added },
+                    source: ScoreSource::Add(candidate),
+                }),
+        );
     }
     for (term, &removed) in set.iter().enumerate() {
         for (candidate, &added) in pool.iter().enumerate() {
@@ -189,9 +200,8 @@ pub(crate) fn apply_move(set: &[Monomial], kind: &MoveKind) -> Vec<Monomial> {
     let mut next = set.to_vec();
     let (removed, added) = match *kind {
         MoveKind::AddTerm { added } => (None, Some(added)),
-        MoveKind::RaiseExponent { term, result, .. } | MoveKind::LowerExponent { term, result, .. } => {
-            (Some(term), Some(result))
-        }
+        MoveKind::RaiseExponent { term, result, .. }
+        | MoveKind::LowerExponent { term, result, .. } => (Some(term), Some(result)),
         MoveKind::DropTerm { removed } | MoveKind::PruneTerm { removed } => (Some(removed), None),
         MoveKind::ReplaceTerm { removed, added } => (Some(removed), Some(added)),
     };
@@ -207,7 +217,9 @@ pub(crate) fn apply_move(set: &[Monomial], kind: &MoveKind) -> Vec<Monomial> {
 
 /// Admissible monomials of total degree ≤ `start_max_degree`, sorted.
 pub(crate) fn start_candidates(config: &GreedyConfig) -> Vec<Monomial> {
-    let top = config.start_max_degree.min(config.max_exponent.saturating_mul(INPUT_COUNT as u8));
+    let top = config
+        .start_max_degree
+        .min(config.max_exponent.saturating_mul(INPUT_COUNT as u8));
     let mut candidates = Vec::new();
     for a in 0..=top {
         for b in 0..=top - a {
@@ -238,7 +250,15 @@ mod tests {
     fn pool_of_the_constant_at_reach_one_is_the_linear_terms() {
         let config = GreedyConfig::default();
         let pool = candidate_pool(&[Monomial::CONSTANT], 1, &config);
-        assert_eq!(pool, vec![m([0, 0, 0, 1]), m([0, 0, 1, 0]), m([0, 1, 0, 0]), m([1, 0, 0, 0])]);
+        assert_eq!(
+            pool,
+            vec![
+                m([0, 0, 0, 1]),
+                m([0, 0, 1, 0]),
+                m([0, 1, 0, 0]),
+                m([1, 0, 0, 0])
+            ]
+        );
     }
 
     #[test]
@@ -246,7 +266,13 @@ mod tests {
         let config = GreedyConfig::default();
         let set = [m([0, 0, 2, 0]), m([1, 1, 0, 0])];
         let pool = candidate_pool(&set, 1, &config);
-        for expected in [m([0, 0, 3, 0]), m([0, 0, 1, 0]), m([2, 1, 0, 0]), m([1, 0, 0, 0]), Monomial::CONSTANT] {
+        for expected in [
+            m([0, 0, 3, 0]),
+            m([0, 0, 1, 0]),
+            m([2, 1, 0, 0]),
+            m([1, 0, 0, 0]),
+            Monomial::CONSTANT,
+        ] {
             assert!(pool.contains(&expected), "missing {expected}");
         }
         // The next pure powers of inputs absent from the set start at exponent 1.
@@ -270,7 +296,15 @@ mod tests {
             ..GreedyConfig::default()
         };
         let pool = candidate_pool(&[m([1, 0, 0, 0])], 1, &config);
-        assert_eq!(pool, vec![m([1, 0, 0, 1]), m([1, 0, 1, 0]), m([1, 1, 0, 0]), m([3, 0, 0, 0])]);
+        assert_eq!(
+            pool,
+            vec![
+                m([1, 0, 0, 1]),
+                m([1, 0, 1, 0]),
+                m([1, 1, 0, 0]),
+                m([3, 0, 0, 0])
+            ]
+        );
         let moves = improving_moves(&[m([1, 0, 0, 0])], &pool, &config);
         assert!(moves.contains(&CandidateMove {
             kind: MoveKind::RaiseExponent {
@@ -282,7 +316,12 @@ mod tests {
         }));
         assert_eq!(
             start_candidates(&config),
-            vec![m([1, 0, 0, 0]), m([1, 0, 0, 1]), m([1, 0, 1, 0]), m([1, 1, 0, 0])]
+            vec![
+                m([1, 0, 0, 0]),
+                m([1, 0, 0, 1]),
+                m([1, 0, 1, 0]),
+                m([1, 1, 0, 0])
+            ]
         );
     }
 
@@ -295,25 +334,67 @@ mod tests {
             ..GreedyConfig::default()
         };
         let pool = candidate_pool(&set, 1, &below);
-        let count = |moves: &[CandidateMove], f: fn(&MoveKind) -> bool| moves.iter().filter(|c| f(&c.kind)).count();
+        let count = |moves: &[CandidateMove], f: fn(&MoveKind) -> bool| {
+            moves.iter().filter(|c| f(&c.kind)).count()
+        };
         let below_moves = improving_moves(&set, &pool, &below);
         let at_moves = improving_moves(&set, &pool, &at);
-        assert_eq!(count(&below_moves, |k| matches!(k, MoveKind::AddTerm { .. })), pool.len());
-        assert_eq!(count(&below_moves, |k| matches!(k, MoveKind::ReplaceTerm { .. })), 0);
-        assert_eq!(count(&at_moves, |k| matches!(k, MoveKind::AddTerm { .. })), 0);
-        let in_place = count(&at_moves, |k| matches!(k, MoveKind::RaiseExponent { .. } | MoveKind::LowerExponent { .. }));
-        assert_eq!(in_place, count(&below_moves, |k| matches!(k, MoveKind::RaiseExponent { .. } | MoveKind::LowerExponent { .. })));
+        assert_eq!(
+            count(&below_moves, |k| matches!(k, MoveKind::AddTerm { .. })),
+            pool.len()
+        );
+        assert_eq!(
+            count(&below_moves, |k| matches!(k, MoveKind::ReplaceTerm { .. })),
+            0
+        );
+        assert_eq!(
+            count(&at_moves, |k| matches!(k, MoveKind::AddTerm { .. })),
+            0
+        );
+        let in_place = count(&at_moves, |k| {
+            matches!(
+                k,
+                MoveKind::RaiseExponent { .. } | MoveKind::LowerExponent { .. }
+            )
+        });
+        assert_eq!(
+            in_place,
+            count(&below_moves, |k| matches!(
+                k,
+                MoveKind::RaiseExponent { .. } | MoveKind::LowerExponent { .. }
+            ))
+        );
         assert_eq!(at_moves.len(), set.len() * pool.len());
     }
 
     #[test]
     fn apply_move_keeps_the_set_sorted() {
         let set = vec![Monomial::CONSTANT, m([1, 0, 0, 0])];
-        let next = apply_move(&set, &MoveKind::RaiseExponent { term: m([1, 0, 0, 0]), variable: 2, result: m([1, 0, 1, 0]) });
+        let next = apply_move(
+            &set,
+            &MoveKind::RaiseExponent {
+                term: m([1, 0, 0, 0]),
+                variable: 2,
+                result: m([1, 0, 1, 0]),
+            },
+        );
         assert_eq!(next, vec![Monomial::CONSTANT, m([1, 0, 1, 0])]);
-        let next = apply_move(&next, &MoveKind::AddTerm { added: m([0, 1, 0, 0]) });
-        assert_eq!(next, vec![Monomial::CONSTANT, m([0, 1, 0, 0]), m([1, 0, 1, 0])]);
-        let next = apply_move(&next, &MoveKind::DropTerm { removed: Monomial::CONSTANT });
+        let next = apply_move(
+            &next,
+            &MoveKind::AddTerm {
+                added: m([0, 1, 0, 0]),
+            },
+        );
+        assert_eq!(
+            next,
+            vec![Monomial::CONSTANT, m([0, 1, 0, 0]), m([1, 0, 1, 0])]
+        );
+        let next = apply_move(
+            &next,
+            &MoveKind::DropTerm {
+                removed: Monomial::CONSTANT,
+            },
+        );
         assert_eq!(next, vec![m([0, 1, 0, 0]), m([1, 0, 1, 0])]);
     }
 }

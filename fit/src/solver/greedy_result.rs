@@ -81,6 +81,10 @@ pub struct GreedyFit {
     /// Final Ω.
     pub omega: f64,
     /// Ω of the start set, then after each accepted move (length = moves.len() + 1).
+    /// Non-increasing with the default settings: expansions and replacements lower Ω by
+    /// at least `accept_margin`, and a drop may raise it only by `drop_tolerance`
+    /// (default 0); `PruneTerm` moves (only with `prune_when_converged`) may raise it
+    /// while every system stays at or under `stop_rmse`.
     pub omega_history: Vec<f64>,
     /// Accepted moves in order.
     pub moves: Vec<AcceptedMove>,

@@ -19,12 +19,13 @@ use super::candidate_scoring::{score_system, SystemScores};
 use super::fixed_set_fit::{coefficient_fit, solve_settings, validate_monomial_set};
 use super::greedy_config::GreedyConfig;
 use super::greedy_moves::{
-    admissible, apply_move, candidate_ring, drop_moves, improving_moves, start_candidates, CandidateMove,
+    admissible, apply_move, candidate_ring, drop_moves, improving_moves, start_candidates,
+    CandidateMove,
 };
 use super::greedy_result::{AcceptedMove, GreedyFit, MoveKind, StopReason};
 use super::monomial::Monomial;
 use super::prepared_system::{prepare_systems, PreparedSystem};
-use super::set_evaluation::{evaluate_set, SetEvaluation};
+use super::set_evaluation::{evaluate_set, evaluate_set_with_added_term, SetEvaluation};
 use super::solver_error::SolverError;
 use super::FitSystem;
 use rayon::prelude::*;
@@ -49,7 +50,11 @@ pub fn greedy_fit_from(
     validate_monomial_set(start, config.max_exponent)?;
     if start.len() > config.max_terms {
         return Err(SolverError::InvalidMonomialSet {
-            reason: format!("{} start terms exceed max_terms = {}", start.len(), config.max_terms),
+            reason: format!(
+                "{} start terms exceed max_terms = {}",
+                start.len(),
+                config.max_terms
+            ),
         });
     }
     if let Some(m) = start.iter().find(|m| !admissible(m, config)) {
@@ -73,7 +78,10 @@ fn best_start(
     for candidate in start_candidates(config) {
         let set = vec![candidate];
         let evaluation = evaluate_set(systems, &set, solve_settings(config))?;
-        if best.as_ref().map_or(true, |(_, b)| evaluation.omega < b.omega) {
+        if best
+            .as_ref()
+            .is_none_or(|(_, b)| evaluation.omega < b.omega)
+        {
             best = Some((set, evaluation));
         }
     }
@@ -109,25 +117,54 @@ fn predicted_omegas(
     sums.iter().map(|s| s / count).collect()
 }
 
+/// The exact evaluation of the set after `kind`: an added term extends the current QR
+/// factorizations by one column, other moves refactor (k is small).
+fn evaluate_move(
+    kind: &MoveKind,
+    next: &[Monomial],
+    systems: &[PreparedSystem],
+    current: &SetEvaluation,
+    config: &GreedyConfig,
+) -> Result<SetEvaluation, SolverError> {
+    match *kind {
+        MoveKind::AddTerm { added } => {
+            let added_index = next.iter().position(|m| *m == added).unwrap_or(next.len());
+            evaluate_set_with_added_term(
+                systems,
+                current,
+                next,
+                added_index,
+                solve_settings(config),
+            )
+        }
+        _ => evaluate_set(systems, next, solve_settings(config)),
+    }
+}
+
 /// Refits the best predicted moves (in order of predicted Ω, then index) that pass
-/// `plausible`, at most `limit` of them, and returns the first whose exact evaluation
-/// passes `acceptable`.
+/// `plausible`, at most `verification_limit` of them, and returns the first whose exact
+/// evaluation passes `acceptable`.
 #[allow(clippy::too_many_arguments)]
 fn verify_best(
     moves: &[CandidateMove],
     predicted: &[f64],
     set: &[Monomial],
     systems: &[PreparedSystem],
+    current: &SetEvaluation,
     config: &GreedyConfig,
     plausible: impl Fn(f64) -> bool,
     acceptable: impl Fn(&SetEvaluation) -> bool,
 ) -> Result<Option<(MoveKind, Vec<Monomial>, SetEvaluation)>, SolverError> {
     let mut order: Vec<usize> = (0..moves.len()).collect();
     order.sort_by(|&a, &b| predicted[a].total_cmp(&predicted[b]).then(a.cmp(&b)));
-    for &index in order.iter().filter(|&&i| plausible(predicted[i])).take(config.verification_limit) {
+    for &index in order
+        .iter()
+        .filter(|&&i| plausible(predicted[i]))
+        .take(config.verification_limit)
+    {
         let kind = moves[index].kind;
         let next = apply_move(set, &kind);
-        let evaluation = evaluate_set(systems, &next, solve_settings(config))?;
+        let evaluation = evaluate_move(&kind, &next, systems, current, config)?;
         if acceptable(&evaluation) {
             return Ok(Some((kind, next, evaluation)));
         }
@@ -136,11 +173,17 @@ fn verify_best(
 }
 
 /// Every system's predictions for `pool`, from the QR kept with each system's solution.
-fn all_scores(systems: &[PreparedSystem], evaluation: &SetEvaluation, pool: &[Monomial]) -> Vec<SystemScores> {
+fn all_scores(
+    systems: &[PreparedSystem],
+    evaluation: &SetEvaluation,
+    pool: &[Monomial],
+) -> Vec<SystemScores> {
     systems
         .par_iter()
         .zip(evaluation.solutions.par_iter())
-        .map_init(Vec::new, |column, (system, solution)| score_system(system, &solution.scoring, pool, column))
+        .map_init(Vec::new, |column, (system, solution)| {
+            score_system(system, &solution.scoring, pool, column)
+        })
         .collect()
 }
 
@@ -176,26 +219,52 @@ fn search(
         let drops = drop_moves(&set);
         let drop_predicted = predicted_omegas(&drops, &scores, systems, &evaluation, pool.len());
         let accepted = if converged {
-            let found = verify_best(&drops, &drop_predicted, &set, systems, config, |_| true, |e| {
-                e.converged(config.stop_rmse)
-            })?;
+            let found = verify_best(
+                &drops,
+                &drop_predicted,
+                &set,
+                systems,
+                &evaluation,
+                config,
+                |_| true,
+                |e| e.converged(config.stop_rmse),
+            )?;
             match found {
-                Some((MoveKind::DropTerm { removed }, next, e)) => Some((MoveKind::PruneTerm { removed }, next, e)),
+                Some((MoveKind::DropTerm { removed }, next, e)) => {
+                    Some((MoveKind::PruneTerm { removed }, next, e))
+                }
                 other => other,
             }
         } else {
             let drop_limit = current * (1.0 + config.drop_tolerance);
-            let found = verify_best(&drops, &drop_predicted, &set, systems, config, |o| o <= drop_limit, |e| {
-                e.omega <= drop_limit
-            })?;
+            let found = verify_best(
+                &drops,
+                &drop_predicted,
+                &set,
+                systems,
+                &evaluation,
+                config,
+                |o| o <= drop_limit,
+                |e| e.omega <= drop_limit,
+            )?;
             match found {
                 Some(found) => Some(found),
                 None => {
                     let candidates = improving_moves(&set, &pool, config);
-                    let predicted = predicted_omegas(&candidates, &scores, systems, &evaluation, pool.len());
+                    let predicted =
+                        predicted_omegas(&candidates, &scores, systems, &evaluation, pool.len());
                     let limit = current * (1.0 - config.accept_margin);
                     let improves = |o: f64| o < current && o <= limit;
-                    verify_best(&candidates, &predicted, &set, systems, config, improves, |e| improves(e.omega))?
+                    verify_best(
+                        &candidates,
+                        &predicted,
+                        &set,
+                        systems,
+                        &evaluation,
+                        config,
+                        improves,
+                        |e| improves(e.omega),
+                    )?
                 }
             }
         };

@@ -51,6 +51,30 @@ impl IncrementalQr {
         }
     }
 
+    /// A copy with room for `capacity` columns (at least the current rank).
+    pub(crate) fn with_capacity(&self, capacity: usize) -> IncrementalQr {
+        let capacity = capacity.max(self.rank);
+        let mut reflectors = Vec::with_capacity(self.rows * capacity);
+        reflectors.extend_from_slice(&self.reflectors);
+        let mut taus = vec![0.0; capacity];
+        taus[..self.rank].copy_from_slice(&self.taus[..self.rank]);
+        let mut r = vec![0.0; capacity * capacity];
+        for column in 0..self.rank {
+            r[column * capacity..column * capacity + column + 1].copy_from_slice(
+                &self.r[column * self.capacity..column * self.capacity + column + 1],
+            );
+        }
+        IncrementalQr {
+            rows: self.rows,
+            capacity,
+            rank: self.rank,
+            reflectors,
+            taus,
+            r,
+            transformed_rhs: self.transformed_rhs.clone(),
+        }
+    }
+
     /// Number of rows n.
     pub(crate) fn rows(&self) -> usize {
         self.rows
@@ -106,15 +130,71 @@ impl IncrementalQr {
     pub(crate) fn apply_transpose_portable(&self, column: &mut [f64]) {
         debug_assert_eq!(column.len(), self.rows);
         for index in 0..self.rank {
-            apply_reflector(self.reflector(index), self.taus[index], &mut column[index..]);
+            apply_reflector(
+                self.reflector(index),
+                self.taus[index],
+                &mut column[index..],
+            );
         }
+    }
+
+    /// Appends column i of Q (i < rank) to `out`: H_0 ⋯ H_i e_i. H_j e_i = e_i for j > i
+    /// (v_j vanishes above row j), and H_i e_i = e_i − τ_i v_i is written directly.
+    pub(crate) fn push_basis_column(&self, i: usize, out: &mut Vec<f64>) {
+        let start = out.len();
+        let tau = self.taus[i];
+        let v = self.reflector(i);
+        out.resize(start + i, 0.0);
+        out.push(1.0 - tau);
+        out.extend(v[1..].iter().map(|x| -tau * x));
+        let column = &mut out[start..];
+        #[cfg(target_arch = "x86_64")]
+        if avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked at run time).
+            unsafe { self.apply_first_avx2(i, column) };
+            return;
+        }
+        self.apply_first_portable(i, column);
     }
 
     /// column ← Q column (applies H_{k−1}, …, H_0 in order), O(n·k).
     pub(crate) fn apply(&self, column: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked at run time).
+            unsafe { self.apply_avx2(column) };
+            return;
+        }
+        self.apply_portable(column);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn apply_avx2(&self, column: &mut [f64]) {
+        self.apply_first_portable(self.rank, column);
+    }
+
+    #[inline(always)]
+    fn apply_portable(&self, column: &mut [f64]) {
+        self.apply_first_portable(self.rank, column);
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn apply_first_avx2(&self, count: usize, column: &mut [f64]) {
+        self.apply_first_portable(count, column);
+    }
+
+    /// column ← H_0 ⋯ H_{count−1} column.
+    #[inline(always)]
+    fn apply_first_portable(&self, count: usize, column: &mut [f64]) {
         debug_assert_eq!(column.len(), self.rows);
-        for index in (0..self.rank).rev() {
-            apply_reflector(self.reflector(index), self.taus[index], &mut column[index..]);
+        for index in (0..count).rev() {
+            apply_reflector(
+                self.reflector(index),
+                self.taus[index],
+                &mut column[index..],
+            );
         }
     }
 
@@ -123,13 +203,30 @@ impl IncrementalQr {
     /// It is refused as dependent when its part orthogonal to the current span has norm
     /// ≤ `relative_tolerance` · ‖column‖ (tolerance 0 refuses only exact dependence).
     pub(crate) fn append(&mut self, column: &mut [f64], relative_tolerance: f64) -> AppendOutcome {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked at run time).
+            return unsafe { self.append_avx2(column, relative_tolerance) };
+        }
+        self.append_portable(column, relative_tolerance)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn append_avx2(&mut self, column: &mut [f64], relative_tolerance: f64) -> AppendOutcome {
+        self.append_portable(column, relative_tolerance)
+    }
+
+    #[inline(always)]
+    fn append_portable(&mut self, column: &mut [f64], relative_tolerance: f64) -> AppendOutcome {
         let norm_squared = squared_norm(column);
-        self.apply_transpose(column);
+        self.apply_transpose_portable(column);
         self.append_transformed(column, norm_squared, relative_tolerance)
     }
 
     /// Like [`append`](Self::append) for a column already multiplied by Qᵀ, whose
     /// original squared norm is `original_norm_squared`.
+    #[inline(always)]
     pub(crate) fn append_transformed(
         &mut self,
         transformed: &[f64],
@@ -167,7 +264,10 @@ impl IncrementalQr {
         let column_start = k * self.capacity;
         self.r[column_start..column_start + k].copy_from_slice(&transformed[..k]);
         self.r[column_start + k] = beta;
-        let (reflectors, rhs) = (&self.reflectors[offset + k..offset + self.rows], &mut self.transformed_rhs[k..]);
+        let (reflectors, rhs) = (
+            &self.reflectors[offset + k..offset + self.rows],
+            &mut self.transformed_rhs[k..],
+        );
         apply_reflector(reflectors, tau, rhs);
         self.rank += 1;
         AppendOutcome::Appended
@@ -180,8 +280,8 @@ impl IncrementalQr {
         let mut x = self.transformed_rhs[..k].to_vec();
         for row in (0..k).rev() {
             let mut value = x[row];
-            for column in row + 1..k {
-                value -= self.r(row, column) * x[column];
+            for (column, solved) in x.iter().enumerate().skip(row + 1) {
+                value -= self.r(row, column) * solved;
             }
             x[row] = value / self.r(row, row);
         }

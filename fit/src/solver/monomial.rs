@@ -8,7 +8,7 @@ use std::fmt;
 /// Number of polynomial inputs: (x_p, y_p, r_p, 1 − r_p).
 pub const INPUT_COUNT: usize = 4;
 
-/// A monomial Π_j u_j^{exponents[j]} of the four inputs.
+/// A monomial Π_j u_j^(l_j) of the four inputs, l = `exponents`.
 ///
 /// Monomials are ordered graded-lexicographically: first by total degree, then by the
 /// exponent array compared lexicographically. The solver keeps every monomial set sorted
@@ -203,7 +203,10 @@ mod tests {
         let m = Monomial::new([3, 1, 0, 4]);
         let expected = 0.7f64.powi(3) * -0.3 * 0.1f64.powi(4);
         let value = m.evaluate(&u);
-        assert!((value - expected).abs() <= 1e-15 * expected.abs(), "{value} vs {expected}");
+        assert!(
+            (value - expected).abs() <= 1e-15 * expected.abs(),
+            "{value} vs {expected}"
+        );
         let poly = evaluate_polynomial(&[Monomial::CONSTANT, m], &[2.0, 3.0], &u);
         assert!((poly - (2.0 + 3.0 * expected)).abs() < 1e-15);
     }

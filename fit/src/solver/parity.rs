@@ -29,7 +29,7 @@ impl Parity {
 
 /// Whether `monomial` passes an optional parity restriction.
 pub(crate) fn parity_admits(parity: Option<Parity>, monomial: &Monomial) -> bool {
-    parity.map_or(true, |p| p.admits(monomial))
+    parity.is_none_or(|p| p.admits(monomial))
 }
 
 #[cfg(test)]
@@ -47,7 +47,11 @@ mod tests {
             ([1, 0, 0, 0], Parity::Even, false),
         ];
         for (exponents, parity, expected) in cases {
-            assert_eq!(parity.admits(&Monomial::new(exponents)), expected, "{exponents:?} {parity:?}");
+            assert_eq!(
+                parity.admits(&Monomial::new(exponents)),
+                expected,
+                "{exponents:?} {parity:?}"
+            );
         }
         assert!(parity_admits(None, &Monomial::new([1, 0, 0, 0])));
     }

@@ -25,8 +25,9 @@ impl PowerTable {
             let base = variable * per_variable * rows;
             values[base..base + rows].fill(1.0);
             for exponent in 1..per_variable {
-                let (previous, current) =
-                    values[base + (exponent - 1) * rows..base + (exponent + 1) * rows].split_at_mut(rows);
+                let (previous, current) = values
+                    [base + (exponent - 1) * rows..base + (exponent + 1) * rows]
+                    .split_at_mut(rows);
                 for ((p, c), input) in previous.iter().zip(current.iter_mut()).zip(inputs) {
                     *c = p * input[variable];
                 }
@@ -42,7 +43,8 @@ impl PowerTable {
     /// u_variable^exponent over all samples.
     pub(crate) fn power(&self, variable: usize, exponent: u8) -> &[f64] {
         debug_assert!(exponent <= self.max_exponent);
-        let start = (variable * (usize::from(self.max_exponent) + 1) + usize::from(exponent)) * self.rows;
+        let start =
+            (variable * (usize::from(self.max_exponent) + 1) + usize::from(exponent)) * self.rows;
         &self.values[start..start + self.rows]
     }
 
@@ -65,12 +67,18 @@ impl PowerTable {
 
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    pub(crate) unsafe fn fill_scaled_column_avx2(&self, monomial: &Monomial, scale: &[f64], out: &mut [f64]) {
+    pub(crate) unsafe fn fill_scaled_column_avx2(
+        &self,
+        monomial: &Monomial,
+        scale: &[f64],
+        out: &mut [f64],
+    ) {
         self.fill_scaled_column_portable(monomial, scale, out);
     }
 
-    #[inline(always)]
-    pub(crate) fn fill_scaled_column_portable(&self, monomial: &Monomial, scale: &[f64], out: &mut [f64]) {
+    /// The stored power rows of the monomial's non-zero exponents, in input order, and
+    /// their count.
+    fn factors(&self, monomial: &Monomial) -> ([&[f64]; INPUT_COUNT], usize) {
         let mut factors: [&[f64]; INPUT_COUNT] = [&[]; INPUT_COUNT];
         let mut count = 0;
         for (variable, &exponent) in monomial.exponents.iter().enumerate() {
@@ -79,6 +87,58 @@ impl PowerTable {
                 count += 1;
             }
         }
+        (factors, count)
+    }
+
+    /// Appends the weighted column scale[r] · v(u(r)) to `out`, with the same products as
+    /// [`fill_scaled_column`](Self::fill_scaled_column) (bit-identical), without first
+    /// zero-filling the storage.
+    pub(crate) fn push_scaled_column(
+        &self,
+        monomial: &Monomial,
+        scale: &[f64],
+        out: &mut Vec<f64>,
+    ) {
+        let (factors, count) = self.factors(monomial);
+        let scale = &scale[..self.rows];
+        match count {
+            0 => out.extend_from_slice(scale),
+            1 => out.extend(scale.iter().zip(factors[0]).map(|(s, a)| s * a)),
+            2 => out.extend(
+                scale
+                    .iter()
+                    .zip(factors[0])
+                    .zip(factors[1])
+                    .map(|((s, a), b)| s * a * b),
+            ),
+            3 => out.extend(
+                scale
+                    .iter()
+                    .zip(factors[0])
+                    .zip(factors[1])
+                    .zip(factors[2])
+                    .map(|(((s, a), b), c)| s * a * b * c),
+            ),
+            _ => out.extend(
+                scale
+                    .iter()
+                    .zip(factors[0])
+                    .zip(factors[1])
+                    .zip(factors[2])
+                    .zip(factors[3])
+                    .map(|((((s, a), b), c), d)| s * a * b * c * d),
+            ),
+        }
+    }
+
+    #[inline(always)]
+    pub(crate) fn fill_scaled_column_portable(
+        &self,
+        monomial: &Monomial,
+        scale: &[f64],
+        out: &mut [f64],
+    ) {
+        let (factors, count) = self.factors(monomial);
         let n = out.len();
         let scale = &scale[..n];
         match count {
@@ -102,7 +162,12 @@ impl PowerTable {
                 }
             }
             _ => {
-                let (a, b, c, d) = (&factors[0][..n], &factors[1][..n], &factors[2][..n], &factors[3][..n]);
+                let (a, b, c, d) = (
+                    &factors[0][..n],
+                    &factors[1][..n],
+                    &factors[2][..n],
+                    &factors[3][..n],
+                );
                 for i in 0..n {
                     out[i] = scale[i] * a[i] * b[i] * c[i] * d[i];
                 }
@@ -117,7 +182,11 @@ mod tests {
 
     #[test]
     fn table_matches_monomial_evaluation_bit_for_bit() {
-        let inputs = [[0.3, -0.9, 0.5, 0.5], [-1.0, 0.25, 0.0, 1.0], [0.77, 0.1, 0.93, 0.07]];
+        let inputs = [
+            [0.3, -0.9, 0.5, 0.5],
+            [-1.0, 0.25, 0.0, 1.0],
+            [0.77, 0.1, 0.93, 0.07],
+        ];
         let table = PowerTable::new(&inputs, 5);
         assert_eq!(table.rows, 3);
         let ones = [1.0; 3];
@@ -127,13 +196,35 @@ mod tests {
             table.fill_scaled_column(&monomial, &ones, &mut column);
             for (row, input) in inputs.iter().enumerate() {
                 assert_eq!(column[row].to_bits(), monomial.evaluate(input).to_bits());
-                let powi: f64 = (0..4).map(|j| input[j].powi(i32::from(exponents[j]))).product();
+                let powi: f64 = (0..4)
+                    .map(|j| input[j].powi(i32::from(exponents[j])))
+                    .product();
                 assert!((column[row] - powi).abs() <= 1e-15, "{exponents:?}");
             }
         }
         let scale = [2.0, 3.0, 0.5];
         table.fill_scaled_column(&Monomial::new([1, 0, 0, 0]), &scale, &mut column);
         assert_eq!(column, [0.6, -3.0, 0.385]);
+        for exponents in [
+            [0, 0, 0, 0],
+            [2, 0, 0, 0],
+            [1, 3, 0, 0],
+            [1, 1, 1, 0],
+            [1, 2, 3, 4],
+        ] {
+            let monomial = Monomial::new(exponents);
+            let mut pushed = vec![7.0];
+            table.push_scaled_column(&monomial, &scale, &mut pushed);
+            table.fill_scaled_column(&monomial, &scale, &mut column);
+            let portable = {
+                let mut c = [0.0; 3];
+                table.fill_scaled_column_portable(&monomial, &scale, &mut c);
+                c
+            };
+            assert_eq!(pushed[0], 7.0);
+            assert_eq!(&pushed[1..], &column[..], "{exponents:?}");
+            assert_eq!(portable, column, "{exponents:?}");
+        }
         assert_eq!(table.power(2, 0), &[1.0, 1.0, 1.0]);
         assert_eq!(table.max_abs(), 1.0);
     }

@@ -10,6 +10,11 @@ use super::vector_kernels::squared_norm;
 /// Largest value allowed for norm bounds, leaving headroom for sums over a few columns.
 const MAGNITUDE_LIMIT: f64 = f64::MAX / 1e12;
 
+/// Whether a magnitude bound is finite and leaves headroom below f64::MAX.
+fn within_limit(value: f64) -> bool {
+    value.is_finite() && value <= MAGNITUDE_LIMIT
+}
+
 /// The weighted least-squares data of one system (rows = samples with w > 0).
 #[derive(Clone, Debug)]
 pub(crate) struct PreparedSystem {
@@ -20,17 +25,25 @@ pub(crate) struct PreparedSystem {
 
 impl PreparedSystem {
     /// Validates `system` and keeps its samples with w > 0.
-    pub(crate) fn new(system: &FitSystem, max_exponent: u8) -> Result<PreparedSystem, FitSystemError> {
+    pub(crate) fn new(
+        system: &FitSystem,
+        max_exponent: u8,
+    ) -> Result<PreparedSystem, FitSystemError> {
         system.validate()?;
-        let kept: Vec<usize> = (0..system.sample_count()).filter(|&r| system.weights[r] > 0.0).collect();
+        let kept: Vec<usize> = (0..system.sample_count())
+            .filter(|&r| system.weights[r] > 0.0)
+            .collect();
         let inputs: Vec<[f64; INPUT_COUNT]> = kept.iter().map(|&r| system.inputs[r]).collect();
         let sqrt_weights: Vec<f64> = kept.iter().map(|&r| system.weights[r].sqrt()).collect();
-        let weighted_targets: Vec<f64> =
-            kept.iter().zip(&sqrt_weights).map(|(&r, s)| s * system.targets[r]).collect();
+        let weighted_targets: Vec<f64> = kept
+            .iter()
+            .zip(&sqrt_weights)
+            .map(|(&r, s)| s * system.targets[r])
+            .collect();
         let powers = PowerTable::new(&inputs, max_exponent);
 
         let largest_power = powers.max_abs();
-        if !(largest_power <= MAGNITUDE_LIMIT) {
+        if !within_limit(largest_power) {
             return Err(FitSystemError::MagnitudeOverflow {
                 quantity: "largest input power |u_j|^e",
                 value: largest_power,
@@ -40,14 +53,14 @@ impl PreparedSystem {
         // has squared norm at most Σ w · largest_power^8.
         let weight_sum = squared_norm(&sqrt_weights);
         let column_bound = weight_sum * largest_power.max(1.0).powi(8);
-        if !(column_bound <= MAGNITUDE_LIMIT) {
+        if !within_limit(column_bound) {
             return Err(FitSystemError::MagnitudeOverflow {
                 quantity: "bound on a weighted column's squared norm",
                 value: column_bound,
             });
         }
         let target_energy = squared_norm(&weighted_targets);
-        if !(target_energy <= MAGNITUDE_LIMIT) {
+        if !within_limit(target_energy) {
             return Err(FitSystemError::MagnitudeOverflow {
                 quantity: "sum of w * y^2",
                 value: target_energy,
@@ -70,9 +83,16 @@ impl PreparedSystem {
         &self.weighted_targets
     }
 
+    /// Appends the weighted design column √w · v(u) of `monomial` to `out`.
+    pub(crate) fn push_weighted_column(&self, monomial: &Monomial, out: &mut Vec<f64>) {
+        self.powers
+            .push_scaled_column(monomial, &self.sqrt_weights, out);
+    }
+
     /// Writes the weighted design column √w · v(u) of `monomial` into `out`.
     pub(crate) fn fill_weighted_column(&self, monomial: &Monomial, out: &mut [f64]) {
-        self.powers.fill_scaled_column(monomial, &self.sqrt_weights, out);
+        self.powers
+            .fill_scaled_column(monomial, &self.sqrt_weights, out);
     }
 }
 
@@ -93,7 +113,10 @@ pub(crate) fn prepare_systems(
         .into_iter()
         .enumerate()
         .map(|(index, result)| {
-            result.map_err(|error| super::solver_error::SolverError::InvalidSystem { system: index, error })
+            result.map_err(|error| super::solver_error::SolverError::InvalidSystem {
+                system: index,
+                error,
+            })
         })
         .collect()
 }

@@ -4,7 +4,9 @@ use super::monomial::Monomial;
 use super::objective::{system_omega, total_omega};
 use super::prepared_system::PreparedSystem;
 use super::solver_error::SolverError;
-use super::weighted_least_squares::{solve_system, SolveSettings, SystemSolution};
+use super::weighted_least_squares::{
+    solve_system, solve_system_with_added_term, SolveSettings, SystemSolution,
+};
 use rayon::prelude::*;
 
 /// Every system's solution for one monomial set.
@@ -20,11 +22,14 @@ pub(crate) struct SetEvaluation {
 impl SetEvaluation {
     /// Whether every system's weighted RMSE is at or under `stop_rmse`.
     pub(crate) fn converged(&self, stop_rmse: f64) -> bool {
-        self.system_omegas.iter().all(|&omega| omega.sqrt() <= stop_rmse)
+        self.system_omegas
+            .iter()
+            .all(|&omega| omega.sqrt() <= stop_rmse)
     }
 }
 
-/// Solves every system for `monomials`; results and Ω do not depend on the thread count.
+/// Solves every system for `monomials` from scratch; results and Ω do not depend on the
+/// thread count.
 pub(crate) fn evaluate_set(
     systems: &[PreparedSystem],
     monomials: &[Monomial],
@@ -34,8 +39,37 @@ pub(crate) fn evaluate_set(
         .par_iter()
         .map(|system| solve_system(system, monomials, settings))
         .collect();
+    collect_evaluation(systems, solutions)
+}
+
+/// Solves every system for `monomials`, the set of `previous` plus the term at
+/// `added_index`, by extending each system's QR by one column.
+pub(crate) fn evaluate_set_with_added_term(
+    systems: &[PreparedSystem],
+    previous: &SetEvaluation,
+    monomials: &[Monomial],
+    added_index: usize,
+    settings: SolveSettings,
+) -> Result<SetEvaluation, SolverError> {
+    let solutions: Vec<SystemSolution> = systems
+        .par_iter()
+        .zip(previous.solutions.par_iter())
+        .map(|(system, before)| {
+            solve_system_with_added_term(system, &before.scoring, monomials, added_index, settings)
+        })
+        .collect();
+    collect_evaluation(systems, solutions)
+}
+
+/// Checks the solutions and sums Ω in system order.
+fn collect_evaluation(
+    systems: &[PreparedSystem],
+    solutions: Vec<SystemSolution>,
+) -> Result<SetEvaluation, SolverError> {
     for (system, solution) in solutions.iter().enumerate() {
-        if !solution.weighted_rss.is_finite() || solution.coefficients.iter().any(|c| !c.is_finite()) {
+        if !solution.weighted_rss.is_finite()
+            || solution.coefficients.iter().any(|c| !c.is_finite())
+        {
             return Err(SolverError::NumericalFailure {
                 system,
                 detail: "non-finite coefficient or residual",

@@ -64,7 +64,10 @@ pub enum SolverError {
         "no admissible start monomial: none of degree <= {start_max_degree} with exponents \
          <= {max_exponent} satisfies the parity restriction"
     )]
-    NoAdmissibleStart { start_max_degree: u8, max_exponent: u8 },
+    NoAdmissibleStart {
+        start_max_degree: u8,
+        max_exponent: u8,
+    },
     /// A solve produced a non-finite value (should not happen; reported instead of NaN).
     #[error("system {system}: numerical failure: {detail}")]
     NumericalFailure { system: usize, detail: &'static str },

@@ -112,7 +112,9 @@ pub(crate) fn dot_four(v: &[f64], y: [&[f64]; 4]) -> [f64; 4] {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn dot_four_avx2(v: &[f64], y: [&[f64]; 4]) -> [f64; 4] {
-    use std::arch::x86_64::{_mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd};
+    use std::arch::x86_64::{
+        _mm256_add_pd, _mm256_loadu_pd, _mm256_mul_pd, _mm256_setzero_pd, _mm256_storeu_pd,
+    };
     let n = v.len();
     let mut accumulators = [_mm256_setzero_pd(); 4];
     for chunk in 0..n / 4 {
@@ -176,10 +178,15 @@ mod tests {
             assert_eq!(dot(&a, &b), expected, "n = {n}");
             assert_eq!(squared_norm(&a), a.iter().map(|x| x * x).sum::<f64>());
             let fused = dot_and_squared_norm(&a, &b);
-            assert_eq!((fused.0.to_bits(), fused.1.to_bits()), (dot(&a, &b).to_bits(), squared_norm(&a).to_bits()));
+            assert_eq!(
+                (fused.0.to_bits(), fused.1.to_bits()),
+                (dot(&a, &b).to_bits(), squared_norm(&a).to_bits())
+            );
         }
         let v: Vec<f64> = (0..13).map(|i| (i as f64 * 0.7).sin()).collect();
-        let columns: Vec<Vec<f64>> = (0..4).map(|c| (0..13).map(|i| ((i * (c + 2)) as f64).cos()).collect()).collect();
+        let columns: Vec<Vec<f64>> = (0..4)
+            .map(|c| (0..13).map(|i| ((i * (c + 2)) as f64).cos()).collect())
+            .collect();
         let four = dot_four(&v, [&columns[0], &columns[1], &columns[2], &columns[3]]);
         let portable = dot_four_portable(&v, [&columns[0], &columns[1], &columns[2], &columns[3]]);
         for c in 0..4 {

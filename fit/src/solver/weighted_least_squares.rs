@@ -40,35 +40,83 @@ pub(crate) struct SolveSettings {
     pub(crate) ridge_lambda: f64,
 }
 
-/// Solves one system's weighted least squares for `monomials`.
+/// Solves one system's weighted least squares for `monomials`, factoring from scratch.
 pub(crate) fn solve_system(
     system: &PreparedSystem,
     monomials: &[Monomial],
     settings: SolveSettings,
 ) -> SystemSolution {
-    let rows = system.rows();
     let terms = monomials.len();
-    if rows == 0 {
-        return SystemSolution {
-            coefficients: vec![0.0; terms],
-            weighted_rss: 0.0,
-            condition: f64::INFINITY,
-            flag: Some(SystemFlag::Empty),
-            scoring: ScoringState::from_columns(&[], &[], terms, settings.condition_limit),
-        };
+    if system.rows() == 0 {
+        return empty_solution(terms, settings);
     }
-    let mut columns = vec![0.0; rows * terms];
-    for (k, monomial) in monomials.iter().enumerate() {
-        system.fill_weighted_column(monomial, &mut columns[k * rows..(k + 1) * rows]);
-    }
-
+    let columns = weighted_columns(system, monomials);
     // The scoring QR refuses columns within 1 / condition_limit of dependence; when it
-    // factored every column, its R is the R of √w·V.
-    let scoring = ScoringState::from_columns(system.weighted_targets(), &columns, terms, settings.condition_limit);
+    // factored every column, its R is the R of √w·V (up to the column order).
+    let scoring = ScoringState::from_columns(
+        system.weighted_targets(),
+        &columns,
+        terms,
+        settings.condition_limit,
+    );
+    finish_solution(system, &columns, scoring, settings)
+}
+
+/// Solves one system for `monomials`, the set of `previous` with the term at
+/// `added_index` inserted (the other terms in the same order as in `previous`'s set): the
+/// previous QR is extended by one column (apply its reflectors to the new column, build
+/// one new reflector) instead of refactored.
+pub(crate) fn solve_system_with_added_term(
+    system: &PreparedSystem,
+    previous: &ScoringState,
+    monomials: &[Monomial],
+    added_index: usize,
+    settings: SolveSettings,
+) -> SystemSolution {
+    let rows = system.rows();
+    if rows == 0 {
+        return empty_solution(monomials.len(), settings);
+    }
+    let columns = weighted_columns(system, monomials);
+    let added = &columns[added_index * rows..(added_index + 1) * rows];
+    let scoring = previous.with_appended_term(added, added_index);
+    finish_solution(system, &columns, scoring, settings)
+}
+
+/// The solution of a system without samples of positive weight.
+fn empty_solution(terms: usize, settings: SolveSettings) -> SystemSolution {
+    SystemSolution {
+        coefficients: vec![0.0; terms],
+        weighted_rss: 0.0,
+        condition: f64::INFINITY,
+        flag: Some(SystemFlag::Empty),
+        scoring: ScoringState::from_columns(&[], &[], terms, settings.condition_limit),
+    }
+}
+
+/// The weighted columns √w·v_k of `monomials`, one after another.
+fn weighted_columns(system: &PreparedSystem, monomials: &[Monomial]) -> Vec<f64> {
+    let mut columns = Vec::with_capacity(system.rows() * monomials.len());
+    for monomial in monomials {
+        system.push_weighted_column(monomial, &mut columns);
+    }
+    columns
+}
+
+/// Condition number, flag, coefficients and residual from the factored `scoring` state
+/// of the weighted `columns`.
+fn finish_solution(
+    system: &PreparedSystem,
+    columns: &[f64],
+    scoring: ScoringState,
+    settings: SolveSettings,
+) -> SystemSolution {
+    let rows = system.rows();
+    let terms = columns.len() / rows;
     let (condition, numerical_rank) = if scoring.is_complete() {
         condition_and_rank(scoring.qr(), rows)
     } else {
-        full_condition_and_rank(system, &columns, terms)
+        full_condition_and_rank(system, columns, terms)
     };
     let flag = if rows < terms || numerical_rank < terms {
         Some(SystemFlag::UnderSampled {
@@ -83,10 +131,10 @@ pub(crate) fn solve_system(
     };
 
     let coefficients = match flag {
-        None => scoring.qr().solve(),
-        Some(_) => ridge_solution(system, &columns, terms, settings.ridge_lambda),
+        None => scoring.term_coefficients(),
+        Some(_) => ridge_solution(system, columns, terms, settings.ridge_lambda),
     };
-    let weighted_rss = weighted_residual_sum_of_squares(system, &columns, &coefficients);
+    let weighted_rss = weighted_residual_sum_of_squares(system, columns, &coefficients);
     SystemSolution {
         coefficients,
         weighted_rss,
@@ -136,7 +184,12 @@ fn condition_and_rank(qr: &IncrementalQr, rows: usize) -> (f64, usize) {
 }
 
 /// Tikhonov solution with unit-norm columns: QR of [A D; √λ I], c = D x.
-fn ridge_solution(system: &PreparedSystem, columns: &[f64], terms: usize, ridge_lambda: f64) -> Vec<f64> {
+fn ridge_solution(
+    system: &PreparedSystem,
+    columns: &[f64],
+    terms: usize,
+    ridge_lambda: f64,
+) -> Vec<f64> {
     let rows = system.rows();
     let augmented_rows = rows + terms;
     let mut rhs = vec![0.0; augmented_rows];
@@ -170,7 +223,11 @@ fn ridge_solution(system: &PreparedSystem, columns: &[f64], terms: usize, ridge_
 }
 
 /// Σ_r w (ŷ − y)² = ‖√w·V c − √w·y‖², from the weighted columns.
-fn weighted_residual_sum_of_squares(system: &PreparedSystem, columns: &[f64], coefficients: &[f64]) -> f64 {
+fn weighted_residual_sum_of_squares(
+    system: &PreparedSystem,
+    columns: &[f64],
+    coefficients: &[f64],
+) -> f64 {
     let rows = system.rows();
     let mut residual: Vec<f64> = system.weighted_targets().iter().map(|b| -b).collect();
     for (k, &c) in coefficients.iter().enumerate() {

@@ -1,11 +1,14 @@
 //! The sampling domain of a ghost and zone: the rectangle of the entrance plane whose rays
-//! reach the sensor along that ghost. Probe densely over the front clear aperture, bound the
+//! reach the sensor along that ghost (inside every aperture, and on the sensor within its
+//! margin). Probe densely over the front clear aperture, bound the
 //! valid rays, pad by one probe step, and mirror in x (the lens is symmetric about the y–z
 //! plane at azimuth 0, so the domain is too, which keeps x outputs odd in x_p).
 
 use flarefit_lenses::collimated_beam::beam_ray;
-use flarefit_lenses::{PreparedPath, RayStatus};
+use flarefit_lenses::PreparedPath;
 use flarefit_schemas::coefficient_table::SamplingDomain;
+
+use super::sample_classification::{classify_trace, is_valid_class};
 
 /// What the probe found.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,7 +22,7 @@ pub struct ProbedDomain {
 /// Probes `probe_grid` × `probe_grid` rays of a beam at `theta_rad` over the square
 /// [−half, half]² (half = front semi-aperture) on the entrance plane, through every path of
 /// `paths` (one per wavelength), and bounds the rays valid on any of them.
-pub fn probe_sampling_domain(paths: &[PreparedPath], theta_rad: f64, entrance_z_mm: f64, front_semi_aperture_mm: f64, probe_grid: usize) -> ProbedDomain {
+pub fn probe_sampling_domain(paths: &[PreparedPath], theta_rad: f64, entrance_z_mm: f64, front_semi_aperture_mm: f64, sensor_half_mm: [f64; 2], probe_grid: usize) -> ProbedDomain {
     let n = probe_grid.max(2);
     let half = front_semi_aperture_mm;
     let step = 2.0 * half / (n - 1) as f64;
@@ -29,7 +32,7 @@ pub fn probe_sampling_domain(paths: &[PreparedPath], theta_rad: f64, entrance_z_
     for row in 0..n {
         for column in 0..n {
             let (x, y) = (coordinate(column), coordinate(row));
-            let reaches = paths.iter().any(|path| path.trace(beam_ray(theta_rad, entrance_z_mm, x, y)).status == RayStatus::ReachedSensor);
+            let reaches = paths.iter().any(|path| is_valid_class(classify_trace(&path.trace(beam_ray(theta_rad, entrance_z_mm, x, y)), sensor_half_mm)));
             if reaches {
                 valid += 1;
                 x_extent = x_extent.max(x.abs());

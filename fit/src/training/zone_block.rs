@@ -18,6 +18,8 @@ pub struct GhostTracer {
     pub entrance_z_mm: f64,
     /// Front clear semi-aperture, mm.
     pub front_semi_aperture_mm: f64,
+    /// Half width and half height of the sensor, mm.
+    pub sensor_half_mm: [f64; 2],
 }
 
 impl GhostTracer {
@@ -29,6 +31,7 @@ impl GhostTracer {
             paths: wavelengths_nm.iter().map(|&w| PreparedPath::new(system, &path, w)).collect(),
             entrance_z_mm: system.entrance_plane_z_mm(),
             front_semi_aperture_mm: system.interfaces[0].semi_aperture_mm,
+            sensor_half_mm: [0.5 * system.sensor_size_mm[0], 0.5 * system.sensor_size_mm[1]],
         }
     }
 }
@@ -51,7 +54,7 @@ pub fn trace_zone_block(tracer: &GhostTracer, zone: usize, theta_rad: f64, wavel
         for column in 0..n {
             let entrance_mm = grid_position_mm(&domain, n, column, row);
             let trace = path.trace(beam_ray(theta_rad, tracer.entrance_z_mm, entrance_mm[0], entrance_mm[1]));
-            let class = classify_trace(&trace);
+            let class = classify_trace(&trace, tracer.sensor_half_mm);
             let outputs = match trace.outputs {
                 Some(o) if class.has_outputs() => [
                     o.stop_normalized[0],

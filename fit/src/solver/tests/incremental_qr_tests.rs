@@ -7,7 +7,9 @@ use nalgebra::{DMatrix, DVector};
 /// A rows × columns matrix with entries of very different column scales, and a rhs.
 fn random_problem(seed: u64, rows: usize, columns: usize) -> (DMatrix<f64>, DVector<f64>) {
     let mut random = Random::new(seed);
-    let matrix = DMatrix::from_fn(rows, columns, |_, j| random.uniform(-1.0, 1.0) * 10f64.powi((j % 3) as i32 - 1));
+    let matrix = DMatrix::from_fn(rows, columns, |_, j| {
+        random.uniform(-1.0, 1.0) * 10f64.powi((j % 3) as i32 - 1)
+    });
     let rhs = DVector::from_fn(rows, |_, _| random.normal());
     (matrix, rhs)
 }
@@ -32,7 +34,10 @@ fn check_incremental_against_scratch(seed: u64, rows: usize, columns: usize) {
         let solution = qr.solve();
         let scale = max_abs(reference.iter().copied());
         for (x, r) in solution.iter().zip(reference.iter()) {
-            assert!((x - r).abs() <= 1e-12 * scale, "seed {seed} k {k}: {x} vs {r}");
+            assert!(
+                (x - r).abs() <= 1e-12 * scale,
+                "seed {seed} k {k}: {x} vs {r}"
+            );
         }
         let residual = &rhs - &leading * &reference;
         let rss = residual.norm_squared();
@@ -48,7 +53,10 @@ fn check_incremental_against_scratch(seed: u64, rows: usize, columns: usize) {
             for j in 0..k {
                 let column_norm = leading.column(j).norm();
                 let difference = (qr.r(i, j) - sign * scratch_r[(i, j)]).abs();
-                assert!(difference <= 1e-12 * column_norm, "seed {seed} k {k}: R[{i},{j}]");
+                assert!(
+                    difference <= 1e-12 * column_norm,
+                    "seed {seed} k {k}: R[{i},{j}]"
+                );
             }
         }
     }
@@ -76,7 +84,10 @@ fn apply_transpose_is_orthogonal_and_reproduces_r() {
         qr.apply_transpose(&mut column);
         for (i, value) in column.iter().enumerate() {
             let expected = if i < 4 { qr.r(i, j) } else { 0.0 };
-            assert!((value - expected).abs() <= 1e-13 * norm, "column {j} row {i}");
+            assert!(
+                (value - expected).abs() <= 1e-13 * norm,
+                "column {j} row {i}"
+            );
         }
         let transformed_norm = column.iter().map(|v| v * v).sum::<f64>().sqrt();
         assert!((transformed_norm - norm).abs() <= 1e-13 * norm);
@@ -95,22 +106,66 @@ fn dependent_columns_are_refused() {
         assert_eq!(qr.append(&mut column, 1e-10), AppendOutcome::Appended);
     }
     // A combination of the first two columns, with a perturbation far below the tolerance.
-    let mut combination: Vec<f64> =
-        (0..30).map(|i| 2.0 * matrix[(i, 0)] - 3.0 * matrix[(i, 1)] + 1e-14 * (i as f64).sin()).collect();
+    let mut combination: Vec<f64> = (0..30)
+        .map(|i| 2.0 * matrix[(i, 0)] - 3.0 * matrix[(i, 1)] + 1e-14 * (i as f64).sin())
+        .collect();
     assert_eq!(qr.append(&mut combination, 1e-10), AppendOutcome::Dependent);
     let mut zero = vec![0.0; 30];
     assert_eq!(qr.append(&mut zero, 0.0), AppendOutcome::Dependent);
     assert_eq!(qr.rank(), 2);
     // With a perturbation well above the tolerance it is accepted.
-    let mut perturbed: Vec<f64> =
-        (0..30).map(|i| 2.0 * matrix[(i, 0)] - 3.0 * matrix[(i, 1)] + 1e-6 * (i as f64).sin()).collect();
+    let mut perturbed: Vec<f64> = (0..30)
+        .map(|i| 2.0 * matrix[(i, 0)] - 3.0 * matrix[(i, 1)] + 1e-6 * (i as f64).sin())
+        .collect();
     assert_eq!(qr.append(&mut perturbed, 1e-10), AppendOutcome::Appended);
     // No rows left: a 2-row problem takes at most two columns.
     let mut small = IncrementalQr::new(&[1.0, 2.0], 3);
     for column in [[1.0, 0.0], [1.0, 1.0], [0.3, -0.2]] {
         let mut c = column.to_vec();
-        let expected = if small.rank() < 2 { AppendOutcome::Appended } else { AppendOutcome::Dependent };
+        let expected = if small.rank() < 2 {
+            AppendOutcome::Appended
+        } else {
+            AppendOutcome::Dependent
+        };
         assert_eq!(small.append(&mut c, 0.0), expected);
     }
     assert_eq!(small.residual_sum_of_squares(), 0.0);
+}
+
+#[test]
+fn explicit_basis_is_orthonormal_and_reproduces_the_matrix() {
+    let (matrix, rhs) = random_problem(10, 60, 5);
+    let mut qr = IncrementalQr::new(rhs.as_slice(), 5);
+    for j in 0..5 {
+        let mut column: Vec<f64> = matrix.column(j).iter().copied().collect();
+        qr.append(&mut column, 0.0);
+    }
+    let basis: Vec<Vec<f64>> = (0..5)
+        .map(|i| {
+            let mut q = vec![3.0];
+            qr.push_basis_column(i, &mut q);
+            assert_eq!((q.len(), q[0]), (61, 3.0));
+            q.split_off(1)
+        })
+        .collect();
+    for i in 0..5 {
+        for j in 0..5 {
+            let inner: f64 = basis[i].iter().zip(&basis[j]).map(|(a, b)| a * b).sum();
+            let expected = if i == j { 1.0 } else { 0.0 };
+            assert!((inner - expected).abs() < 1e-14, "q{i}·q{j} = {inner}");
+        }
+    }
+    // A = Q_k R, and Q (Qᵀ b) = b.
+    for j in 0..5 {
+        let norm = matrix.column(j).norm();
+        for row in 0..60 {
+            let value: f64 = (0..=j).map(|i| basis[i][row] * qr.r(i, j)).sum();
+            assert!((value - matrix[(row, j)]).abs() <= 1e-14 * norm);
+        }
+    }
+    let mut back = qr.transformed_rhs().to_vec();
+    qr.apply(&mut back);
+    for (b, r) in back.iter().zip(rhs.iter()) {
+        assert!((b - r).abs() <= 1e-14 * rhs.norm());
+    }
 }

@@ -1,7 +1,9 @@
 //! QR-based move predictions against exact refits of the modified sets.
 
 use super::synthetic::{m, relative_difference, Random};
-use crate::solver::candidate_scoring::{score_system, ScoringState, SystemScores, EXACT_PATH_RATIO};
+use crate::solver::candidate_scoring::{
+    score_system, ScoringState, SystemScores, EXACT_PATH_RATIO,
+};
 use crate::solver::incremental_qr::IncrementalQr;
 use crate::solver::prepared_system::PreparedSystem;
 use crate::solver::weighted_least_squares::{solve_system, SolveSettings};
@@ -22,12 +24,27 @@ fn refit_rss(system: &PreparedSystem, set: &[Monomial]) -> f64 {
 fn weighted_system(seed: u64, samples: usize) -> PreparedSystem {
     let mut random = Random::new(seed);
     let inputs: Vec<[f64; 4]> = (0..samples).map(|_| random.pupil_point()).collect();
-    let targets = inputs.iter().map(|u| (1.0 + u[0]).exp() * (0.5 * u[1]).cos() + 0.01 * random.normal()).collect();
-    let weights = (0..samples).map(|r| if r % 7 == 0 { 0.0 } else { random.uniform(0.2, 2.0) }).collect();
+    let targets = inputs
+        .iter()
+        .map(|u| (1.0 + u[0]).exp() * (0.5 * u[1]).cos() + 0.01 * random.normal())
+        .collect();
+    let weights = (0..samples)
+        .map(|r| {
+            if r % 7 == 0 {
+                0.0
+            } else {
+                random.uniform(0.2, 2.0)
+            }
+        })
+        .collect();
     PreparedSystem::new(&FitSystem::new(inputs, targets, weights).unwrap(), 5).unwrap()
 }
 
-fn scores_for(system: &PreparedSystem, set: &[Monomial], pool: &[Monomial]) -> (ScoringState, SystemScores) {
+fn scores_for(
+    system: &PreparedSystem,
+    set: &[Monomial],
+    pool: &[Monomial],
+) -> (ScoringState, SystemScores) {
     let state = ScoringState::new(system, set, SETTINGS.condition_limit);
     let mut column = Vec::new();
     let scores = score_system(system, &state, pool, &mut column);
@@ -35,20 +52,39 @@ fn scores_for(system: &PreparedSystem, set: &[Monomial], pool: &[Monomial]) -> (
 }
 
 fn check_prediction(predicted: f64, exact: f64, what: &str) {
-    assert!(relative_difference(predicted, exact, 1e-300) <= 1e-10, "{what}: predicted {predicted}, exact {exact}");
+    assert!(
+        relative_difference(predicted, exact, 1e-300) <= 1e-10,
+        "{what}: predicted {predicted}, exact {exact}"
+    );
 }
 
 #[test]
 fn predictions_match_refits_for_add_drop_and_replace() {
     let system = weighted_system(11, 400);
-    let set = vec![Monomial::CONSTANT, m([1, 0, 0, 0]), m([0, 0, 0, 2]), m([0, 1, 1, 0])];
-    let pool = vec![m([0, 1, 0, 0]), m([2, 0, 0, 0]), m([1, 0, 0, 1]), m([0, 0, 3, 0]), m([1, 1, 1, 1]), m([0, 2, 0, 0])];
+    let set = vec![
+        Monomial::CONSTANT,
+        m([1, 0, 0, 0]),
+        m([0, 0, 0, 2]),
+        m([0, 1, 1, 0]),
+    ];
+    let pool = vec![
+        m([0, 1, 0, 0]),
+        m([2, 0, 0, 0]),
+        m([1, 0, 0, 1]),
+        m([0, 0, 3, 0]),
+        m([1, 1, 1, 1]),
+        m([0, 2, 0, 0]),
+    ];
     let (state, scores) = scores_for(&system, &set, &pool);
     check_prediction(scores.current, refit_rss(&system, &set), "current");
     check_prediction(state.residual_sum_of_squares(), scores.current, "state");
     for (j, removed) in set.iter().enumerate() {
         let without: Vec<Monomial> = set.iter().copied().filter(|x| x != removed).collect();
-        check_prediction(scores.drop[j], refit_rss(&system, &without), &format!("drop {removed}"));
+        check_prediction(
+            scores.drop[j],
+            refit_rss(&system, &without),
+            &format!("drop {removed}"),
+        );
         for (a, added) in pool.iter().enumerate() {
             let mut replaced = without.clone();
             replaced.push(*added);
@@ -62,7 +98,11 @@ fn predictions_match_refits_for_add_drop_and_replace() {
     for (a, added) in pool.iter().enumerate() {
         let mut with = set.clone();
         with.push(*added);
-        check_prediction(scores.add[a], refit_rss(&system, &with), &format!("add {added}"));
+        check_prediction(
+            scores.add[a],
+            refit_rss(&system, &with),
+            &format!("add {added}"),
+        );
     }
     // Adding never hurts, dropping never helps.
     assert!(scores.add.iter().all(|&r| r <= scores.current));
@@ -76,13 +116,24 @@ fn dependent_candidate_scores_no_gain_but_a_swap_of_equal_span_is_exact() {
     let set = vec![Monomial::CONSTANT, m([0, 0, 1, 0])];
     let pool = vec![m([0, 0, 0, 1]), m([1, 0, 0, 0])];
     let (_, scores) = scores_for(&system, &set, &pool);
-    assert_eq!(scores.add[0], scores.current, "a dependent column must not gain");
+    assert_eq!(
+        scores.add[0], scores.current,
+        "a dependent column must not gain"
+    );
     assert!(scores.add[1] < scores.current);
     for j in 0..2 {
         let mut swapped: Vec<Monomial> = set.iter().copied().filter(|x| *x != set[j]).collect();
         swapped.push(pool[0]);
-        check_prediction(scores.replace[j * pool.len()], refit_rss(&system, &swapped), "swap");
-        check_prediction(scores.replace[j * pool.len()], scores.current, "swap keeps the span");
+        check_prediction(
+            scores.replace[j * pool.len()],
+            refit_rss(&system, &swapped),
+            "swap",
+        );
+        check_prediction(
+            scores.replace[j * pool.len()],
+            scores.current,
+            "swap keeps the span",
+        );
     }
 }
 
@@ -93,7 +144,11 @@ fn dependent_term_of_the_set_is_left_out_and_dropping_it_costs_nothing() {
     let (_, scores) = scores_for(&system, &set, &[]);
     // The last of the three dependent columns is refused; dropping it changes nothing.
     assert_eq!(scores.drop[2], scores.current);
-    check_prediction(scores.current, refit_rss(&system, &set[..2]), "rank-2 residual");
+    check_prediction(
+        scores.current,
+        refit_rss(&system, &set[..2]),
+        "rank-2 residual",
+    );
 }
 
 /// ‖part of `candidate`'s column orthogonal to the set's columns‖² / ‖column‖².
@@ -124,17 +179,31 @@ fn nearly_dependent_candidates_are_scored_accurately() {
         m([0, 0, 4, 0]),
         m([1, 0, 0, 0]),
     ];
-    let pool = vec![m([0, 0, 5, 0]), m([0, 0, 0, 5]), m([0, 0, 3, 2]), m([1, 0, 1, 0]), m([0, 1, 0, 0])];
-    let ratios: Vec<f64> = pool.iter().map(|&c| orthogonal_ratio(&system, &set, c)).collect();
+    let pool = vec![
+        m([0, 0, 5, 0]),
+        m([0, 0, 0, 5]),
+        m([0, 0, 3, 2]),
+        m([1, 0, 1, 0]),
+        m([0, 1, 0, 0]),
+    ];
+    let ratios: Vec<f64> = pool
+        .iter()
+        .map(|&c| orthogonal_ratio(&system, &set, c))
+        .collect();
     assert!(ratios.iter().any(|&r| r < EXACT_PATH_RATIO), "{ratios:?}");
     assert!(ratios.iter().any(|&r| r > EXACT_PATH_RATIO), "{ratios:?}");
     let (_, scores) = scores_for(&system, &set, &pool);
     for (a, added) in pool.iter().enumerate() {
         let mut with = set.clone();
         with.push(*added);
-        check_prediction(scores.add[a], refit_rss(&system, &with), &format!("add {added} (ratio {:e})", ratios[a]));
+        check_prediction(
+            scores.add[a],
+            refit_rss(&system, &with),
+            &format!("add {added} (ratio {:e})", ratios[a]),
+        );
         for (j, removed) in set.iter().enumerate() {
-            let mut replaced: Vec<Monomial> = set.iter().copied().filter(|x| x != removed).collect();
+            let mut replaced: Vec<Monomial> =
+                set.iter().copied().filter(|x| x != removed).collect();
             replaced.push(*added);
             check_prediction(
                 scores.replace[j * pool.len() + a],
@@ -154,16 +223,28 @@ fn a_candidate_almost_parallel_to_a_term_is_scored_through_the_reflectors() {
     let inputs: Vec<[f64; 4]> = (0..500)
         .map(|_| {
             let x = random.uniform(-1.0, 1.0);
-            [x, x + 1e-5 * random.normal(), random.uniform(-1.0, 1.0), 0.5]
+            [
+                x,
+                x + 1e-5 * random.normal(),
+                random.uniform(-1.0, 1.0),
+                0.5,
+            ]
         })
         .collect();
-    let targets = inputs.iter().map(|u| u[0] + u[1] + 1e-7 * random.normal()).collect();
+    let targets = inputs
+        .iter()
+        .map(|u| u[0] + u[1] + 1e-7 * random.normal())
+        .collect();
     let system = PreparedSystem::new(&FitSystem::unweighted(inputs, targets).unwrap(), 5).unwrap();
     let set = vec![m([1, 0, 0, 0])];
     let pool = vec![m([0, 1, 0, 0])];
     let ratio = orthogonal_ratio(&system, &set, pool[0]);
     assert!(ratio < 1e-9 && ratio > 1e-11, "{ratio:e}");
     let (_, scores) = scores_for(&system, &set, &pool);
-    check_prediction(scores.add[0], refit_rss(&system, &[set[0], pool[0]]), "add u1");
+    check_prediction(
+        scores.add[0],
+        refit_rss(&system, &[set[0], pool[0]]),
+        "add u1",
+    );
     assert!(scores.add[0] < 0.01 * scores.current);
 }

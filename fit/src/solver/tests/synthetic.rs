@@ -37,7 +37,12 @@ impl Random {
 
     /// A point uniform in [−1, 1]⁴.
     pub(crate) fn cube_point(&mut self) -> [f64; 4] {
-        [self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0), self.uniform(-1.0, 1.0)]
+        [
+            self.uniform(-1.0, 1.0),
+            self.uniform(-1.0, 1.0),
+            self.uniform(-1.0, 1.0),
+            self.uniform(-1.0, 1.0),
+        ]
     }
 
     /// A lens-like point: (x_p, y_p) uniform in the unit disk, then (x_p, y_p, r_p, 1 − r_p).
@@ -76,7 +81,9 @@ pub(crate) fn polynomial_systems(
     let mut random = Random::new(seed);
     (0..systems)
         .map(|system| {
-            let c: Vec<f64> = (0..monomials.len()).map(|k| coefficients(system, k)).collect();
+            let c: Vec<f64> = (0..monomials.len())
+                .map(|k| coefficients(system, k))
+                .collect();
             let inputs: Vec<[f64; 4]> = (0..samples).map(|_| random.cube_point()).collect();
             let targets = inputs
                 .iter()

@@ -1,0 +1,386 @@
+//! `flarefit render TABLE --angle DEG [--azimuth DEG] [--resolution WxH] [--grid G]
+//! [--gpu|--cpu] --out flare.png|flare.exr`: one frame of a table's ghosts for one light.
+//! `--traced LENS` draws the same ghosts from the exact tracer's ray grids through the same
+//! rasterizer (over the table's blended domains when a table is given, else over the front
+//! clear aperture); `--sheet` lays a sweep of angles out as a contact sheet.
+//!
+//! PNG is tone mapped (`1 − exp(−exposure · v)` per channel, sRGB encoded, exposure chosen
+//! so that the 99th percentile of lit pixels' luminance maps to 1 unless `--exposure` is
+//! given; one exposure for a whole sheet); EXR holds the linear irradiance. Both are
+//! written atomically.
+
+use std::io::Cursor;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{anyhow, bail, Context, Result};
+use clap::Args;
+use flarefit_lenses::collimated_beam::beam_ray;
+use flarefit_lenses::{enumerate_ghosts, Ghost, GhostRule};
+use flarefit_runtime::coefficient_interpolation::interpolate_domain;
+use flarefit_runtime::cpu_rasterizer::{rasterize_ray_grids, RasterStats};
+use flarefit_runtime::ray_grid::grid_coordinate;
+use flarefit_runtime::{
+    evaluate_ray_grids, FlareTable, HdrImage, InterpolationMode, Iris, Light, PreparedLight, RayGrid, RayGridSlot, RaySample, RenderSettings, SpectralWeights,
+};
+use flarefit_schemas::atomic_write::write_atomically;
+use flarefit_schemas::coefficient_table::SamplingDomain;
+use flarefit_schemas::fit_config::FitConfig;
+use rayon::prelude::*;
+
+use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+use crate::training::GhostTracer;
+
+/// Arguments of `flarefit render`.
+#[derive(Debug, Args, Clone)]
+pub struct RenderArguments {
+    /// The coefficient table (optional with --traced).
+    pub table: Option<PathBuf>,
+    /// Render from the exact tracer of this lens instead (library name or path, `@position`).
+    #[arg(long)]
+    pub traced: Option<String>,
+    /// Incidence angle of the light, degrees (not needed with --sheet).
+    #[arg(long, allow_negative_numbers = true)]
+    pub angle: Option<f64>,
+    /// Azimuth of the light about the axis, degrees.
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub azimuth: f64,
+    /// Output size, WIDTHxHEIGHT pixels.
+    #[arg(long, default_value = "1920x1080", value_parser = parse_resolution)]
+    pub resolution: [u32; 2],
+    /// Rays per side of each ghost's grid.
+    #[arg(long, default_value_t = 64)]
+    pub grid: usize,
+    /// Evaluate and rasterize on the GPU (wgpu).
+    #[arg(long, conflicts_with = "cpu")]
+    pub gpu: bool,
+    /// Evaluate and rasterize on the CPU (the default).
+    #[arg(long)]
+    pub cpu: bool,
+    /// Output image: .png (tone mapped) or .exr (linear HDR).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// A contact sheet over a sweep of angles (the table's zone range, or 0 to --angle).
+    #[arg(long)]
+    pub sheet: bool,
+    /// Number of angles of the sheet.
+    #[arg(long, default_value_t = 9)]
+    pub sheet_count: usize,
+    /// Linear exposure of the PNG (default: automatic).
+    #[arg(long)]
+    pub exposure: Option<f32>,
+    /// Iris: `round`, or `BLADES[,ROTATION_DEG[,ROUNDNESS]]` for a polygon.
+    #[arg(long, default_value = "round")]
+    pub iris: String,
+    /// Blend coefficients between zones with Catmull-Rom instead of linearly.
+    #[arg(long)]
+    pub cubic: bool,
+    /// Light intensity (irradiance normal to the beam, per mm²).
+    #[arg(long, default_value_t = 1.0)]
+    pub intensity: f32,
+}
+
+/// Parses `1920x1080`.
+pub fn parse_resolution(text: &str) -> Result<[u32; 2], String> {
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(|| format!("`{text}`: expected WIDTHxHEIGHT, like 1920x1080"))?;
+    let parse = |part: &str| part.trim().parse::<u32>().ok().filter(|v| (1..=16384).contains(v)).ok_or_else(|| format!("`{text}`: sizes must be 1 to 16384 pixels"));
+    Ok([parse(w)?, parse(h)?])
+}
+
+/// Parses the `--iris` value.
+pub fn parse_iris(text: &str) -> Result<Iris> {
+    if text.eq_ignore_ascii_case("round") {
+        return Ok(Iris::Round);
+    }
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    let number = |i: usize, default: f32| -> Result<f32> { parts.get(i).map_or(Ok(default), |p| p.parse::<f32>().map_err(|_| anyhow!("--iris `{text}`: `{p}` is not a number"))) };
+    let blades: u32 = parts[0].parse().map_err(|_| anyhow!("--iris `{text}`: expected `round` or BLADES[,ROTATION_DEG[,ROUNDNESS]]"))?;
+    Ok(Iris::Polygon {
+        blades,
+        rotation_deg: number(1, 0.0)?,
+        roundness: number(2, 0.0)?,
+    })
+}
+
+/// What the ghosts come from.
+pub enum GhostSource {
+    /// A fitted table.
+    Table(FlareTable),
+    /// The exact tracer, over the domains of `table` when given.
+    Traced {
+        /// The lens.
+        lens: Box<ResolvedLens>,
+        /// The ghosts, each prepared at every wavelength.
+        tracers: Vec<GhostTracer>,
+        /// Wavelengths, nm.
+        wavelengths_nm: Vec<f32>,
+        /// The table whose ghosts and domains are reproduced.
+        table: Option<FlareTable>,
+    },
+}
+
+impl GhostSource {
+    /// The source the arguments name.
+    pub fn from_arguments(table: Option<&Path>, traced: Option<&str>) -> Result<GhostSource> {
+        let table = table.map(|path| FlareTable::load(path).with_context(|| format!("table `{}`", path.display()))).transpose()?;
+        match (traced, table) {
+            (None, None) => bail!("give a TABLE, or --traced LENS"),
+            (None, Some(table)) => Ok(GhostSource::Table(table)),
+            (Some(lens), table) => GhostSource::traced(resolve_lens_argument(lens)?, table),
+        }
+    }
+
+    /// The exact tracer of `lens`, with the ghosts and wavelengths of `table` when given.
+    pub fn traced(lens: ResolvedLens, table: Option<FlareTable>) -> Result<GhostSource> {
+        let (ghosts, wavelengths_nm): (Vec<Ghost>, Vec<f32>) = match &table {
+            Some(table) => (
+                table.ghosts().iter().map(|g| Ghost { a: g.interfaces[0] as usize, b: g.interfaces[1] as usize }).collect(),
+                table.header().wavelengths_nm.clone(),
+            ),
+            None => (enumerate_ghosts(&lens.system, GhostRule::SameSideOfStop), FitConfig::default().wavelengths_nm.iter().map(|&w| w as f32).collect()),
+        };
+        if let Some(ghost) = ghosts.iter().find(|g| g.a >= lens.system.interface_count()) {
+            bail!("the table's ghost ({},{}) is not a ghost of lens `{}`", ghost.a, ghost.b, lens.system.name);
+        }
+        let wavelengths: Vec<f64> = wavelengths_nm.iter().map(|&w| w as f64).collect();
+        let tracers = ghosts.into_iter().map(|ghost| GhostTracer::new(&lens.system, ghost, &wavelengths)).collect();
+        Ok(GhostSource::Traced { lens: Box::new(lens), tracers, wavelengths_nm, table })
+    }
+
+    /// Zone angles the lights are clamped to (a single zone at the light's own angle for an
+    /// untabled trace).
+    fn zone_angles_deg(&self, incidence_deg: f64) -> Vec<f32> {
+        match self {
+            GhostSource::Table(table) | GhostSource::Traced { table: Some(table), .. } => table.header().zone_angles_deg.clone(),
+            GhostSource::Traced { table: None, .. } => vec![incidence_deg as f32],
+        }
+    }
+
+    /// Sensor width and height, mm.
+    pub fn sensor_mm(&self) -> [f32; 2] {
+        match self {
+            GhostSource::Table(table) => [table.header().sensor_width_mm, table.header().sensor_height_mm],
+            GhostSource::Traced { lens, .. } => lens.system.sensor_size_mm.map(|v| v as f32),
+        }
+    }
+
+    /// Wavelengths, nm.
+    pub fn wavelengths_nm(&self) -> Vec<f32> {
+        match self {
+            GhostSource::Table(table) => table.header().wavelengths_nm.clone(),
+            GhostSource::Traced { wavelengths_nm, .. } => wavelengths_nm.clone(),
+        }
+    }
+
+    /// The angle range of a sheet: the table's zones, else 0 to `last_deg`.
+    pub fn sweep_range_deg(&self, last_deg: Option<f64>) -> [f64; 2] {
+        match self {
+            GhostSource::Table(table) | GhostSource::Traced { table: Some(table), .. } => table.header().zone_range_deg.map(|a| a as f64),
+            GhostSource::Traced { table: None, .. } => [0.0, last_deg.unwrap_or(30.0)],
+        }
+    }
+
+    /// Resolves `light`.
+    pub fn prepare(&self, light: &Light, mode: InterpolationMode) -> Result<PreparedLight> {
+        let incidence = match light.direction {
+            flarefit_runtime::LightDirection::Angles { incidence_deg, .. } => incidence_deg,
+            _ => 0.0,
+        };
+        Ok(PreparedLight::new(light, &self.zone_angles_deg(incidence), mode)?)
+    }
+
+    /// The ray grids of one light on the CPU (f32).
+    pub fn ray_grid(&self, light: &PreparedLight, grid: usize) -> Result<RayGrid<f32>> {
+        match self {
+            GhostSource::Table(table) => Ok(evaluate_ray_grids::<f32>(table, std::slice::from_ref(light), grid)?),
+            GhostSource::Traced { lens, tracers, table, .. } => {
+                flarefit_runtime::cpu_evaluator::check_grid_size(grid)?;
+                let front = lens.system.interfaces[0].semi_aperture_mm as f32;
+                let aperture = SamplingDomain { x_min_mm: -front, x_max_mm: front, y_min_mm: -front, y_max_mm: front };
+                let domains: Vec<SamplingDomain> = match table {
+                    Some(table) => table.ghosts().iter().map(|g| interpolate_domain(g, &light.weights)).collect(),
+                    None => vec![aperture; tracers.len()],
+                };
+                Ok(traced_ray_grid(tracers, &domains, light, grid))
+            }
+        }
+    }
+}
+
+/// The exact tracer's ray grids of one light, `domains[g]` for ghost `g`, laid out like the
+/// evaluator's: rays without outputs (missed, totally reflected) get NaN positions, which
+/// cull their quads.
+pub fn traced_ray_grid(tracers: &[GhostTracer], domains: &[SamplingDomain], light: &PreparedLight, grid: usize) -> RayGrid<f32> {
+    let theta = light.angles.incidence_rad;
+    let [cos, sin] = light.rotation();
+    let rotate = |[x, y]: [f64; 2]| [(cos * x - sin * y) as f32, (sin * x + cos * y) as f32];
+    let per_ghost: Vec<(Vec<RayGridSlot>, Vec<RaySample<f32>>)> = tracers
+        .par_iter()
+        .zip(domains)
+        .enumerate()
+        .map(|(ghost, (tracer, domain))| {
+            let mut slots = Vec::new();
+            let mut samples = Vec::with_capacity(tracer.paths.len() * grid * grid);
+            for (wavelength, path) in tracer.paths.iter().enumerate() {
+                slots.push(RayGridSlot { light: 0, ghost, wavelength, domain: *domain });
+                for row in 0..grid {
+                    for column in 0..grid {
+                        let [x, y] = domain.denormalize(grid_coordinate(column, grid), grid_coordinate(row, grid));
+                        let trace = path.trace(beam_ray(theta, tracer.entrance_z_mm, x, y));
+                        samples.push(match trace.outputs {
+                            Some(o) => RaySample {
+                                sensor_mm: rotate(o.sensor_mm),
+                                stop: rotate(o.stop_normalized),
+                                tau: o.transmittance as f32,
+                                rho: o.relative_radius as f32,
+                            },
+                            None => RaySample { sensor_mm: [f32::NAN; 2], stop: [f32::NAN; 2], tau: 0.0, rho: f32::INFINITY },
+                        });
+                    }
+                }
+            }
+            (slots, samples)
+        })
+        .collect();
+    let mut result = RayGrid { grid_size: grid, slots: Vec::new(), samples: Vec::new() };
+    for (slots, samples) in per_ghost {
+        result.slots.extend(slots);
+        result.samples.extend(samples);
+    }
+    result
+}
+
+/// One frame rendered.
+pub struct RenderedFrame {
+    /// The image.
+    pub image: HdrImage,
+    /// What happened to the quads.
+    pub stats: RasterStats,
+    /// The light as used.
+    pub light: PreparedLight,
+}
+
+/// Renders one light of `source` on the CPU.
+pub fn render_on_cpu(source: &GhostSource, light: &Light, mode: InterpolationMode, grid: usize, settings: &RenderSettings) -> Result<RenderedFrame> {
+    let prepared = source.prepare(light, mode)?;
+    let rays = source.ray_grid(&prepared, grid)?;
+    let spectral = SpectralWeights::new(&source.wavelengths_nm());
+    let mut image = HdrImage::black(settings.width, settings.height);
+    let stats = rasterize_ray_grids(&rays, std::slice::from_ref(&prepared), &spectral, settings, &mut image)?;
+    Ok(RenderedFrame { image, stats, light: prepared })
+}
+
+/// Runs `flarefit render`.
+pub fn run(arguments: &RenderArguments) -> Result<()> {
+    let start = Instant::now();
+    let source = GhostSource::from_arguments(arguments.table.as_deref(), arguments.traced.as_deref())?;
+    let mode = if arguments.cubic { InterpolationMode::CatmullRom } else { InterpolationMode::Linear };
+    let angles: Vec<f64> = if arguments.sheet {
+        let count = arguments.sheet_count.max(1);
+        let [first, last] = source.sweep_range_deg(arguments.angle);
+        (0..count).map(|i| if count == 1 { first } else { first + (last - first) * i as f64 / (count - 1) as f64 }).collect()
+    } else {
+        vec![arguments.angle.ok_or_else(|| anyhow!("give --angle DEG (or --sheet)"))?]
+    };
+    let columns = (angles.len() as f64).sqrt().ceil() as u32;
+    let rows = (angles.len() as u32).div_ceil(columns);
+    let [width, height] = arguments.resolution;
+    let tile = [(width / columns).max(1), (height / rows).max(1)];
+    let mut settings = RenderSettings::new(tile[0], tile[1], source.sensor_mm());
+    settings.iris = parse_iris(&arguments.iris)?;
+    settings.validate()?;
+    let mut sheet = HdrImage::black(width, height);
+    if arguments.gpu {
+        bail!("--gpu: the GPU path of `flarefit render` is not built yet; use --cpu");
+    }
+    for (index, angle) in angles.iter().enumerate() {
+        let light = Light::white(*angle, arguments.azimuth, arguments.intensity);
+        let frame = render_on_cpu(&source, &light, mode, arguments.grid, &settings)?;
+        if let Some(clamp) = frame.light.clamp {
+            eprintln!("flarefit render: angle {:.3}° is outside the table's zones {:.3}–{:.3}°; clamped to {:.3}°", clamp.requested_deg, clamp.range_deg[0], clamp.range_deg[1], clamp.used_deg);
+        }
+        let s = frame.stats;
+        println!("θ = {angle:.3}°, φ = {:.3}°: {} quads, {} drawn, {} degenerate (area clamped), {} folded", arguments.azimuth, s.quads, s.drawn, s.degenerate, s.folded);
+        let (column, row) = (index as u32 % columns, index as u32 / columns);
+        paste(&mut sheet, &frame.image, column * tile[0], row * tile[1]);
+    }
+    write_image(&sheet, &arguments.out, arguments.exposure)?;
+    println!("wrote {} ({}x{}, {} frame{}) in {:.2} s", arguments.out.display(), width, height, angles.len(), if angles.len() == 1 { "" } else { "s" }, start.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// Copies `tile` into `sheet` with its top-left corner at (`x`, `y`).
+fn paste(sheet: &mut HdrImage, tile: &HdrImage, x: u32, y: u32) {
+    for row in 0..tile.height.min(sheet.height.saturating_sub(y)) {
+        for column in 0..tile.width.min(sheet.width.saturating_sub(x)) {
+            sheet.pixels[((y + row) * sheet.width + x + column) as usize] = tile.pixel(column, row);
+        }
+    }
+}
+
+/// Writes `image` as PNG or EXR by the extension of `path`, atomically.
+pub fn write_image(image: &HdrImage, path: &Path, exposure: Option<f32>) -> Result<()> {
+    let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let bytes = match extension.as_deref() {
+        Some("png") => png_bytes(image, exposure.unwrap_or_else(|| automatic_exposure(image)))?,
+        Some("exr") => exr_bytes(image)?,
+        _ => bail!("--out `{}`: the file name must end in .png or .exr", path.display()),
+    };
+    write_atomically(path, &bytes).with_context(|| format!("writing `{}`", path.display()))
+}
+
+/// Rec. 709 luminance of linear RGB.
+fn luminance(pixel: &[f32; 4]) -> f32 {
+    0.2126 * pixel[0] + 0.7152 * pixel[1] + 0.0722 * pixel[2]
+}
+
+/// The exposure that maps the 99th percentile of lit pixels' luminance to 1 (1 for a
+/// black image).
+pub fn automatic_exposure(image: &HdrImage) -> f32 {
+    let mut lit: Vec<f32> = image.pixels.iter().map(luminance).filter(|&l| l > 0.0 && l.is_finite()).collect();
+    if lit.is_empty() {
+        return 1.0;
+    }
+    let index = ((lit.len() - 1) as f64 * 0.99).round() as usize;
+    let (_, percentile, _) = lit.select_nth_unstable_by(index, f32::total_cmp);
+    1.0 / *percentile
+}
+
+/// sRGB transfer function of a linear value in [0, 1].
+fn srgb_encode(linear: f32) -> f32 {
+    if linear <= 0.0031308 {
+        12.92 * linear
+    } else {
+        1.055 * linear.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// The tone-mapped 8-bit sRGB PNG of `image`.
+pub fn png_bytes(image: &HdrImage, exposure: f32) -> Result<Vec<u8>> {
+    let mut rgb = Vec::with_capacity(image.pixels.len() * 3);
+    for pixel in &image.pixels {
+        for channel in &pixel[..3] {
+            let mapped = 1.0 - (-exposure * channel.max(0.0)).exp();
+            rgb.push((srgb_encode(mapped.clamp(0.0, 1.0)) * 255.0).round() as u8);
+        }
+    }
+    let buffer = image::RgbImage::from_raw(image.width, image.height, rgb).ok_or_else(|| anyhow!("image buffer size"))?;
+    let mut bytes = Vec::new();
+    buffer.write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)?;
+    Ok(bytes)
+}
+
+/// The linear RGB EXR (f32 channels) of `image`.
+pub fn exr_bytes(image: &HdrImage) -> Result<Vec<u8>> {
+    use exr::prelude::{Image, SpecificChannels, Vec2, WritableImage};
+    let channels = SpecificChannels::rgb(|Vec2(x, y): Vec2<usize>| {
+        let p = image.pixels[y * image.width as usize + x];
+        (p[0], p[1], p[2])
+    });
+    let mut bytes = Vec::new();
+    Image::from_channels((image.width as usize, image.height as usize), channels)
+        .write()
+        .to_buffered(Cursor::new(&mut bytes))
+        .map_err(|e| anyhow!("encoding EXR: {e}"))?;
+    Ok(bytes)
+}

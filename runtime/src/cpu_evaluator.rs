@@ -1,0 +1,100 @@
+//! The CPU evaluator: the same semantics as the GPU compute passes, in `f32` (to check the
+//! GPU) or `f64` (the reference): blend each ghost's coefficients between zones, evaluate
+//! the G × G grid over its blended domain at every wavelength, rotate positions by φ.
+
+use crate::coefficient_interpolation::{interpolate_coefficients, interpolate_domain};
+use crate::flare_table::FlareTable;
+use crate::monomial_evaluation::{evaluate_outputs, polynomial_inputs, EvaluationScratch};
+use crate::prepared_light::PreparedLight;
+use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot, RaySample};
+use crate::runtime_error::RuntimeError;
+use crate::scalar::EvalScalar;
+
+/// Smallest and largest grid size G.
+pub const GRID_SIZE_RANGE: std::ops::RangeInclusive<usize> = 2..=1024;
+
+/// Checks a grid size against [`GRID_SIZE_RANGE`].
+pub fn check_grid_size(grid_size: usize) -> Result<(), RuntimeError> {
+    if GRID_SIZE_RANGE.contains(&grid_size) {
+        Ok(())
+    } else {
+        Err(RuntimeError::setting(
+            "grid_size",
+            grid_size,
+            format!(
+                "must be {} to {}",
+                GRID_SIZE_RANGE.start(),
+                GRID_SIZE_RANGE.end()
+            ),
+        ))
+    }
+}
+
+/// Evaluates the ray grids of every light, ghost and wavelength of `table` in `S`.
+pub fn evaluate_ray_grids<S: EvalScalar>(
+    table: &FlareTable,
+    lights: &[PreparedLight],
+    grid_size: usize,
+) -> Result<RayGrid<S>, RuntimeError> {
+    check_grid_size(grid_size)?;
+    let wavelengths = table.wavelength_count();
+    let coordinates: Vec<S> = (0..grid_size)
+        .map(|index| grid_coordinate_of::<S>(index, grid_size))
+        .collect();
+    let mut grid = RayGrid {
+        grid_size,
+        slots: Vec::new(),
+        samples: Vec::with_capacity(
+            lights.len() * table.ghosts().len() * wavelengths * grid_size * grid_size,
+        ),
+    };
+    let mut coefficients = Vec::new();
+    let mut scratch = EvaluationScratch::default();
+    for (light_index, light) in lights.iter().enumerate() {
+        let [cos, sin] = light.rotation().map(S::from_f64);
+        for (ghost_index, (ghost, structure)) in
+            table.ghosts().iter().zip(table.structures()).enumerate()
+        {
+            let domain = interpolate_domain(ghost, &light.weights);
+            for wavelength in 0..wavelengths {
+                interpolate_coefficients(ghost, &light.weights, wavelength, &mut coefficients);
+                grid.slots.push(RayGridSlot {
+                    light: light_index,
+                    ghost: ghost_index,
+                    wavelength,
+                    domain,
+                });
+                for &y_p in &coordinates {
+                    for &x_p in &coordinates {
+                        let inputs = polynomial_inputs(x_p, y_p);
+                        let outputs =
+                            evaluate_outputs(structure, &coefficients, inputs, &mut scratch);
+                        grid.samples.push(rotated_sample(outputs, cos, sin));
+                    }
+                }
+            }
+        }
+    }
+    Ok(grid)
+}
+
+/// The grid coordinate in the precision of `S` (f32 computed as the GPU does).
+fn grid_coordinate_of<S: EvalScalar>(index: usize, grid_size: usize) -> S {
+    if std::mem::size_of::<S>() == std::mem::size_of::<f32>() {
+        S::from_f32(grid_coordinate_f32(index, grid_size))
+    } else {
+        S::from_f64(grid_coordinate(index, grid_size))
+    }
+}
+
+/// The ray of outputs `[x_a, y_a, x_s, y_s, tau, rho]` with both positions rotated by the
+/// azimuth (cos φ, sin φ) about the axis.
+fn rotated_sample<S: EvalScalar>(outputs: [S; 6], cos: S, sin: S) -> RaySample<S> {
+    let rotate = |x: S, y: S| [cos * x - sin * y, sin * x + cos * y];
+    RaySample {
+        stop: rotate(outputs[0], outputs[1]),
+        sensor_mm: rotate(outputs[2], outputs[3]),
+        tau: outputs[4],
+        rho: outputs[5],
+    }
+}

@@ -1,0 +1,175 @@
+//! Tests of zone interpolation and the CPU evaluator against independent truth: stored
+//! coefficients, direct polynomial evaluation in f64, rotation, and the f32 error bound.
+
+use flarefit_schemas::coefficient_table::{Output, OUTPUT_COUNT};
+
+use crate::coefficient_interpolation::{interpolate_coefficients, interpolate_domain};
+use crate::cpu_evaluator::evaluate_ray_grids;
+use crate::flare_table::FlareTable;
+use crate::light::Light;
+use crate::precision_bound::f32_error_bound;
+use crate::prepared_light::{prepare_lights, PreparedLight};
+use crate::ray_grid::{grid_coordinate, RaySample};
+use crate::test_tables::{header, random_ghost, table};
+use crate::zone_interpolation::InterpolationMode;
+
+const MODES: [InterpolationMode; 2] = [InterpolationMode::Linear, InterpolationMode::CatmullRom];
+
+fn random_table() -> FlareTable {
+    let header = header(5, 0.0, 40.0, &[450.0, 550.0, 650.0]);
+    let ghosts = (0..3).map(|g| random_ghost(&header, [g + 3, g], 6 + g as usize, 11 + g as u64)).collect();
+    table(header, ghosts)
+}
+
+fn lights(table: &FlareTable, angles: &[(f64, f64)], mode: InterpolationMode) -> Vec<PreparedLight> {
+    let lights: Vec<Light> = angles.iter().map(|&(theta, phi)| Light::white(theta, phi, 1.0)).collect();
+    prepare_lights(&lights, &table.header().zone_angles_deg, mode).unwrap()
+}
+
+#[test]
+fn interpolation_at_a_zone_centre_reproduces_that_zones_coefficients() {
+    let table = random_table();
+    for mode in MODES {
+        for (zone, angle) in table.header().zone_angles_deg.clone().into_iter().enumerate() {
+            let light = &lights(&table, &[(angle as f64, 0.0)], mode)[0];
+            for ghost in table.ghosts() {
+                for wavelength in 0..3 {
+                    let stored: Vec<f32> = (0..OUTPUT_COUNT).flat_map(|o| ghost.coefficients_of(zone, wavelength, o).unwrap().to_vec()).collect();
+                    let mut blended32 = Vec::new();
+                    interpolate_coefficients::<f32>(ghost, &light.weights, wavelength, &mut blended32);
+                    assert_eq!(blended32, stored, "{mode:?} zone {zone}");
+                    let mut blended64 = Vec::new();
+                    interpolate_coefficients::<f64>(ghost, &light.weights, wavelength, &mut blended64);
+                    let widened: Vec<f64> = stored.iter().map(|&c| c as f64).collect();
+                    assert_eq!(blended64, widened, "{mode:?} zone {zone} weights {:?}", light.weights);
+                }
+                assert_eq!(interpolate_domain(ghost, &light.weights), ghost.domains[zone]);
+            }
+        }
+    }
+}
+
+#[test]
+fn between_zones_the_linear_blend_is_the_weighted_mean() {
+    let table = random_table();
+    let light = &lights(&table, &[(25.0, 0.0)], InterpolationMode::Linear)[0];
+    let ghost = &table.ghosts()[1];
+    let mut blended = Vec::new();
+    interpolate_coefficients::<f64>(ghost, &light.weights, 2, &mut blended);
+    let at = |zone: usize| -> Vec<f64> { (0..OUTPUT_COUNT).flat_map(|o| ghost.coefficients_of(zone, 2, o).unwrap().iter().map(|&c| c as f64).collect::<Vec<_>>()).collect() };
+    let (low, high) = (at(2), at(3));
+    for (k, value) in blended.iter().enumerate() {
+        assert!((value - (0.5 * low[k] + 0.5 * high[k])).abs() < 1e-12);
+    }
+    let domain = interpolate_domain(ghost, &light.weights);
+    let mean = 0.5 * (ghost.domains[2].x_max_mm + ghost.domains[3].x_max_mm);
+    assert!((domain.x_max_mm - mean).abs() < 1e-6);
+}
+
+/// Output `output` of `ghost` structure at (x_p, y_p) by direct summation with `powi`.
+fn direct_value(table: &FlareTable, ghost: usize, coefficients: &[f64], output: usize, x_p: f64, y_p: f64) -> f64 {
+    let structure = &table.structures()[ghost];
+    let r_p = x_p.hypot(y_p);
+    let inputs = [x_p, y_p, r_p, 1.0 - r_p];
+    (structure.output_term_starts[output]..structure.output_term_starts[output + 1])
+        .map(|t| {
+            let m = structure.monomials[structure.term_monomials[t] as usize];
+            coefficients[t] * (0..4).map(|j| inputs[j].powi(m[j] as i32)).product::<f64>()
+        })
+        .sum()
+}
+
+#[test]
+fn the_f64_evaluator_matches_direct_summation() {
+    let table = random_table();
+    for mode in MODES {
+        let lights = lights(&table, &[(13.0, 0.0)], mode);
+        let grid = evaluate_ray_grids::<f64>(&table, &lights, 9).unwrap();
+        for (slot_index, slot) in grid.slots.iter().enumerate() {
+            let mut coefficients = Vec::new();
+            interpolate_coefficients::<f64>(&table.ghosts()[slot.ghost], &lights[0].weights, slot.wavelength, &mut coefficients);
+            for (ray, sample) in grid.grid(slot_index).iter().enumerate() {
+                let (x_p, y_p) = (grid_coordinate(ray % 9, 9), grid_coordinate(ray / 9, 9));
+                let values = [sample.stop[0], sample.stop[1], sample.sensor_mm[0], sample.sensor_mm[1], sample.tau, sample.rho];
+                for (output, value) in values.iter().enumerate() {
+                    let direct = direct_value(&table, slot.ghost, &coefficients, output, x_p, y_p);
+                    assert!((value - direct).abs() <= 1e-12 * (1.0 + direct.abs()), "{mode:?} output {output}: {value} vs {direct}");
+                }
+            }
+        }
+    }
+}
+
+fn outputs_of<S: Copy>(sample: &RaySample<S>) -> [S; 6] {
+    [sample.stop[0], sample.stop[1], sample.sensor_mm[0], sample.sensor_mm[1], sample.tau, sample.rho]
+}
+
+#[test]
+fn the_f32_evaluator_stays_within_the_stated_bound_of_f64() {
+    let table = random_table();
+    let mut worst_ratio = 0.0f64;
+    for mode in MODES {
+        let lights = lights(&table, &[(0.0, 0.0), (17.3, 0.0), (40.0, 0.0)], mode);
+        let grid32 = evaluate_ray_grids::<f32>(&table, &lights, 33).unwrap();
+        let grid64 = evaluate_ray_grids::<f64>(&table, &lights, 33).unwrap();
+        for (slot_index, slot) in grid64.slots.iter().enumerate() {
+            let bound = f32_error_bound(&table.ghosts()[slot.ghost], &table.structures()[slot.ghost], &lights[slot.light].weights, slot.wavelength);
+            for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
+                for (output, (x, y)) in outputs_of(a).iter().zip(outputs_of(b)).enumerate() {
+                    let ratio = (*x as f64 - y).abs() / bound[output];
+                    assert!(ratio <= 1.0, "{mode:?} {}: |{x} − {y}| above bound {}", Output::ALL[output].name(), bound[output]);
+                    worst_ratio = worst_ratio.max(ratio);
+                }
+            }
+        }
+    }
+    eprintln!("f32 vs f64: largest error is {worst_ratio:.3} of the a-priori bound");
+    assert!(worst_ratio > 0.0, "f32 and f64 grids are identical: the f32 path is not f32");
+}
+
+#[test]
+fn rotating_the_light_by_phi_rotates_every_predicted_position() {
+    let table = random_table();
+    for phi in [37.0f64, -90.0, 180.0] {
+        let lights = lights(&table, &[(21.0, 0.0), (21.0, phi)], InterpolationMode::CatmullRom);
+        let grid = evaluate_ray_grids::<f64>(&table, &lights, 7).unwrap();
+        let per_light = grid.slots.len() / 2;
+        let (sin, cos) = phi.to_radians().sin_cos();
+        let rotate = |[x, y]: [f64; 2]| [cos * x - sin * y, sin * x + cos * y];
+        for slot in 0..per_light {
+            for (a, b) in grid.grid(slot).iter().zip(grid.grid(slot + per_light)) {
+                for (expected, got) in [(rotate(a.sensor_mm), b.sensor_mm), (rotate(a.stop), b.stop)] {
+                    assert!((expected[0] - got[0]).abs() < 1e-12 && (expected[1] - got[1]).abs() < 1e-12);
+                }
+                assert_eq!((a.tau, a.rho), (b.tau, b.rho));
+            }
+        }
+    }
+}
+
+#[test]
+fn angles_beyond_the_table_are_clamped_to_its_last_zone_and_reported() {
+    let table = random_table();
+    let clamped = lights(&table, &[(55.0, 10.0)], InterpolationMode::Linear);
+    let edge = lights(&table, &[(40.0, 10.0)], InterpolationMode::Linear);
+    let report = clamped[0].clamp.expect("55° is beyond the 40° zone");
+    assert_eq!((report.requested_deg, report.used_deg), (55.0, 40.0));
+    assert!(edge[0].clamp.is_none());
+    let a = evaluate_ray_grids::<f64>(&table, &clamped, 5).unwrap();
+    let b = evaluate_ray_grids::<f64>(&table, &edge, 5).unwrap();
+    assert_eq!(a, b);
+    assert_eq!(clamped[0].angles.incidence_rad, 40f64.to_radians());
+}
+
+#[test]
+fn bad_grid_sizes_and_lights_are_errors() {
+    let table = random_table();
+    let lights_ok = lights(&table, &[(5.0, 0.0)], InterpolationMode::Linear);
+    for size in [0, 1, 1025] {
+        let error = evaluate_ray_grids::<f32>(&table, &lights_ok, size).unwrap_err();
+        assert!(error.to_string().contains("grid_size"), "{error}");
+    }
+    let dark = Light { intensity: -1.0, ..Light::white(5.0, 0.0, 1.0) };
+    let error = prepare_lights(&[dark], &table.header().zone_angles_deg, InterpolationMode::Linear).unwrap_err();
+    assert!(error.to_string().contains("light.intensity"), "{error}");
+}

@@ -1,0 +1,216 @@
+//! Which zones a light's incidence angle falls between, and the weights that blend their
+//! coefficients: linear, or Catmull-Rom cubic (Catmull & Rom 1974, uniform
+//! parameterization, end zones repeated). Both reproduce a zone exactly at its centre
+//! angle. Angles outside the fitted range are clamped to it and reported, never
+//! extrapolated.
+
+/// How coefficients are blended between neighbouring zones.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum InterpolationMode {
+    /// Between the two zones around the angle.
+    #[default]
+    Linear,
+    /// Catmull-Rom spline through the four zones around the angle.
+    CatmullRom,
+}
+
+/// A light whose incidence angle was outside the fitted zone range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AngleClamp {
+    /// The incidence angle asked for, degrees.
+    pub requested_deg: f64,
+    /// The angle used instead, degrees (the nearest end of the range).
+    pub used_deg: f64,
+    /// First and last zone centre of the table, degrees.
+    pub range_deg: [f64; 2],
+}
+
+/// The zones and weights of one light's angle.
+///
+/// Coefficients: `Σ_k weights[k] · c(zones[k])` (repeated zones allowed; weights sum to 1).
+/// Sampling domains are always blended linearly, `Σ_k domain_weights[k] · d(domain_zones[k])`:
+/// a convex blend of rectangles is a rectangle, where cubic weights could overshoot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ZoneWeights {
+    /// Zone indices of the coefficient blend.
+    pub zones: [u32; 4],
+    /// Their weights.
+    pub weights: [f64; 4],
+    /// Zone indices of the domain blend.
+    pub domain_zones: [u32; 2],
+    /// Their weights, in [0, 1], summing to 1.
+    pub domain_weights: [f64; 2],
+    /// Incidence angle the weights are for, degrees (after clamping).
+    pub angle_deg: f64,
+    /// Set when the requested angle was clamped.
+    pub clamp: Option<AngleClamp>,
+}
+
+/// The weights of incidence angle `incidence_deg` over the zone centres `zone_angles_deg`
+/// (increasing, at least one).
+pub fn zone_weights(
+    zone_angles_deg: &[f32],
+    incidence_deg: f64,
+    mode: InterpolationMode,
+) -> ZoneWeights {
+    let first = zone_angles_deg.first().copied().unwrap_or(0.0) as f64;
+    let last = zone_angles_deg.last().copied().unwrap_or(0.0) as f64;
+    let angle_deg = if incidence_deg.is_nan() {
+        first
+    } else {
+        incidence_deg.clamp(first, last)
+    };
+    let clamp = (angle_deg != incidence_deg).then_some(AngleClamp {
+        requested_deg: incidence_deg,
+        used_deg: angle_deg,
+        range_deg: [first, last],
+    });
+    let count = zone_angles_deg.len();
+    if count <= 1 {
+        return ZoneWeights {
+            zones: [0; 4],
+            weights: [1.0, 0.0, 0.0, 0.0],
+            domain_zones: [0, 0],
+            domain_weights: [1.0, 0.0],
+            angle_deg,
+            clamp,
+        };
+    }
+    let (lower, fraction) = bracket(zone_angles_deg, angle_deg);
+    let upper = lower + 1;
+    let (zones, weights) = match mode {
+        InterpolationMode::Linear => (
+            [lower, upper, upper, upper],
+            [1.0 - fraction, fraction, 0.0, 0.0],
+        ),
+        InterpolationMode::CatmullRom => (
+            [lower.saturating_sub(1), lower, upper, (upper + 1).min(count - 1)],
+            catmull_rom_weights(fraction),
+        ),
+    };
+    ZoneWeights {
+        zones: zones.map(|zone| zone as u32),
+        weights,
+        domain_zones: [lower as u32, upper as u32],
+        domain_weights: [1.0 - fraction, fraction],
+        angle_deg,
+        clamp,
+    }
+}
+
+/// The interval `[angles[i], angles[i + 1]]` holding `angle` (inside the range) and the
+/// fraction of the way through it; exactly 0 at `angles[i]`, and the last interval with
+/// fraction 1 at the last angle.
+fn bracket(angles: &[f32], angle: f64) -> (usize, f64) {
+    let above = angles.partition_point(|&centre| (centre as f64) <= angle);
+    let lower = above.saturating_sub(1).min(angles.len() - 2);
+    let (start, end) = (angles[lower] as f64, angles[lower + 1] as f64);
+    (lower, ((angle - start) / (end - start)).clamp(0.0, 1.0))
+}
+
+/// Catmull-Rom weights of the four control points `p[−1], p[0], p[1], p[2]` at fraction
+/// `t` between `p[0]` and `p[1]`: `(1, 0)` → `(0, 1, 0, 0)`, `(0, 0, 1, 0)` at 1.
+pub fn catmull_rom_weights(t: f64) -> [f64; 4] {
+    let (t2, t3) = (t * t, t * t * t);
+    [
+        0.5 * (-t3 + 2.0 * t2 - t),
+        0.5 * (3.0 * t3 - 5.0 * t2 + 2.0),
+        0.5 * (-3.0 * t3 + 4.0 * t2 + t),
+        0.5 * (t3 - t2),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ANGLES: [f32; 5] = [0.0, 10.0, 20.0, 30.0, 40.0];
+
+    fn blend(weights: &ZoneWeights, values: &[f64]) -> f64 {
+        (0..4)
+            .map(|k| weights.weights[k] * values[weights.zones[k] as usize])
+            .sum()
+    }
+
+    #[test]
+    fn zone_centres_select_exactly_one_zone() {
+        for mode in [InterpolationMode::Linear, InterpolationMode::CatmullRom] {
+            for (zone, angle) in ANGLES.iter().enumerate() {
+                let w = zone_weights(&ANGLES, *angle as f64, mode);
+                let mut per_zone = [0.0; 5];
+                for k in 0..4 {
+                    per_zone[w.zones[k] as usize] += w.weights[k];
+                }
+                let mut expected = [0.0; 5];
+                expected[zone] = 1.0;
+                assert_eq!(per_zone, expected, "{mode:?} at zone {zone}");
+                assert!(w.clamp.is_none());
+            }
+        }
+    }
+
+    #[test]
+    fn linear_weights_interpolate_a_linear_function_exactly() {
+        let values: Vec<f64> = ANGLES.iter().map(|&a| 3.0 * a as f64 - 2.0).collect();
+        for angle in [0.5, 13.0, 27.25, 39.9] {
+            let w = zone_weights(&ANGLES, angle, InterpolationMode::Linear);
+            assert!((blend(&w, &values) - (3.0 * angle - 2.0)).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn catmull_rom_reproduces_a_quadratic_away_from_the_ends() {
+        let f = |a: f64| 0.01 * a * a - 0.3 * a + 1.0;
+        let values: Vec<f64> = ANGLES.iter().map(|&a| f(a as f64)).collect();
+        for angle in [11.0, 15.0, 27.5] {
+            let w = zone_weights(&ANGLES, angle, InterpolationMode::CatmullRom);
+            let weight_sum: f64 = w.weights.iter().sum();
+            assert!((weight_sum - 1.0).abs() < 1e-12);
+            assert!(
+                (blend(&w, &values) - f(angle)).abs() < 1e-12,
+                "{angle}: {} vs {}",
+                blend(&w, &values),
+                f(angle)
+            );
+        }
+    }
+
+    #[test]
+    fn angles_outside_the_range_are_clamped_and_reported() {
+        let high = zone_weights(&ANGLES, 55.0, InterpolationMode::CatmullRom);
+        assert_eq!(high.angle_deg, 40.0);
+        assert_eq!(
+            high.clamp,
+            Some(AngleClamp {
+                requested_deg: 55.0,
+                used_deg: 40.0,
+                range_deg: [0.0, 40.0]
+            })
+        );
+        let values = [1.0, 2.0, 4.0, 8.0, 16.0];
+        assert!((blend(&high, &values) - 16.0).abs() < 1e-12);
+        let low = zone_weights(&[5.0, 10.0], -1.0, InterpolationMode::Linear);
+        assert_eq!(low.angle_deg, 5.0);
+        assert_eq!(low.weights[0], 1.0);
+        assert!(low.clamp.is_some());
+    }
+
+    #[test]
+    fn a_single_zone_gets_all_the_weight() {
+        let w = zone_weights(&[12.0], 12.0, InterpolationMode::CatmullRom);
+        assert_eq!(w.weights, [1.0, 0.0, 0.0, 0.0]);
+        assert!(w.clamp.is_none());
+        assert!(zone_weights(&[12.0], 3.0, InterpolationMode::Linear)
+            .clamp
+            .is_some());
+    }
+
+    #[test]
+    fn domain_weights_are_convex() {
+        for angle in [0.0, 3.3, 19.99, 40.0] {
+            let w = zone_weights(&ANGLES, angle, InterpolationMode::CatmullRom);
+            assert!(w.domain_weights.iter().all(|&x| (0.0..=1.0).contains(&x)));
+            assert!((w.domain_weights[0] + w.domain_weights[1] - 1.0).abs() < 1e-15);
+        }
+    }
+}
