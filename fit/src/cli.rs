@@ -95,6 +95,8 @@ pub enum BenchCommand {
         #[arg(long, default_value_t = 200_000)]
         rays: usize,
     },
+    /// Whole-lens fit time, table size per ghost and median sensor RMSE.
+    Fit(commands::bench_fit::BenchFitArguments),
 }
 
 /// Runs a parsed command line.
@@ -117,6 +119,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Render(arguments) => commands::render_command::run(&arguments),
         Command::Bench { command } => match command {
             BenchCommand::Trace { lens, rays } => commands::bench_trace::run(&lens, rays),
+            BenchCommand::Fit(arguments) => commands::bench_fit::run(&arguments),
         },
     }
 }

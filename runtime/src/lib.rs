@@ -16,6 +16,7 @@ pub mod coefficient_interpolation;
 pub mod cpu_evaluator;
 pub mod cpu_rasterizer;
 pub mod flare_table;
+pub mod gpu;
 pub mod hdr_image;
 pub mod iris;
 pub mod light;

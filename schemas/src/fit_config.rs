@@ -91,7 +91,11 @@ pub struct SearchConfig {
     /// Largest exponent of any input in any term.
     pub max_exponent: u8,
     /// Stop when every system's weighted RMSE of an output is at or below this, in the
-    /// output's units, in the order of [`crate::coefficient_table::OUTPUT_NAMES`]. Sensor positions are mm.
+    /// output's units, in the order of [`crate::coefficient_table::OUTPUT_NAMES`]: stop
+    /// positions in stop semi-apertures, sensor positions in mm, τ relative to the ghost's
+    /// peak τ, ρ absolute. The defaults are what the product needs: 0.1 % of the iris,
+    /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.2 %, ρ to 3e-3
+    /// (it only drives the fade at the rim).
     pub stop_rmse: [f64; 6],
     /// A move is accepted only when it lowers Ω by at least this fraction.
     pub accept_margin: f64,
@@ -108,7 +112,7 @@ impl Default for SearchConfig {
         SearchConfig {
             max_terms: 8,
             max_exponent: 5,
-            stop_rmse: [2e-4, 2e-4, 5e-4, 5e-4, 1e-8, 1e-5],
+            stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 2e-3, 3e-3],
             accept_margin: 1e-3,
             selection_zones: 13,
             selection_samples: 1600,

@@ -15,6 +15,8 @@ pub enum BlockSource<'a> {
         tracer: GhostTracer,
         /// Sampling domain per zone.
         domains: Vec<SamplingDomain>,
+        /// Whether the probe found any valid ray in each zone.
+        probed_valid: Vec<bool>,
         /// Beam angle per zone, radians.
         thetas_rad: Vec<f64>,
         /// Samples per side.
@@ -29,7 +31,7 @@ impl<'a> BlockSource<'a> {
     pub fn traced(tracer: GhostTracer, zone_angles_deg: &[f64], grid: usize, probe_grid: usize) -> BlockSource<'a> {
         let thetas_rad: Vec<f64> = zone_angles_deg.iter().map(|a| a.to_radians()).collect();
         let middle = tracer.paths.len() / 2;
-        let domains = thetas_rad
+        let probes: Vec<_> = thetas_rad
             .par_iter()
             .map(|&theta| {
                 probe_sampling_domain(
@@ -40,10 +42,11 @@ impl<'a> BlockSource<'a> {
                     tracer.sensor_half_mm,
                     probe_grid,
                 )
-                .domain
             })
             .collect();
-        BlockSource::Traced { tracer, domains, thetas_rad, grid }
+        let domains = probes.iter().map(|p| p.domain).collect();
+        let probed_valid = probes.iter().map(|p| p.valid_probe_fraction > 0.0).collect();
+        BlockSource::Traced { tracer, domains, probed_valid, thetas_rad, grid }
     }
 
     /// Number of zones.
@@ -62,10 +65,19 @@ impl<'a> BlockSource<'a> {
         }
     }
 
+    /// False when the probe of a traced zone found no valid ray at all: the zone has nothing
+    /// to fit and need not be traced densely. Stored zones always report true.
+    pub fn zone_may_have_data(&self, zone: usize) -> bool {
+        match self {
+            BlockSource::Traced { probed_valid, .. } => probed_valid.get(zone).copied().unwrap_or(false),
+            BlockSource::Stored(_) => true,
+        }
+    }
+
     /// The block of `zone` at `wavelength` (index into the config's wavelengths).
     pub fn block(&self, zone: usize, wavelength: usize) -> Result<std::borrow::Cow<'_, DatasetBlock>> {
         match self {
-            BlockSource::Traced { tracer, domains, thetas_rad, grid } => Ok(std::borrow::Cow::Owned(trace_zone_block(
+            BlockSource::Traced { tracer, domains, thetas_rad, grid, .. } => Ok(std::borrow::Cow::Owned(trace_zone_block(
                 tracer,
                 zone,
                 thetas_rad[zone],

@@ -30,13 +30,14 @@ pub struct GhostFitReport {
 }
 
 /// The solver settings of each output: the search config with that output's stop error
-/// and, when symmetry is on, x outputs odd in x_p and the others even.
-pub fn solver_configs(config: &FitConfig) -> Vec<GreedyConfig> {
+/// and, when symmetry is on, x outputs odd in x_p and the others even. The τ stop error is
+/// relative to the ghost's peak τ (`peak_tau`).
+pub fn solver_configs(config: &FitConfig, peak_tau: f64) -> Vec<GreedyConfig> {
     (0..OUTPUT_COUNT)
         .map(|output| GreedyConfig {
             max_terms: config.search.max_terms,
             max_exponent: config.search.max_exponent,
-            stop_rmse: config.search.stop_rmse[output],
+            stop_rmse: if output == 4 { config.search.stop_rmse[output] * peak_tau } else { config.search.stop_rmse[output] },
             accept_margin: config.search.accept_margin,
             parity_in_first_input: config.search.use_symmetry.then(|| {
                 if OUTPUT_NAMES[output].starts_with('x') {
@@ -61,8 +62,9 @@ pub fn selection_zones(zone_count: usize, wanted: usize) -> Vec<usize> {
     zones
 }
 
-/// Chooses the monomial set of every output on the selection zones.
-fn choose_monomials(source: &BlockSource<'_>, ghost_key: u64, config: &FitConfig, solver: &[GreedyConfig]) -> Result<Vec<Vec<Monomial>>> {
+/// Chooses the monomial set of every output on the selection zones; returns the sets and
+/// the solver settings used (which depend on the selection blocks' peak τ).
+fn choose_monomials(source: &BlockSource<'_>, ghost_key: u64, config: &FitConfig) -> Result<(Vec<Vec<Monomial>>, Vec<GreedyConfig>)> {
     let zones = selection_zones(source.zone_count(), config.search.selection_zones);
     let wavelengths = config.wavelengths_nm.len();
     let pairs: Vec<(usize, usize)> = zones.iter().flat_map(|&z| (0..wavelengths).map(move |w| (z, w))).collect();
@@ -70,6 +72,13 @@ fn choose_monomials(source: &BlockSource<'_>, ghost_key: u64, config: &FitConfig
         .par_iter()
         .map(|&(zone, wavelength)| source.block(zone, wavelength).map(|b| b.into_owned()))
         .collect::<Result<Vec<_>>>()?;
+    let peak_tau = blocks
+        .iter()
+        .flat_map(|b| b.samples.iter())
+        .filter(|s| crate::training::sample_classification::is_valid_class(s.class))
+        .map(|s| s.outputs[4])
+        .fold(0.0, f64::max);
+    let solver = solver_configs(config, peak_tau);
     let mut sets = Vec::with_capacity(OUTPUT_COUNT);
     for output in 0..OUTPUT_COUNT {
         let systems: Vec<_> = blocks
@@ -91,7 +100,7 @@ fn choose_monomials(source: &BlockSource<'_>, ghost_key: u64, config: &FitConfig
         let fit = greedy_fit(&systems, &solver[output]).with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))?;
         sets.push(fit.monomials);
     }
-    Ok(sets)
+    Ok((sets, solver))
 }
 
 /// The ghost's distinct monomials, sorted, and each output's indices into them.
@@ -119,9 +128,8 @@ fn zone_flag(fit: &ZoneFit, ridge_lambda: f64) -> ZoneFlag {
 
 /// Fits one ghost: its table parts and a summary. Its interfaces seed its subsamples.
 pub fn fit_ghost(source: &BlockSource<'_>, interfaces: [u16; 2], config: &FitConfig, on_zone: &(dyn Fn() + Sync)) -> Result<(GhostTableParts, GhostFitReport)> {
-    let solver = solver_configs(config);
     let ghost_key = ((interfaces[0] as u64) << 16) | interfaces[1] as u64;
-    let sets = choose_monomials(source, ghost_key, config, &solver)?;
+    let (sets, solver) = choose_monomials(source, ghost_key, config)?;
     let zone_count = source.zone_count();
     let mut fits = (0..zone_count)
         .into_par_iter()

@@ -57,6 +57,10 @@ pub fn fit_zone(source: &BlockSource<'_>, zone: usize, sets: &[Vec<Monomial>], c
         flux_mm2: 0.0,
         peak_tau: 0.0,
     };
+    if !source.zone_may_have_data(zone) {
+        fit.coefficients = vec![sets.iter().map(|set| vec![0.0; set.len()]).collect(); wavelengths];
+        return Ok(fit);
+    }
     for wavelength in 0..wavelengths {
         let block = source.block(zone, wavelength)?;
         let n = block.grid as f64;

@@ -165,7 +165,9 @@ mod tests {
 
     #[test]
     fn default_is_valid_and_bad_fields_are_named() {
-        GreedyConfig::default().validate().unwrap();
+        let default = GreedyConfig::default();
+        default.validate().unwrap();
+        assert_eq!((default.max_terms, default.max_exponent), (8, 5));
         check_rejected(|c| c.max_terms = 0, "max_terms");
         check_rejected(|c| c.max_exponent = 16, "max_exponent");
         check_rejected(|c| c.stop_rmse = -1.0, "stop_rmse");

@@ -169,3 +169,20 @@ fn explicit_basis_is_orthonormal_and_reproduces_the_matrix() {
         assert!((b - r).abs() <= 1e-14 * rhs.norm());
     }
 }
+
+#[test]
+fn vectorized_and_portable_reflector_application_agree_bit_for_bit() {
+    let (matrix, rhs) = random_problem(11, 203, 6);
+    let mut qr = IncrementalQr::new(rhs.as_slice(), 6);
+    for j in 0..6 {
+        let mut column: Vec<f64> = matrix.column(j).iter().copied().collect();
+        qr.append(&mut column, 0.0);
+    }
+    let probe: Vec<f64> = (0..203).map(|i| (i as f64 * 0.37).sin()).collect();
+    let mut dispatched = probe.clone();
+    let mut portable = probe.clone();
+    qr.apply_transpose(&mut dispatched);
+    qr.apply_transpose_portable(&mut portable);
+    let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+    assert_eq!(bits(&dispatched), bits(&portable));
+}

@@ -1,0 +1,108 @@
+// Stage 2: evaluate the G × G ray grid of every (light, ghost, wavelength) slot. Mirrors
+// `monomial_evaluation.rs` and `cpu_evaluator.rs`: the powers of each input are computed
+// once, each distinct monomial once from them, every output's terms reuse them; positions
+// are rotated by the light's azimuth. One invocation per (ray, slot, light).
+
+struct Frame {
+    light_count: u32,
+    ghost_count: u32,
+    wavelength_count: u32,
+    grid_size: u32,
+    zone_count: u32,
+    blended_stride: u32,
+    slot_count: u32,
+    min_quad_area_mm2: f32,
+}
+
+struct LightParameters {
+    zones: vec4<u32>,
+    weights: vec4<f32>,
+    domain_zones: vec2<u32>,
+    domain_weights: vec2<f32>,
+    rotation: vec2<f32>,
+    entrance_irradiance: f32,
+    padding: f32,
+    colour: vec4<f32>,
+}
+
+struct Ray {
+    sensor_mm: vec2<f32>,
+    stop: vec2<f32>,
+    tau: f32,
+    rho: f32,
+}
+
+const GHOST_STRIDE: u32 = 16u;
+// Largest exponent + 1 (the table format's bound is 15).
+const POWER_SLOTS: u32 = 16u;
+// Most distinct monomials per ghost on the GPU (checked when the table is uploaded).
+const MAX_MONOMIALS: u32 = 64u;
+
+@group(0) @binding(0) var<uniform> frame: Frame;
+@group(0) @binding(1) var<storage, read> lights: array<LightParameters>;
+@group(0) @binding(2) var<storage, read> ghost_words: array<u32>;
+@group(0) @binding(3) var<storage, read> monomials: array<u32>;
+@group(0) @binding(4) var<storage, read> term_monomials: array<u32>;
+@group(0) @binding(5) var<storage, read> blended: array<f32>;
+@group(0) @binding(6) var<storage, read_write> rays: array<Ray>;
+
+@compute @workgroup_size(64)
+fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+    let n = frame.grid_size;
+    let ray_index = id.x;
+    let slot = id.y;
+    let light_index = id.z;
+    if (ray_index >= n * n || slot >= frame.slot_count || light_index >= frame.light_count) {
+        return;
+    }
+    let ghost = slot / frame.wavelength_count;
+    let wavelength = slot % frame.wavelength_count;
+    let base = ghost * GHOST_STRIDE;
+    let total_terms = ghost_words[base + 1u];
+    let coefficient_base = light_index * frame.blended_stride + ghost_words[base + 2u] + wavelength * total_terms;
+    let monomial_offset = ghost_words[base + 3u];
+    let monomial_count = ghost_words[base + 4u];
+    let term_offset = ghost_words[base + 5u];
+    let max_exponents = ghost_words[base + 13u];
+
+    let step = 2.0 / f32(n - 1u);
+    let x_p = f32(ray_index % n) * step - 1.0;
+    let y_p = f32(ray_index / n) * step - 1.0;
+    let r_p = sqrt(x_p * x_p + y_p * y_p);
+    let inputs = array<f32, 4>(x_p, y_p, r_p, 1.0 - r_p);
+
+    var powers: array<f32, 64>;
+    for (var input = 0u; input < 4u; input = input + 1u) {
+        let highest = (max_exponents >> (8u * input)) & 0xffu;
+        powers[input * POWER_SLOTS] = 1.0;
+        for (var e = 1u; e <= highest; e = e + 1u) {
+            powers[input * POWER_SLOTS + e] = powers[input * POWER_SLOTS + e - 1u] * inputs[input];
+        }
+    }
+    var values: array<f32, 64>;
+    for (var m = 0u; m < monomial_count; m = m + 1u) {
+        let packed = monomials[monomial_offset + m];
+        values[m] = powers[packed & 0xffu]
+            * powers[POWER_SLOTS + ((packed >> 8u) & 0xffu)]
+            * powers[2u * POWER_SLOTS + ((packed >> 16u) & 0xffu)]
+            * powers[3u * POWER_SLOTS + (packed >> 24u)];
+    }
+    var outputs: array<f32, 6>;
+    for (var output = 0u; output < 6u; output = output + 1u) {
+        var sum = 0.0;
+        let first = ghost_words[base + 6u + output];
+        let last = ghost_words[base + 7u + output];
+        for (var term = first; term < last; term = term + 1u) {
+            sum = sum + blended[coefficient_base + term] * values[term_monomials[term_offset + term]];
+        }
+        outputs[output] = sum;
+    }
+    let c = lights[light_index].rotation.x;
+    let s = lights[light_index].rotation.y;
+    var ray: Ray;
+    ray.stop = vec2<f32>(c * outputs[0] - s * outputs[1], s * outputs[0] + c * outputs[1]);
+    ray.sensor_mm = vec2<f32>(c * outputs[2] - s * outputs[3], s * outputs[2] + c * outputs[3]);
+    ray.tau = outputs[4];
+    ray.rho = outputs[5];
+    rays[(light_index * frame.slot_count + slot) * n * n + ray_index] = ray;
+}

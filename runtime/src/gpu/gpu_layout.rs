@@ -1,0 +1,62 @@
+//! The uniform and storage structs shared with the shaders, laid out as WGSL lays them.
+
+use bytemuck::{Pod, Zeroable};
+
+/// `Frame` of every shader (32 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct FrameUniform {
+    pub light_count: u32,
+    pub ghost_count: u32,
+    pub wavelength_count: u32,
+    pub grid_size: u32,
+    pub zone_count: u32,
+    pub blended_stride: u32,
+    pub slot_count: u32,
+    pub min_quad_area_mm2: f32,
+}
+
+/// `LightParameters` (80 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct LightParameters {
+    pub zones: [u32; 4],
+    pub weights: [f32; 4],
+    pub domain_zones: [u32; 2],
+    pub domain_weights: [f32; 2],
+    pub rotation: [f32; 2],
+    pub entrance_irradiance: f32,
+    pub padding: f32,
+    pub colour: [f32; 4],
+}
+
+/// `Raster` of `ghost_raster.wgsl` (48 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+pub(crate) struct RasterUniform {
+    pub size_px: [f32; 2],
+    pub centre_px: [f32; 2],
+    pub mm_per_pixel: f32,
+    pub blades: u32,
+    pub rotation_rad: f32,
+    pub roundness: f32,
+    pub opening: f32,
+    pub iris_softness: f32,
+    pub rho_fade_width: f32,
+    pub padding: f32,
+}
+
+/// Bytes of one `Ray` (sensor vec2, stop vec2, tau, rho).
+pub(crate) const RAY_BYTES: u64 = 24;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sizes_match_the_wgsl_layouts() {
+        assert_eq!(std::mem::size_of::<FrameUniform>(), 32);
+        assert_eq!(std::mem::size_of::<LightParameters>(), 80);
+        assert_eq!(std::mem::size_of::<RasterUniform>(), 48);
+    }
+}

@@ -1,0 +1,27 @@
+//! The GPU path (wgpu, WGSL): the table uploaded once, then per frame four passes recorded
+//! into the engine's command encoder, one shader file per stage under `runtime/shaders/`:
+//!
+//! 1. `coefficient_interpolation.wgsl`: blend each ghost's coefficients (and domain)
+//!    between zones for every light;
+//! 2. `grid_evaluation.wgsl`: evaluate every G × G ray grid, rotated by φ;
+//! 3. `quad_setup.wgsl`: the flux-conserving gain of every quad, with counts of degenerate,
+//!    folded and culled quads;
+//! 4. `ghost_raster.wgsl`: draw every quad additively into the engine's HDR texture.
+//!
+//! Same semantics as [`crate::cpu_evaluator`] and [`crate::cpu_rasterizer`]. No window, no
+//! event loop: the engine owns the device, the queue, the encoder and the texture.
+
+mod flare_renderer;
+mod gpu_layout;
+mod gpu_table;
+mod headless;
+mod readback;
+pub mod shader_sources;
+
+#[cfg(test)]
+mod tests_gpu;
+
+pub use flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
+pub use gpu_table::MAX_GPU_MONOMIALS;
+pub use headless::{request_headless_gpu, HeadlessGpu};
+pub use readback::{read_buffer, read_texture, GpuFrameReadback};

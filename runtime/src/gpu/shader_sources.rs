@@ -1,0 +1,33 @@
+//! The WGSL source of each GPU stage, compiled into the crate.
+
+/// Stage 1: coefficient and domain interpolation between zones.
+pub const COEFFICIENT_INTERPOLATION: &str = include_str!("../../shaders/coefficient_interpolation.wgsl");
+/// Stage 2: ray grid evaluation.
+pub const GRID_EVALUATION: &str = include_str!("../../shaders/grid_evaluation.wgsl");
+/// Stage 3: quad gains and counts.
+pub const QUAD_SETUP: &str = include_str!("../../shaders/quad_setup.wgsl");
+/// Stage 4: the per-ghost additive rasterizer (vertex and fragment).
+pub const GHOST_RASTER: &str = include_str!("../../shaders/ghost_raster.wgsl");
+
+/// Every stage: (file name, source).
+pub const ALL: [(&str, &str); 4] = [
+    ("coefficient_interpolation.wgsl", COEFFICIENT_INTERPOLATION),
+    ("grid_evaluation.wgsl", GRID_EVALUATION),
+    ("quad_setup.wgsl", QUAD_SETUP),
+    ("ghost_raster.wgsl", GHOST_RASTER),
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_shader_parses_and_validates_with_naga() {
+        for (name, source) in ALL {
+            let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|error| panic!("{name}: {}", error.emit_to_string(source)));
+            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+                .validate(&module)
+                .unwrap_or_else(|error| panic!("{name}: {error:?}"));
+        }
+    }
+}
