@@ -62,19 +62,25 @@ pub fn coated_reflectance(n1: f64, n2: f64, cos_incidence: f64, film: &ThinFilm,
         return 1.0;
     }
     if n_sin < film.index {
-        return coated_reflectance_propagating(n1, n2, cos_0, n_sin, film, wavelength_nm);
+        return coated_reflectance_propagating(n1, n2, cos_0, n_sin, film.index, film_phase_scale(film, wavelength_nm));
     }
     coated_reflectance_complex(n1, n2, cos_0, film, wavelength_nm)
+}
+
+/// The film's phase per unit cos θ_c: δ = `phase_scale` · cos θ_c with
+/// `phase_scale` = 4π n_c d / λ (d the film thickness).
+pub fn film_phase_scale(film: &ThinFilm, wavelength_nm: f64) -> f64 {
+    4.0 * std::f64::consts::PI * film.index * film.thickness_nm() / wavelength_nm
 }
 
 /// The Airy formula when the wave propagates in the film (real cosines everywhere): with
 /// real amplitude coefficients r₀₁, r₁₂ and phase δ = 4π n_c d cos θ_c / λ,
 /// |r|² = (r₀₁² + r₁₂² + 2 r₀₁ r₁₂ cos δ) / (1 + r₀₁² r₁₂² + 2 r₀₁ r₁₂ cos δ).
-fn coated_reflectance_propagating(n1: f64, n2: f64, cos_0: f64, n_sin: f64, film: &ThinFilm, wavelength_nm: f64) -> f64 {
-    let n_c = film.index;
+/// `n_sin` is the invariant n₁ sin θ₁; `phase_scale` comes from [`film_phase_scale`].
+pub fn coated_reflectance_propagating(n1: f64, n2: f64, cos_0: f64, n_sin: f64, n_c: f64, phase_scale: f64) -> f64 {
     let cos_c = (1.0 - (n_sin / n_c).powi(2)).max(0.0).sqrt();
     let cos_2 = (1.0 - (n_sin / n2).powi(2)).max(0.0).sqrt();
-    let cos_delta = (4.0 * std::f64::consts::PI * n_c * film.thickness_nm() * cos_c / wavelength_nm).cos();
+    let cos_delta = (phase_scale * cos_c).cos();
     let airy = |r01: f64, r12: f64| {
         let cross = 2.0 * r01 * r12 * cos_delta;
         (r01 * r01 + r12 * r12 + cross) / (1.0 + r01 * r01 * r12 * r12 + cross)

@@ -4,7 +4,7 @@
 //!
 //! Frame: lens frame, mm, +z toward the sensor. Directions are unit vectors.
 
-use crate::fresnel::{interface_reflectance, ThinFilm};
+use crate::fresnel::{coated_reflectance_propagating, film_phase_scale, interface_reflectance, ThinFilm};
 use crate::optical_system::OpticalSystem;
 use crate::ray_path::{Interaction, PathEnd, RayPath, Travel};
 use crate::ray_trace_result::{RayOutputs, RayStatus, RayTrace};
@@ -35,6 +35,11 @@ struct PreparedEvent {
     /// Index on the other side of the interface.
     n_other: f64,
     film: Option<ThinFilm>,
+    /// 4π n_c d / λ of the film at this wavelength (0 without a film).
+    film_phase_scale: f64,
+    /// True when the interface changes nothing (same index both sides, no film): only the
+    /// intersection and the aperture test are needed.
+    is_transparent: bool,
 }
 
 /// A path through a system, resolved at one wavelength, ready to trace many rays.
@@ -72,6 +77,8 @@ impl PreparedPath {
                     n_incident,
                     n_other,
                     film: interface.film,
+                    film_phase_scale: interface.film.map_or(0.0, |f| film_phase_scale(&f, wavelength_nm)),
+                    is_transparent: n_incident == n_other && interface.film.is_none() && event.interaction == Interaction::Refract,
                 }
             })
             .collect();
@@ -138,6 +145,9 @@ impl PreparedPath {
             if ratio_squared > 1.0 && first_clip.is_none() {
                 first_clip = Some(event.interface);
             }
+            if event.is_transparent {
+                continue;
+            }
             // Orient the normal against the incoming direction.
             let mut normal = hit.normal;
             let mut cos_incidence = -direction.dot(normal);
@@ -145,11 +155,7 @@ impl PreparedPath {
                 normal = -normal;
                 cos_incidence = -cos_incidence;
             }
-            let reflectance = if event.n_incident == event.n_other && event.film.is_none() {
-                0.0
-            } else {
-                interface_reflectance(event.n_incident, event.n_other, cos_incidence, event.film.as_ref(), self.wavelength_nm)
-            };
+            let reflectance = reflectance_of(event, cos_incidence, self.wavelength_nm);
             match event.interaction {
                 Interaction::Reflect => {
                     // Specular reflection: d' = d + 2 cos θ n.
@@ -193,6 +199,24 @@ impl PreparedPath {
             unbounded_status: RayStatus::ReachedSensor,
             outputs: Some(outputs),
         }
+    }
+}
+
+/// Fresnel reflectance of an event at incidence cosine `cos_incidence`, using the
+/// precomputed film phase on the common propagating-film path.
+fn reflectance_of(event: &PreparedEvent, cos_incidence: f64, wavelength_nm: f64) -> f64 {
+    match &event.film {
+        None if event.n_incident == event.n_other => 0.0,
+        Some(film) => {
+            let cos_0 = cos_incidence.min(1.0);
+            let n_sin = event.n_incident * (1.0 - cos_0 * cos_0).max(0.0).sqrt();
+            if n_sin < film.index && n_sin < event.n_other {
+                coated_reflectance_propagating(event.n_incident, event.n_other, cos_0, n_sin, film.index, event.film_phase_scale)
+            } else {
+                interface_reflectance(event.n_incident, event.n_other, cos_incidence, Some(film), wavelength_nm)
+            }
+        }
+        None => interface_reflectance(event.n_incident, event.n_other, cos_incidence, None, wavelength_nm),
     }
 }
 

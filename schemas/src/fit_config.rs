@@ -94,7 +94,7 @@ pub struct SearchConfig {
     /// output's units, in the order of [`crate::coefficient_table::OUTPUT_NAMES`]: stop
     /// positions in stop semi-apertures, sensor positions in mm, τ relative to the ghost's
     /// peak τ, ρ absolute. The defaults are what the product needs: 0.1 % of the iris,
-    /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.2 %, ρ to 3e-3
+    /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.5 %, ρ to 1e-2
     /// (it only drives the fade at the rim).
     pub stop_rmse: [f64; 6],
     /// A move is accepted only when it lowers Ω by at least this fraction.
@@ -112,7 +112,7 @@ impl Default for SearchConfig {
         SearchConfig {
             max_terms: 8,
             max_exponent: 5,
-            stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 2e-3, 3e-3],
+            stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 5e-3, 1e-2],
             accept_margin: 1e-3,
             selection_zones: 13,
             selection_samples: 1600,
