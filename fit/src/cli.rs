@@ -97,6 +97,14 @@ pub enum BenchCommand {
     },
     /// Whole-lens fit time, table size per ghost and median sensor RMSE.
     Fit(commands::bench_fit::BenchFitArguments),
+    /// Per-frame GPU evaluation and rasterization time at 1920×1080 (64² and 128² grids), and CPU evaluation ns/ray against the exact tracer.
+    Render {
+        /// Tables to use (a lens without one is fitted with a small timing config).
+        tables: Vec<PathBuf>,
+        /// Frames per measurement.
+        #[arg(long, default_value_t = 5)]
+        frames: usize,
+    },
 }
 
 /// Runs a parsed command line.
@@ -119,6 +127,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Render(arguments) => commands::render_command::run(&arguments),
         Command::Bench { command } => match command {
             BenchCommand::Trace { lens, rays } => commands::bench_trace::run(&lens, rays),
+            BenchCommand::Render { tables, frames } => commands::bench_render::run(&tables, frames),
             BenchCommand::Fit(arguments) => commands::bench_fit::run(&arguments),
         },
     }

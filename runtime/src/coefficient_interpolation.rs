@@ -33,7 +33,9 @@ pub fn interpolate_coefficients<S: EvalScalar>(
 /// The sampling domain of `ghost` blended linearly with the domain weights of `weights`,
 /// mm on the entrance plane.
 pub fn interpolate_domain(ghost: &GhostTable, weights: &ZoneWeights) -> SamplingDomain {
-    let [first, second] = weights.domain_zones.map(|zone| ghost.domains[zone as usize]);
+    let [first, second] = weights
+        .domain_zones
+        .map(|zone| ghost.domains[zone as usize]);
     let [a, b] = weights.domain_weights;
     let mix = |x: f32, y: f32| (a * x as f64 + b * y as f64) as f32;
     SamplingDomain {

@@ -74,7 +74,10 @@ pub fn rasterize_ray_grids(
         return Err(RuntimeError::setting(
             "image",
             format!("{}x{}", image.width, image.height),
-            format!("must match the settings' {}x{}", settings.width, settings.height),
+            format!(
+                "must match the settings' {}x{}",
+                settings.width, settings.height
+            ),
         ));
     }
     let masks = settings.masks();
@@ -123,7 +126,9 @@ struct Vertex {
 
 impl Vertex {
     fn of(ray: &RaySample<f32>, settings: &RenderSettings) -> Vertex {
-        let pixel = settings.mapping.to_pixel(ray.sensor_mm[0], ray.sensor_mm[1]);
+        let pixel = settings
+            .mapping
+            .to_pixel(ray.sensor_mm[0], ray.sensor_mm[1]);
         Vertex {
             pixel: pixel.map(|p| p as f64),
             attributes: [ray.tau, ray.rho, ray.stop[0], ray.stop[1]],
@@ -145,7 +150,12 @@ fn owns_edge(a: [f64; 2], b: [f64; 2]) -> bool {
 
 /// Adds one triangle: every pixel centre inside gets `colour` × the masked, interpolated
 /// weight.
-fn draw_triangle(image: &mut HdrImage, vertices: [Vertex; 3], colour: [f32; 3], masks: &MaskParameters) {
+fn draw_triangle(
+    image: &mut HdrImage,
+    vertices: [Vertex; 3],
+    colour: [f32; 3],
+    masks: &MaskParameters,
+) {
     let [mut a, mut b, c] = vertices;
     let mut area = edge_function(a.pixel, b.pixel, c.pixel);
     if area == 0.0 || !area.is_finite() {
@@ -157,8 +167,15 @@ fn draw_triangle(image: &mut HdrImage, vertices: [Vertex; 3], colour: [f32; 3], 
     }
     let xs = [a.pixel[0], b.pixel[0], c.pixel[0]];
     let ys = [a.pixel[1], b.pixel[1], c.pixel[1]];
-    let low = |v: [f64; 3], size: u32| (v.iter().cloned().fold(f64::INFINITY, f64::min) - 0.5).ceil().clamp(0.0, size as f64) as u32;
-    let high = |v: [f64; 3], size: u32| ((v.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - 0.5).floor() + 1.0).clamp(0.0, size as f64) as u32;
+    let low = |v: [f64; 3], size: u32| {
+        (v.iter().cloned().fold(f64::INFINITY, f64::min) - 0.5)
+            .ceil()
+            .clamp(0.0, size as f64) as u32
+    };
+    let high = |v: [f64; 3], size: u32| {
+        ((v.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - 0.5).floor() + 1.0)
+            .clamp(0.0, size as f64) as u32
+    };
     let (x0, x1) = (low(xs, image.width), high(xs, image.width));
     let (y0, y1) = (low(ys, image.height), high(ys, image.height));
     let edges = [(b, c, a), (c, a, b), (a, b, c)];
@@ -179,9 +196,13 @@ fn draw_triangle(image: &mut HdrImage, vertices: [Vertex; 3], colour: [f32; 3], 
                 continue;
             }
             let attribute = |i: usize| {
-                (weights[0] * a.attributes[i] as f64 + weights[1] * b.attributes[i] as f64 + weights[2] * c.attributes[i] as f64) as f32
+                (weights[0] * a.attributes[i] as f64
+                    + weights[1] * b.attributes[i] as f64
+                    + weights[2] * c.attributes[i] as f64) as f32
             };
-            let weight = attribute(0).max(0.0) * masks.rho_weight(attribute(1)) * masks.iris_weight(attribute(2), attribute(3));
+            let weight = attribute(0).max(0.0)
+                * masks.rho_weight(attribute(1))
+                * masks.iris_weight(attribute(2), attribute(3));
             if weight == 0.0 {
                 continue;
             }

@@ -51,6 +51,31 @@ impl HdrImage {
         }
     }
 
+    /// Share of lit pixels (non-zero in either image) whose largest channel difference to
+    /// `reference` exceeds `relative_tolerance` × the larger of the two pixels' largest
+    /// channel magnitudes.
+    pub fn mismatched_pixel_fraction(&self, reference: &HdrImage, relative_tolerance: f32) -> f64 {
+        let (mut lit, mut mismatched) = (0usize, 0usize);
+        for (a, b) in self.pixels.iter().zip(&reference.pixels) {
+            let magnitude = (0..3)
+                .map(|c| a[c].abs().max(b[c].abs()))
+                .fold(0.0f32, f32::max);
+            if magnitude == 0.0 {
+                continue;
+            }
+            lit += 1;
+            let difference = (0..3).map(|c| (a[c] - b[c]).abs()).fold(0.0f32, f32::max);
+            if difference > relative_tolerance * magnitude {
+                mismatched += 1;
+            }
+        }
+        if lit == 0 {
+            0.0
+        } else {
+            mismatched as f64 / lit as f64
+        }
+    }
+
     /// The pixel at (`column`, `row`).
     pub fn pixel(&self, column: u32, row: u32) -> [f32; 4] {
         self.pixels[row as usize * self.width as usize + column as usize]

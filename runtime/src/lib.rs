@@ -38,6 +38,9 @@ mod tests_evaluator;
 #[cfg(test)]
 mod tests_rasterizer;
 
+/// The wgpu this crate is built against, for engines and tests to name its types.
+pub use wgpu;
+
 pub use cpu_evaluator::{evaluate_ray_grids, GRID_SIZE_RANGE};
 pub use cpu_rasterizer::{rasterize_ray_grids, RasterStats};
 pub use flare_table::{FlareTable, GhostStructure};

@@ -17,13 +17,21 @@ pub const F32_UNIT_ROUNDOFF: f64 = 1.0 / 16_777_216.0;
 
 /// The bound of the module documentation for each output of `ghost` at `wavelength` under
 /// `weights`, in output units, valid for every ray of the grid.
-pub fn f32_error_bound(ghost: &GhostTable, structure: &GhostStructure, weights: &ZoneWeights, wavelength: usize) -> [f64; OUTPUT_COUNT] {
+pub fn f32_error_bound(
+    ghost: &GhostTable,
+    structure: &GhostStructure,
+    weights: &ZoneWeights,
+    wavelength: usize,
+) -> [f64; OUTPUT_COUNT] {
     let total_terms = ghost.total_terms();
     let wavelengths = ghost.wavelength_count();
     let mut magnitude = vec![0.0f64; total_terms];
     for (zone, weight) in weights.zones.iter().zip(weights.weights) {
         let start = (*zone as usize * wavelengths + wavelength) * total_terms;
-        for (slot, c) in magnitude.iter_mut().zip(&ghost.coefficients[start..start + total_terms]) {
+        for (slot, c) in magnitude
+            .iter_mut()
+            .zip(&ghost.coefficients[start..start + total_terms])
+        {
             *slot += weight.abs() * (*c as f64).abs();
         }
     }
@@ -32,7 +40,10 @@ pub fn f32_error_bound(ghost: &GhostTable, structure: &GhostStructure, weights: 
         let count = terms.len() as f64;
         terms
             .map(|term| {
-                let degree: f64 = structure.monomials[structure.term_monomials[term] as usize].iter().map(|&e| e as f64).sum();
+                let degree: f64 = structure.monomials[structure.term_monomials[term] as usize]
+                    .iter()
+                    .map(|&e| e as f64)
+                    .sum();
                 magnitude[term] * 2f64.sqrt().powf(degree) * (4.0 * degree + count + 5.0)
             })
             .sum::<f64>()

@@ -46,7 +46,12 @@ pub fn quad_gain(
         kind: QuadKind::Culled,
         gain: 0.0,
     };
-    let finite = corners_mm.iter().flatten().chain(&rho).chain(&tau).all(|v| v.is_finite());
+    let finite = corners_mm
+        .iter()
+        .flatten()
+        .chain(&rho)
+        .chain(&tau)
+        .all(|v| v.is_finite());
     if !finite || rho.iter().all(|&r| r >= 1.0) || tau.iter().all(|&t| t <= 0.0) {
         return culled;
     }
@@ -79,7 +84,13 @@ mod tests {
     fn a_unit_square_has_gain_one_in_either_orientation() {
         let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
         let gain = quad_gain(square, CLEAR, TAU, 1e-3);
-        assert_eq!(gain, QuadGain { kind: QuadKind::Regular, gain: 1.0 });
+        assert_eq!(
+            gain,
+            QuadGain {
+                kind: QuadKind::Regular,
+                gain: 1.0
+            }
+        );
         let mirrored = square.map(|[x, y]| [-x, y]);
         assert_eq!(quad_gain(mirrored, CLEAR, TAU, 1e-3).gain, 1.0);
     }
@@ -101,10 +112,19 @@ mod tests {
     #[test]
     fn clipped_dark_and_broken_quads_are_culled() {
         let square = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
-        assert_eq!(quad_gain(square, [1.0, 1.2, 3.0, 1.0], TAU, 1e-3).kind, QuadKind::Culled);
-        assert_eq!(quad_gain(square, CLEAR, [0.0, -1e-3, 0.0, 0.0], 1e-3).kind, QuadKind::Culled);
+        assert_eq!(
+            quad_gain(square, [1.0, 1.2, 3.0, 1.0], TAU, 1e-3).kind,
+            QuadKind::Culled
+        );
+        assert_eq!(
+            quad_gain(square, CLEAR, [0.0, -1e-3, 0.0, 0.0], 1e-3).kind,
+            QuadKind::Culled
+        );
         let broken = [[0.0, 0.0], [f32::NAN, 0.0], [1.0, 1.0], [0.0, 1.0]];
         assert_eq!(quad_gain(broken, CLEAR, TAU, 1e-3).kind, QuadKind::Culled);
-        assert_eq!(quad_gain(square, [1.0, 0.99, 1.0, 1.0], TAU, 1e-3).kind, QuadKind::Regular);
+        assert_eq!(
+            quad_gain(square, [1.0, 0.99, 1.0, 1.0], TAU, 1e-3).kind,
+            QuadKind::Regular
+        );
     }
 }

@@ -89,12 +89,20 @@ impl RenderSettings {
         ];
         for (field, value) in positive {
             if !(value.is_finite() && value > 0.0) {
-                return Err(RuntimeError::setting(field, value, "must be finite and > 0"));
+                return Err(RuntimeError::setting(
+                    field,
+                    value,
+                    "must be finite and > 0",
+                ));
             }
         }
         for (field, value) in [("width", self.width), ("height", self.height)] {
             if !(1..=16384).contains(&value) {
-                return Err(RuntimeError::setting(field, value, "must be 1 to 16384 pixels"));
+                return Err(RuntimeError::setting(
+                    field,
+                    value,
+                    "must be 1 to 16384 pixels",
+                ));
             }
         }
         if self.mapping.centre_px.iter().any(|c| !c.is_finite()) {
@@ -111,13 +119,25 @@ impl RenderSettings {
         } = self.iris
         {
             if !(3..=64).contains(&blades) {
-                return Err(RuntimeError::setting("iris.blades", blades, "must be 3 to 64"));
+                return Err(RuntimeError::setting(
+                    "iris.blades",
+                    blades,
+                    "must be 3 to 64",
+                ));
             }
             if !rotation_deg.is_finite() {
-                return Err(RuntimeError::setting("iris.rotation_deg", rotation_deg, "must be finite"));
+                return Err(RuntimeError::setting(
+                    "iris.rotation_deg",
+                    rotation_deg,
+                    "must be finite",
+                ));
             }
             if !(0.0..=1.0).contains(&roundness) {
-                return Err(RuntimeError::setting("iris.roundness", roundness, "must be in [0, 1]"));
+                return Err(RuntimeError::setting(
+                    "iris.roundness",
+                    roundness,
+                    "must be in [0, 1]",
+                ));
             }
         }
         Ok(())

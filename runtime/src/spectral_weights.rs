@@ -88,7 +88,9 @@ mod tests {
             &[550.0],
             &[475.0, 550.0, 650.0],
             &[650.0, 450.0],
-            &[400.0, 430.0, 460.0, 490.0, 520.0, 550.0, 580.0, 610.0, 640.0, 700.0],
+            &[
+                400.0, 430.0, 460.0, 490.0, 520.0, 550.0, 580.0, 610.0, 640.0, 700.0,
+            ],
         ];
         for set in sets {
             let sums = channel_sums(&SpectralWeights::new(set));
@@ -102,9 +104,21 @@ mod tests {
     fn one_wavelength_is_grey_and_bands_have_their_hue() {
         assert_eq!(SpectralWeights::new(&[550.0]).rgb[0], [1.0, 1.0, 1.0]);
         let rgb = SpectralWeights::new(&[450.0, 550.0, 650.0]).rgb;
-        assert!(rgb[0][2] > rgb[0][0] && rgb[0][2] > rgb[0][1], "blue {:?}", rgb[0]);
-        assert!(rgb[1][1] > rgb[1][0] && rgb[1][1] > rgb[1][2], "green {:?}", rgb[1]);
-        assert!(rgb[2][0] > rgb[2][1] && rgb[2][0] > rgb[2][2], "red {:?}", rgb[2]);
+        assert!(
+            rgb[0][2] > rgb[0][0] && rgb[0][2] > rgb[0][1],
+            "blue {:?}",
+            rgb[0]
+        );
+        assert!(
+            rgb[1][1] > rgb[1][0] && rgb[1][1] > rgb[1][2],
+            "green {:?}",
+            rgb[1]
+        );
+        assert!(
+            rgb[2][0] > rgb[2][1] && rgb[2][0] > rgb[2][2],
+            "red {:?}",
+            rgb[2]
+        );
     }
 
     #[test]

@@ -14,7 +14,12 @@ pub(crate) type Term = ([u8; 4], f32);
 
 /// A header with `zones` zones over `[first_deg, last_deg]`, the wavelengths, and a
 /// 36 × 24 mm sensor.
-pub(crate) fn header(zones: usize, first_deg: f64, last_deg: f64, wavelengths_nm: &[f32]) -> TableHeader {
+pub(crate) fn header(
+    zones: usize,
+    first_deg: f64,
+    last_deg: f64,
+    wavelengths_nm: &[f32],
+) -> TableHeader {
     let (zone_angles_deg, zone_spacing_deg) = uniform_zone_angles_deg(first_deg, last_deg, zones);
     let fit_config_toml = "synthetic = true\n".to_string();
     TableHeader {
@@ -55,7 +60,13 @@ pub(crate) const CONSTANT: Variation = Variation {
 };
 
 /// A ghost whose output `o` is `Σ outputs[o]` terms, over `domain` in every zone.
-pub(crate) fn ghost(header: &TableHeader, interfaces: [u16; 2], outputs: [Vec<Term>; 6], variation: Variation, domain: SamplingDomain) -> GhostTable {
+pub(crate) fn ghost(
+    header: &TableHeader,
+    interfaces: [u16; 2],
+    outputs: [Vec<Term>; 6],
+    variation: Variation,
+    domain: SamplingDomain,
+) -> GhostTable {
     let mut monomials: Vec<[u8; 4]> = Vec::new();
     let output_terms: Vec<Vec<u16>> = outputs
         .iter()
@@ -63,10 +74,13 @@ pub(crate) fn ghost(header: &TableHeader, interfaces: [u16; 2], outputs: [Vec<Te
             terms
                 .iter()
                 .map(|(exponents, _)| {
-                    let index = monomials.iter().position(|m| m == exponents).unwrap_or_else(|| {
-                        monomials.push(*exponents);
-                        monomials.len() - 1
-                    });
+                    let index = monomials
+                        .iter()
+                        .position(|m| m == exponents)
+                        .unwrap_or_else(|| {
+                            monomials.push(*exponents);
+                            monomials.len() - 1
+                        });
                     index as u16
                 })
                 .collect()
@@ -85,8 +99,12 @@ pub(crate) fn ghost(header: &TableHeader, interfaces: [u16; 2], outputs: [Vec<Te
                                 .iter()
                                 .enumerate()
                                 .map(|(t, (_, base))| {
-                                    let wobble = variation.wobble * ((z + 2 * o + 3 * t) as f32).sin();
-                                    base * (1.0 + variation.zone_slope * z as f32 + variation.wavelength_slope * w as f32 + wobble)
+                                    let wobble =
+                                        variation.wobble * ((z + 2 * o + 3 * t) as f32).sin();
+                                    base * (1.0
+                                        + variation.zone_slope * z as f32
+                                        + variation.wavelength_slope * w as f32
+                                        + wobble)
                                 })
                                 .collect()
                         })
@@ -131,7 +149,13 @@ const ONE: [u8; 4] = [0, 0, 0, 0];
 
 /// Outputs of an affine ghost: sensor `(sx·x_p + cx, sy·y_p + cy)` mm, stop
 /// `(a·x_p, a·y_p)`, constant τ and ρ.
-pub(crate) fn affine_outputs(scale_mm: [f32; 2], centre_mm: [f32; 2], stop_scale: f32, tau: f32, rho: f32) -> [Vec<Term>; 6] {
+pub(crate) fn affine_outputs(
+    scale_mm: [f32; 2],
+    centre_mm: [f32; 2],
+    stop_scale: f32,
+    tau: f32,
+    rho: f32,
+) -> [Vec<Term>; 6] {
     [
         vec![(X, stop_scale)],
         vec![(Y, stop_scale)],
@@ -152,20 +176,29 @@ pub(crate) struct Lcg(pub u64);
 
 impl Lcg {
     pub(crate) fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
     }
 }
 
 /// A ghost with `terms` random terms per output (exponents up to 5), coefficients in
 /// [−1, 1) scaled per output, varying over 5 zones.
-pub(crate) fn random_ghost(header: &TableHeader, interfaces: [u16; 2], terms: usize, seed: u64) -> GhostTable {
+pub(crate) fn random_ghost(
+    header: &TableHeader,
+    interfaces: [u16; 2],
+    terms: usize,
+    seed: u64,
+) -> GhostTable {
     let mut random = Lcg(seed);
     let scales = [1.0f32, 1.0, 20.0, 20.0, 0.01, 1.0];
     let outputs: [Vec<Term>; 6] = std::array::from_fn(|o| {
         let mut chosen: Vec<Term> = Vec::new();
         while chosen.len() < terms {
-            let exponents = std::array::from_fn(|_| ((random.next() + 1.0) * 3.0).floor().min(5.0) as u8);
+            let exponents =
+                std::array::from_fn(|_| ((random.next() + 1.0) * 3.0).floor().min(5.0) as u8);
             if chosen.iter().all(|(m, _)| *m != exponents) {
                 chosen.push((exponents, scales[o] * random.next() as f32));
             }

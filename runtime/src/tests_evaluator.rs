@@ -17,12 +17,21 @@ const MODES: [InterpolationMode; 2] = [InterpolationMode::Linear, InterpolationM
 
 fn random_table() -> FlareTable {
     let header = header(5, 0.0, 40.0, &[450.0, 550.0, 650.0]);
-    let ghosts = (0..3).map(|g| random_ghost(&header, [g + 3, g], 6 + g as usize, 11 + g as u64)).collect();
+    let ghosts = (0..3)
+        .map(|g| random_ghost(&header, [g + 3, g], 6 + g as usize, 11 + g as u64))
+        .collect();
     table(header, ghosts)
 }
 
-fn lights(table: &FlareTable, angles: &[(f64, f64)], mode: InterpolationMode) -> Vec<PreparedLight> {
-    let lights: Vec<Light> = angles.iter().map(|&(theta, phi)| Light::white(theta, phi, 1.0)).collect();
+fn lights(
+    table: &FlareTable,
+    angles: &[(f64, f64)],
+    mode: InterpolationMode,
+) -> Vec<PreparedLight> {
+    let lights: Vec<Light> = angles
+        .iter()
+        .map(|&(theta, phi)| Light::white(theta, phi, 1.0))
+        .collect();
     prepare_lights(&lights, &table.header().zone_angles_deg, mode).unwrap()
 }
 
@@ -30,20 +39,45 @@ fn lights(table: &FlareTable, angles: &[(f64, f64)], mode: InterpolationMode) ->
 fn interpolation_at_a_zone_centre_reproduces_that_zones_coefficients() {
     let table = random_table();
     for mode in MODES {
-        for (zone, angle) in table.header().zone_angles_deg.clone().into_iter().enumerate() {
+        for (zone, angle) in table
+            .header()
+            .zone_angles_deg
+            .clone()
+            .into_iter()
+            .enumerate()
+        {
             let light = &lights(&table, &[(angle as f64, 0.0)], mode)[0];
             for ghost in table.ghosts() {
                 for wavelength in 0..3 {
-                    let stored: Vec<f32> = (0..OUTPUT_COUNT).flat_map(|o| ghost.coefficients_of(zone, wavelength, o).unwrap().to_vec()).collect();
+                    let stored: Vec<f32> = (0..OUTPUT_COUNT)
+                        .flat_map(|o| ghost.coefficients_of(zone, wavelength, o).unwrap().to_vec())
+                        .collect();
                     let mut blended32 = Vec::new();
-                    interpolate_coefficients::<f32>(ghost, &light.weights, wavelength, &mut blended32);
+                    interpolate_coefficients::<f32>(
+                        ghost,
+                        &light.weights,
+                        wavelength,
+                        &mut blended32,
+                    );
                     assert_eq!(blended32, stored, "{mode:?} zone {zone}");
                     let mut blended64 = Vec::new();
-                    interpolate_coefficients::<f64>(ghost, &light.weights, wavelength, &mut blended64);
+                    interpolate_coefficients::<f64>(
+                        ghost,
+                        &light.weights,
+                        wavelength,
+                        &mut blended64,
+                    );
                     let widened: Vec<f64> = stored.iter().map(|&c| c as f64).collect();
-                    assert_eq!(blended64, widened, "{mode:?} zone {zone} weights {:?}", light.weights);
+                    assert_eq!(
+                        blended64, widened,
+                        "{mode:?} zone {zone} weights {:?}",
+                        light.weights
+                    );
                 }
-                assert_eq!(interpolate_domain(ghost, &light.weights), ghost.domains[zone]);
+                assert_eq!(
+                    interpolate_domain(ghost, &light.weights),
+                    ghost.domains[zone]
+                );
             }
         }
     }
@@ -56,7 +90,18 @@ fn between_zones_the_linear_blend_is_the_weighted_mean() {
     let ghost = &table.ghosts()[1];
     let mut blended = Vec::new();
     interpolate_coefficients::<f64>(ghost, &light.weights, 2, &mut blended);
-    let at = |zone: usize| -> Vec<f64> { (0..OUTPUT_COUNT).flat_map(|o| ghost.coefficients_of(zone, 2, o).unwrap().iter().map(|&c| c as f64).collect::<Vec<_>>()).collect() };
+    let at = |zone: usize| -> Vec<f64> {
+        (0..OUTPUT_COUNT)
+            .flat_map(|o| {
+                ghost
+                    .coefficients_of(zone, 2, o)
+                    .unwrap()
+                    .iter()
+                    .map(|&c| c as f64)
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
     let (low, high) = (at(2), at(3));
     for (k, value) in blended.iter().enumerate() {
         assert!((value - (0.5 * low[k] + 0.5 * high[k])).abs() < 1e-12);
@@ -67,7 +112,14 @@ fn between_zones_the_linear_blend_is_the_weighted_mean() {
 }
 
 /// Output `output` of `ghost` structure at (x_p, y_p) by direct summation with `powi`.
-fn direct_value(table: &FlareTable, ghost: usize, coefficients: &[f64], output: usize, x_p: f64, y_p: f64) -> f64 {
+fn direct_value(
+    table: &FlareTable,
+    ghost: usize,
+    coefficients: &[f64],
+    output: usize,
+    x_p: f64,
+    y_p: f64,
+) -> f64 {
     let structure = &table.structures()[ghost];
     let r_p = x_p.hypot(y_p);
     let inputs = [x_p, y_p, r_p, 1.0 - r_p];
@@ -87,13 +139,28 @@ fn the_f64_evaluator_matches_direct_summation() {
         let grid = evaluate_ray_grids::<f64>(&table, &lights, 9).unwrap();
         for (slot_index, slot) in grid.slots.iter().enumerate() {
             let mut coefficients = Vec::new();
-            interpolate_coefficients::<f64>(&table.ghosts()[slot.ghost], &lights[0].weights, slot.wavelength, &mut coefficients);
+            interpolate_coefficients::<f64>(
+                &table.ghosts()[slot.ghost],
+                &lights[0].weights,
+                slot.wavelength,
+                &mut coefficients,
+            );
             for (ray, sample) in grid.grid(slot_index).iter().enumerate() {
                 let (x_p, y_p) = (grid_coordinate(ray % 9, 9), grid_coordinate(ray / 9, 9));
-                let values = [sample.stop[0], sample.stop[1], sample.sensor_mm[0], sample.sensor_mm[1], sample.tau, sample.rho];
+                let values = [
+                    sample.stop[0],
+                    sample.stop[1],
+                    sample.sensor_mm[0],
+                    sample.sensor_mm[1],
+                    sample.tau,
+                    sample.rho,
+                ];
                 for (output, value) in values.iter().enumerate() {
                     let direct = direct_value(&table, slot.ghost, &coefficients, output, x_p, y_p);
-                    assert!((value - direct).abs() <= 1e-12 * (1.0 + direct.abs()), "{mode:?} output {output}: {value} vs {direct}");
+                    assert!(
+                        (value - direct).abs() <= 1e-12 * (1.0 + direct.abs()),
+                        "{mode:?} output {output}: {value} vs {direct}"
+                    );
                 }
             }
         }
@@ -101,7 +168,14 @@ fn the_f64_evaluator_matches_direct_summation() {
 }
 
 fn outputs_of<S: Copy>(sample: &RaySample<S>) -> [S; 6] {
-    [sample.stop[0], sample.stop[1], sample.sensor_mm[0], sample.sensor_mm[1], sample.tau, sample.rho]
+    [
+        sample.stop[0],
+        sample.stop[1],
+        sample.sensor_mm[0],
+        sample.sensor_mm[1],
+        sample.tau,
+        sample.rho,
+    ]
 }
 
 #[test]
@@ -113,33 +187,55 @@ fn the_f32_evaluator_stays_within_the_stated_bound_of_f64() {
         let grid32 = evaluate_ray_grids::<f32>(&table, &lights, 33).unwrap();
         let grid64 = evaluate_ray_grids::<f64>(&table, &lights, 33).unwrap();
         for (slot_index, slot) in grid64.slots.iter().enumerate() {
-            let bound = f32_error_bound(&table.ghosts()[slot.ghost], &table.structures()[slot.ghost], &lights[slot.light].weights, slot.wavelength);
+            let bound = f32_error_bound(
+                &table.ghosts()[slot.ghost],
+                &table.structures()[slot.ghost],
+                &lights[slot.light].weights,
+                slot.wavelength,
+            );
             for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
                 for (output, (x, y)) in outputs_of(a).iter().zip(outputs_of(b)).enumerate() {
                     let ratio = (*x as f64 - y).abs() / bound[output];
-                    assert!(ratio <= 1.0, "{mode:?} {}: |{x} − {y}| above bound {}", Output::ALL[output].name(), bound[output]);
+                    assert!(
+                        ratio <= 1.0,
+                        "{mode:?} {}: |{x} − {y}| above bound {}",
+                        Output::ALL[output].name(),
+                        bound[output]
+                    );
                     worst_ratio = worst_ratio.max(ratio);
                 }
             }
         }
     }
     eprintln!("f32 vs f64: largest error is {worst_ratio:.3} of the a-priori bound");
-    assert!(worst_ratio > 0.0, "f32 and f64 grids are identical: the f32 path is not f32");
+    assert!(
+        worst_ratio > 0.0,
+        "f32 and f64 grids are identical: the f32 path is not f32"
+    );
 }
 
 #[test]
 fn rotating_the_light_by_phi_rotates_every_predicted_position() {
     let table = random_table();
     for phi in [37.0f64, -90.0, 180.0] {
-        let lights = lights(&table, &[(21.0, 0.0), (21.0, phi)], InterpolationMode::CatmullRom);
+        let lights = lights(
+            &table,
+            &[(21.0, 0.0), (21.0, phi)],
+            InterpolationMode::CatmullRom,
+        );
         let grid = evaluate_ray_grids::<f64>(&table, &lights, 7).unwrap();
         let per_light = grid.slots.len() / 2;
         let (sin, cos) = phi.to_radians().sin_cos();
         let rotate = |[x, y]: [f64; 2]| [cos * x - sin * y, sin * x + cos * y];
         for slot in 0..per_light {
             for (a, b) in grid.grid(slot).iter().zip(grid.grid(slot + per_light)) {
-                for (expected, got) in [(rotate(a.sensor_mm), b.sensor_mm), (rotate(a.stop), b.stop)] {
-                    assert!((expected[0] - got[0]).abs() < 1e-12 && (expected[1] - got[1]).abs() < 1e-12);
+                for (expected, got) in
+                    [(rotate(a.sensor_mm), b.sensor_mm), (rotate(a.stop), b.stop)]
+                {
+                    assert!(
+                        (expected[0] - got[0]).abs() < 1e-12
+                            && (expected[1] - got[1]).abs() < 1e-12
+                    );
                 }
                 assert_eq!((a.tau, a.rho), (b.tau, b.rho));
             }
@@ -169,7 +265,15 @@ fn bad_grid_sizes_and_lights_are_errors() {
         let error = evaluate_ray_grids::<f32>(&table, &lights_ok, size).unwrap_err();
         assert!(error.to_string().contains("grid_size"), "{error}");
     }
-    let dark = Light { intensity: -1.0, ..Light::white(5.0, 0.0, 1.0) };
-    let error = prepare_lights(&[dark], &table.header().zone_angles_deg, InterpolationMode::Linear).unwrap_err();
+    let dark = Light {
+        intensity: -1.0,
+        ..Light::white(5.0, 0.0, 1.0)
+    };
+    let error = prepare_lights(
+        &[dark],
+        &table.header().zone_angles_deg,
+        InterpolationMode::Linear,
+    )
+    .unwrap_err();
     assert!(error.to_string().contains("light.intensity"), "{error}");
 }

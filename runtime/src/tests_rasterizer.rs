@@ -20,8 +20,18 @@ const DOMAIN_AREA_MM2: f64 = 320.0;
 
 /// Renders `table` for one white light at (θ, φ) with `intensity` on a `width` × `height`
 /// image of a `sensor_mm` sensor.
-fn render(table: &FlareTable, light: Light, grid: usize, settings: &RenderSettings) -> (HdrImage, RasterStats) {
-    let lights = prepare_lights(&[light], &table.header().zone_angles_deg, InterpolationMode::Linear).unwrap();
+fn render(
+    table: &FlareTable,
+    light: Light,
+    grid: usize,
+    settings: &RenderSettings,
+) -> (HdrImage, RasterStats) {
+    let lights = prepare_lights(
+        &[light],
+        &table.header().zone_angles_deg,
+        InterpolationMode::Linear,
+    )
+    .unwrap();
     let rays = evaluate_ray_grids::<f32>(table, &lights, grid).unwrap();
     let spectral = SpectralWeights::new(&table.header().wavelengths_nm);
     let mut image = HdrImage::black(settings.width, settings.height);
@@ -44,21 +54,43 @@ fn check_flux(outputs: [Vec<Term>; 6], wavelengths: &[f32], theta_deg: f64, tole
     let intensity = 2.0;
     let table = one_ghost(wavelengths, outputs);
     let settings = settings();
-    let (image, stats) = render(&table, Light::white(theta_deg, 0.0, intensity), 24, &settings);
-    assert_eq!(stats.culled + stats.degenerate + stats.folded, 0, "{stats:?}");
+    let (image, stats) = render(
+        &table,
+        Light::white(theta_deg, 0.0, intensity),
+        24,
+        &settings,
+    );
+    assert_eq!(
+        stats.culled + stats.degenerate + stats.folded,
+        0,
+        "{stats:?}"
+    );
     let expected = tau * intensity as f64 * theta_deg.to_radians().cos() * DOMAIN_AREA_MM2;
     let flux = image.total_flux(settings.mapping.pixel_area_mm2() as f64);
     for (channel, value) in flux.iter().enumerate() {
         let error = (value - expected).abs() / expected;
         eprintln!("flux channel {channel}: {value:.6} vs τ·flux {expected:.6}, relative error {error:.2e}");
-        assert!(error < tolerance, "channel {channel}: {value} vs {expected}");
+        assert!(
+            error < tolerance,
+            "channel {channel}: {value} vs {expected}"
+        );
     }
 }
 
 #[test]
 fn an_affine_ghost_conserves_flux_to_float_precision() {
-    check_flux(affine_outputs([5.0, 3.0], [0.0, 0.0], 0.5, 0.01, 0.3), &[550.0], 10.0, 1e-4);
-    check_flux(affine_outputs([-4.5, 2.5], [3.0, -2.0], 0.5, 0.01, 0.3), &[550.0], 0.0, 1e-4);
+    check_flux(
+        affine_outputs([5.0, 3.0], [0.0, 0.0], 0.5, 0.01, 0.3),
+        &[550.0],
+        10.0,
+        1e-4,
+    );
+    check_flux(
+        affine_outputs([-4.5, 2.5], [3.0, -2.0], 0.5, 0.01, 0.3),
+        &[550.0],
+        0.0,
+        1e-4,
+    );
 }
 
 fn curved_outputs() -> [Vec<Term>; 6] {
@@ -79,14 +111,24 @@ fn a_curved_ghost_conserves_flux_in_every_colour_channel() {
 
 #[test]
 fn an_affine_ghost_has_the_analytic_irradiance() {
-    let table = one_ghost(&[550.0], affine_outputs([5.0, 3.0], [0.0, 0.0], 0.5, 0.01, 0.3));
+    let table = one_ghost(
+        &[550.0],
+        affine_outputs([5.0, 3.0], [0.0, 0.0], 0.5, 0.01, 0.3),
+    );
     let (image, _) = render(&table, Light::white(0.0, 0.0, 1.0), 16, &settings());
     let expected = 0.01 * DOMAIN_AREA_MM2 / (10.0 * 6.0);
     let centre = image.pixel(144, 96);
     for channel in 0..3 {
-        assert!((centre[channel] as f64 - expected).abs() < 1e-5 * expected, "{centre:?} vs {expected}");
+        assert!(
+            (centre[channel] as f64 - expected).abs() < 1e-5 * expected,
+            "{centre:?} vs {expected}"
+        );
     }
-    assert_eq!(image.pixel(144 + 41, 96), [0.0; 4], "outside the 80 px wide ghost");
+    assert_eq!(
+        image.pixel(144 + 41, 96),
+        [0.0; 4],
+        "outside the 80 px wide ghost"
+    );
 }
 
 #[test]
@@ -120,7 +162,11 @@ fn rays_fade_out_as_rho_reaches_one() {
     let column_of = |x_p: f32| (144.0 + 5.0 * x_p / 0.125) as u32;
     let full = 0.01 * DOMAIN_AREA_MM2 as f32 / 60.0;
     assert!((image.pixel(column_of(-0.5), 96)[0] - full).abs() < 1e-5 * full);
-    assert_eq!(image.pixel(column_of(0.8), 96)[0], 0.0, "ρ = 1.06 is clipped");
+    assert_eq!(
+        image.pixel(column_of(0.8), 96)[0],
+        0.0,
+        "ρ = 1.06 is clipped"
+    );
     let fading = image.pixel(column_of(0.68), 96)[0];
     assert!(fading > 0.0 && fading < full, "ρ = 0.976 fades: {fading}");
 }
@@ -130,18 +176,33 @@ fn a_polygonal_iris_cuts_the_ghost_into_its_shape() {
     let outputs = affine_outputs([8.0, 8.0], [0.0, 0.0], 1.2, 0.01, 0.2);
     let table = one_ghost(&[550.0], outputs);
     let mut settings = settings();
-    settings.iris = Iris::Polygon { blades: 6, rotation_deg: 0.0, roundness: 0.0 };
+    settings.iris = Iris::Polygon {
+        blades: 6,
+        rotation_deg: 0.0,
+        roundness: 0.0,
+    };
     let (image, _) = render(&table, Light::white(0.0, 0.0, 1.0), 48, &settings);
     let pixel_at_stop = |radius: f32, angle_deg: f32| {
         let (sin, cos) = angle_deg.to_radians().sin_cos();
         let [x_p, y_p] = [radius * cos / 1.2, radius * sin / 1.2];
-        image.pixel((144.0 + 8.0 * x_p / 0.125) as u32, (96.0 - 8.0 * y_p / 0.125) as u32)[0]
+        image.pixel(
+            (144.0 + 8.0 * x_p / 0.125) as u32,
+            (96.0 - 8.0 * y_p / 0.125) as u32,
+        )[0]
     };
     let full = 0.01 * DOMAIN_AREA_MM2 as f32 / 256.0;
     for k in 0..6 {
         let vertex = 60.0 * k as f32;
-        assert!((pixel_at_stop(0.93, vertex) - full).abs() < 1e-3 * full, "towards vertex {vertex}°");
-        assert_eq!(pixel_at_stop(0.93, vertex + 30.0), 0.0, "beyond edge {}°", vertex + 30.0);
+        assert!(
+            (pixel_at_stop(0.93, vertex) - full).abs() < 1e-3 * full,
+            "towards vertex {vertex}°"
+        );
+        assert_eq!(
+            pixel_at_stop(0.93, vertex + 30.0),
+            0.0,
+            "beyond edge {}°",
+            vertex + 30.0
+        );
     }
     settings.iris = Iris::Round;
     let (round, _) = render(&table, Light::white(0.0, 0.0, 1.0), 48, &settings);
@@ -151,16 +212,25 @@ fn a_polygonal_iris_cuts_the_ghost_into_its_shape() {
 #[test]
 fn a_ghost_collapsing_to_a_point_is_clamped_and_counted() {
     let tau = 0.01;
-    let table = one_ghost(&[550.0], affine_outputs([1e-4, 1e-4], [1.0, 1.0], 0.5, tau, 0.2));
+    let table = one_ghost(
+        &[550.0],
+        affine_outputs([1e-4, 1e-4], [1.0, 1.0], 0.5, tau, 0.2),
+    );
     let settings = settings();
     let (image, stats) = render(&table, Light::white(0.0, 0.0, 1.0), 16, &settings);
     assert_eq!(stats.degenerate, 15 * 15, "{stats:?}");
     let cell_flux = tau as f64 * DOMAIN_AREA_MM2 / 225.0;
     let ceiling = cell_flux / settings.min_quad_area_mm2() as f64;
     let brightest = image.pixels.iter().map(|p| p[0]).fold(0.0f32, f32::max) as f64;
-    assert!(brightest <= ceiling * (1.0 + 1e-5), "{brightest} above the clamp {ceiling}");
+    assert!(
+        brightest <= ceiling * (1.0 + 1e-5),
+        "{brightest} above the clamp {ceiling}"
+    );
     let flux = image.total_flux(settings.mapping.pixel_area_mm2() as f64)[0];
-    assert!(flux <= tau as f64 * DOMAIN_AREA_MM2 * (1.0 + 1e-5), "{flux}");
+    assert!(
+        flux <= tau as f64 * DOMAIN_AREA_MM2 * (1.0 + 1e-5),
+        "{flux}"
+    );
 }
 
 #[test]
@@ -168,7 +238,12 @@ fn a_fold_through_the_grid_is_counted_and_bounded() {
     let outputs = [
         vec![(X, 0.3)],
         vec![(Y, 0.3)],
-        vec![([2, 0, 0, 0], 3.0), ([1, 1, 0, 0], 6.0), ([0, 2, 0, 0], 3.0), (ONE, -3.0)],
+        vec![
+            ([2, 0, 0, 0], 3.0),
+            ([1, 1, 0, 0], 6.0),
+            ([0, 2, 0, 0], 3.0),
+            (ONE, -3.0),
+        ],
         vec![(X, 3.0), (Y, -3.0)],
         vec![(ONE, 0.01)],
         vec![(ONE, 0.2)],
@@ -184,19 +259,33 @@ fn a_fold_through_the_grid_is_counted_and_bounded() {
 
 #[test]
 fn white_light_through_a_neutral_ghost_is_white() {
-    let table = one_ghost(&[450.0, 500.0, 550.0, 600.0, 650.0], affine_outputs([5.0, 3.0], [0.0, 0.0], 0.5, 0.01, 0.3));
+    let table = one_ghost(
+        &[450.0, 500.0, 550.0, 600.0, 650.0],
+        affine_outputs([5.0, 3.0], [0.0, 0.0], 0.5, 0.01, 0.3),
+    );
     let (image, _) = render(&table, Light::white(0.0, 0.0, 1.0), 16, &settings());
     let [r, g, b, _] = image.pixel(144, 96);
-    assert!((r - g).abs() < 3e-3 * g && (b - g).abs() < 3e-3 * g, "{r} {g} {b}");
+    assert!(
+        (r - g).abs() < 3e-3 * g && (b - g).abs() < 3e-3 * g,
+        "{r} {g} {b}"
+    );
 }
 
 #[test]
 fn a_ghost_outside_the_frame_draws_nothing_and_wrong_sizes_are_errors() {
-    let table = one_ghost(&[550.0], affine_outputs([5.0, 3.0], [100.0, 0.0], 0.5, 0.01, 0.3));
+    let table = one_ghost(
+        &[550.0],
+        affine_outputs([5.0, 3.0], [100.0, 0.0], 0.5, 0.01, 0.3),
+    );
     let (image, stats) = render(&table, Light::white(0.0, 0.0, 1.0), 8, &settings());
     assert!(stats.drawn > 0);
     assert!(image.pixels.iter().all(|p| *p == [0.0; 4]));
-    let lights = prepare_lights(&[Light::white(0.0, 0.0, 1.0)], &table.header().zone_angles_deg, InterpolationMode::Linear).unwrap();
+    let lights = prepare_lights(
+        &[Light::white(0.0, 0.0, 1.0)],
+        &table.header().zone_angles_deg,
+        InterpolationMode::Linear,
+    )
+    .unwrap();
     let rays = evaluate_ray_grids::<f32>(&table, &lights, 8).unwrap();
     let mut small = HdrImage::black(10, 10);
     let spectral = SpectralWeights::new(&[550.0]);

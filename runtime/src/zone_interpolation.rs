@@ -84,7 +84,12 @@ pub fn zone_weights(
             [1.0 - fraction, fraction, 0.0, 0.0],
         ),
         InterpolationMode::CatmullRom => (
-            [lower.saturating_sub(1), lower, upper, (upper + 1).min(count - 1)],
+            [
+                lower.saturating_sub(1),
+                lower,
+                upper,
+                (upper + 1).min(count - 1),
+            ],
             catmull_rom_weights(fraction),
         ),
     };

@@ -4,17 +4,24 @@
 //!
 //! Stated tolerances: f32 within the a-priori bound of `flarefit_runtime::precision_bound`
 //! of f64 (measured errors printed in output units); GPU within 2 × that bound of CPU f32;
-//! GPU image: under 1% of lit pixels differ by more than 1% from the CPU mirror's. GPU
-//! tests skip with a message when no adapter exists, unless FLAREFIT_REQUIRE_GPU=1.
+//! GPU image: under 1% of lit pixels differ by more than 1% from the CPU mirror's (plus
+//! 2⁻¹¹ per overlapping layer on an RGBA16F target). Sensor positions of f32 and f64 agree
+//! within 1 µm. GPU tests skip with a message when no adapter exists, unless FLAREFIT_REQUIRE_GPU=1.
 
 use std::sync::OnceLock;
 
 use flarefit::fitting::{fit_lens, FitProgress};
 use flarefit::lens_argument::resolve_lens_argument;
 use flarefit_runtime::cpu_rasterizer::rasterize_ray_grids;
-use flarefit_runtime::gpu::{read_texture, request_headless_gpu, GpuFlareRenderer, GpuFrameReadback, GpuRendererConfig, HeadlessGpu};
+use flarefit_runtime::gpu::{
+    read_texture, request_headless_gpu, GpuFlareRenderer, GpuFrameReadback, GpuRendererConfig,
+    HeadlessGpu,
+};
 use flarefit_runtime::precision_bound::f32_error_bound;
-use flarefit_runtime::{evaluate_ray_grids, prepare_lights, FlareTable, HdrImage, InterpolationMode, Iris, Light, RaySample, RenderSettings};
+use flarefit_runtime::{
+    evaluate_ray_grids, prepare_lights, FlareTable, HdrImage, InterpolationMode, Iris, Light,
+    RaySample, RenderSettings,
+};
 use flarefit_schemas::coefficient_table::OUTPUT_NAMES;
 use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
 
@@ -22,14 +29,26 @@ fn fitted_table() -> &'static FlareTable {
     static TABLE: OnceLock<FlareTable> = OnceLock::new();
     TABLE.get_or_init(|| {
         let mut config = FitConfig::quick_preset();
-        config.zones = ZoneConfig { min_deg: 0.0, max_deg: 12.0, count: 3 };
+        config.zones = ZoneConfig {
+            min_deg: 0.0,
+            max_deg: 12.0,
+            count: 3,
+        };
         config.wavelengths_nm = vec![480.0, 620.0];
         config.grid = 24;
         config.probe_grid = 24;
         config.search.selection_zones = 3;
         config.search.selection_samples = 400;
         let lens = resolve_lens_argument("heliar-tronnier").unwrap();
-        let (table, _) = fit_lens(&lens.file, lens.position.as_deref(), &lens.system, &config, None, &FitProgress::hidden()).unwrap();
+        let (table, _) = fit_lens(
+            &lens.file,
+            lens.position.as_deref(),
+            &lens.system,
+            &config,
+            None,
+            &FitProgress::hidden(),
+        )
+        .unwrap();
         FlareTable::new(table).unwrap()
     })
 }
@@ -46,14 +65,32 @@ fn gpu_or_skip() -> Option<HeadlessGpu> {
     }
 }
 
+fn scientific(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| format!("{v:.2e}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 fn outputs(ray: &RaySample<f32>) -> [f32; 6] {
-    [ray.stop[0], ray.stop[1], ray.sensor_mm[0], ray.sensor_mm[1], ray.tau, ray.rho]
+    [
+        ray.stop[0],
+        ray.stop[1],
+        ray.sensor_mm[0],
+        ray.sensor_mm[1],
+        ray.tau,
+        ray.rho,
+    ]
 }
 
 const LIGHTS: [(f64, f64); 3] = [(0.0, 0.0), (7.3, 40.0), (12.0, -75.0)];
 
 fn lights() -> Vec<Light> {
-    LIGHTS.iter().map(|&(theta, phi)| Light::white(theta, phi, 1.0)).collect()
+    LIGHTS
+        .iter()
+        .map(|&(theta, phi)| Light::white(theta, phi, 1.0))
+        .collect()
 }
 
 #[test]
@@ -67,19 +104,40 @@ fn cpu_f32_matches_f64_within_the_stated_bound_on_every_ghost() {
         let mut largest = [0.0f64; 6];
         let mut worst_ratio = 0.0f64;
         for (slot_index, slot) in grid64.slots.iter().enumerate() {
-            let bound = f32_error_bound(&table.ghosts()[slot.ghost], &table.structures()[slot.ghost], &prepared[slot.light].weights, slot.wavelength);
+            let bound = f32_error_bound(
+                &table.ghosts()[slot.ghost],
+                &table.structures()[slot.ghost],
+                &prepared[slot.light].weights,
+                slot.wavelength,
+            );
             for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
-                let exact = [b.stop[0], b.stop[1], b.sensor_mm[0], b.sensor_mm[1], b.tau, b.rho];
+                let exact = [
+                    b.stop[0],
+                    b.stop[1],
+                    b.sensor_mm[0],
+                    b.sensor_mm[1],
+                    b.tau,
+                    b.rho,
+                ];
                 for (output, (x, y)) in outputs(a).iter().zip(exact).enumerate() {
                     let error = (*x as f64 - y).abs();
-                    assert!(error <= bound[output], "{mode:?} ghost {:?} {}: {error} above {}", table.ghosts()[slot.ghost].interfaces, OUTPUT_NAMES[output], bound[output]);
+                    assert!(
+                        error <= bound[output],
+                        "{mode:?} ghost {:?} {}: {error} above {}",
+                        table.ghosts()[slot.ghost].interfaces,
+                        OUTPUT_NAMES[output],
+                        bound[output]
+                    );
                     largest[output] = largest[output].max(error);
                     worst_ratio = worst_ratio.max(error / bound[output]);
                 }
             }
         }
-        eprintln!("{mode:?}: largest |f32 − f64| per output {:?}: {largest:.3e}; at most {worst_ratio:.3} of the bound", OUTPUT_NAMES);
-        assert!(largest[2] < 1e-3 && largest[3] < 1e-3, "sensor positions within 1 µm: {largest:?}");
+        eprintln!("{mode:?}: largest |f32 − f64| per output {:?}: {}; at most {worst_ratio:.3} of the bound", OUTPUT_NAMES, scientific(&largest));
+        assert!(
+            largest[2] < 1e-3 && largest[3] < 1e-3,
+            "sensor positions within 1 µm: {largest:?}"
+        );
     }
 }
 
@@ -87,7 +145,12 @@ fn cpu_f32_matches_f64_within_the_stated_bound_on_every_ghost() {
 fn gpu_evaluation_matches_cpu_f32_on_every_ghost() {
     let Some(gpu) = gpu_or_skip() else { return };
     let table = fitted_table();
-    let config = GpuRendererConfig { grid_size: 32, max_lights: 3, target_format: wgpu_format(), interpolation: InterpolationMode::CatmullRom };
+    let config = GpuRendererConfig {
+        grid_size: 32,
+        max_lights: 3,
+        target_format: wgpu_format(&gpu),
+        interpolation: InterpolationMode::CatmullRom,
+    };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config).unwrap();
     let settings = RenderSettings::new(64, 36, [36.0, 24.0]);
     let prepared = renderer.prepare(&gpu.queue, &lights(), &settings).unwrap();
@@ -99,32 +162,82 @@ fn gpu_evaluation_matches_cpu_f32_on_every_ghost() {
     let mut largest = [0.0f64; 6];
     let n = cpu.rays_per_grid();
     for (slot_index, slot) in cpu.slots.iter().enumerate() {
-        let bound = f32_error_bound(&table.ghosts()[slot.ghost], &table.structures()[slot.ghost], &prepared[slot.light].weights, slot.wavelength);
-        for (g, c) in gpu_rays[slot_index * n..(slot_index + 1) * n].iter().zip(cpu.grid(slot_index)) {
+        let bound = f32_error_bound(
+            &table.ghosts()[slot.ghost],
+            &table.structures()[slot.ghost],
+            &prepared[slot.light].weights,
+            slot.wavelength,
+        );
+        for (g, c) in gpu_rays[slot_index * n..(slot_index + 1) * n]
+            .iter()
+            .zip(cpu.grid(slot_index))
+        {
             for (output, (x, y)) in outputs(g).iter().zip(outputs(c)).enumerate() {
                 let difference = (*x as f64 - y as f64).abs();
-                assert!(difference <= 2.0 * bound[output], "ghost {:?} {}: GPU {x} vs CPU {y}", table.ghosts()[slot.ghost].interfaces, OUTPUT_NAMES[output]);
+                assert!(
+                    difference <= 2.0 * bound[output],
+                    "ghost {:?} {}: GPU {x} vs CPU {y}",
+                    table.ghosts()[slot.ghost].interfaces,
+                    OUTPUT_NAMES[output]
+                );
                 largest[output] = largest[output].max(difference);
             }
         }
     }
-    eprintln!("adapter {}: largest |GPU − CPU f32| per output {:?}: {largest:.3e}", gpu.describe(), OUTPUT_NAMES);
+    eprintln!(
+        "adapter {}: largest |GPU − CPU f32| per output {:?}: {}",
+        gpu.describe(),
+        OUTPUT_NAMES,
+        scientific(&largest)
+    );
 }
 
-fn wgpu_format() -> flarefit_runtime::wgpu::TextureFormat {
-    flarefit_runtime::wgpu::TextureFormat::Rgba16Float
+/// Per-pixel relative tolerance: 1%, plus one RGBA16F rounding step (2⁻¹¹) per additive
+/// layer where the target is RGBA16F.
+fn pixel_tolerance(format: flarefit_runtime::wgpu::TextureFormat, layers: f32) -> f32 {
+    match format {
+        flarefit_runtime::wgpu::TextureFormat::Rgba16Float => 0.01 + layers / 2048.0,
+        _ => 0.01,
+    }
+}
+
+/// RGBA32F where the device can blend it (many overlapping ghosts summed in RGBA16F drift by
+/// a few 2⁻¹¹ steps), else RGBA16F.
+fn wgpu_format(gpu: &HeadlessGpu) -> flarefit_runtime::wgpu::TextureFormat {
+    flarefit_runtime::gpu::best_hdr_format(&gpu.device)
 }
 
 #[test]
 fn gpu_image_matches_the_cpu_mirror_on_a_fitted_table() {
     let Some(gpu) = gpu_or_skip() else { return };
     let table = fitted_table();
-    let mut settings = RenderSettings::new(256, 144, [table.header().sensor_width_mm, table.header().sensor_height_mm]);
-    settings.iris = Iris::Polygon { blades: 7, rotation_deg: 10.0, roundness: 0.3 };
-    let config = GpuRendererConfig { grid_size: 32, max_lights: 3, target_format: wgpu_format(), interpolation: InterpolationMode::Linear };
+    let mut settings = RenderSettings::new(
+        256,
+        144,
+        [
+            table.header().sensor_width_mm,
+            table.header().sensor_height_mm,
+        ],
+    );
+    settings.iris = Iris::Polygon {
+        blades: 7,
+        rotation_deg: 10.0,
+        roundness: 0.3,
+    };
+    let config = GpuRendererConfig {
+        grid_size: 32,
+        max_lights: 3,
+        target_format: wgpu_format(&gpu),
+        interpolation: InterpolationMode::Linear,
+    };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config).unwrap();
     let prepared = renderer.prepare(&gpu.queue, &lights(), &settings).unwrap();
-    let target = flarefit_runtime::gpu::create_hdr_target(&gpu.device, settings.width, settings.height, wgpu_format());
+    let target = flarefit_runtime::gpu::create_hdr_target(
+        &gpu.device,
+        settings.width,
+        settings.height,
+        wgpu_format(&gpu),
+    );
     let view = target.create_view(&Default::default());
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     renderer.record_evaluation(&mut encoder);
@@ -134,10 +247,20 @@ fn gpu_image_matches_the_cpu_mirror_on_a_fitted_table() {
     let gpu_stats = renderer.read_stats(&gpu.device, &gpu.queue).unwrap();
     let rays = evaluate_ray_grids::<f32>(table, &prepared, 32).unwrap();
     let mut cpu_image = HdrImage::black(settings.width, settings.height);
-    let cpu_stats = rasterize_ray_grids(&rays, &prepared, renderer.spectral_weights(), &settings, &mut cpu_image).unwrap();
-    let mismatched = gpu_image.mismatched_pixel_fraction(&cpu_image, 0.01);
+    let cpu_stats = rasterize_ray_grids(
+        &rays,
+        &prepared,
+        renderer.spectral_weights(),
+        &settings,
+        &mut cpu_image,
+    )
+    .unwrap();
+    let layers = (prepared.len() * table.ghosts().len() * table.wavelength_count()) as f32;
+    let tolerance = pixel_tolerance(wgpu_format(&gpu), layers);
+    let mismatched = gpu_image.mismatched_pixel_fraction(&cpu_image, tolerance);
     let l1 = gpu_image.relative_l1_difference(&cpu_image);
-    eprintln!("fitted table: GPU vs CPU relative L1 {l1:.2e}, {:.3}% of lit pixels differ by more than 1%; GPU {gpu_stats:?}; CPU {cpu_stats:?}", 100.0 * mismatched);
+    eprintln!("target format {:?}", wgpu_format(&gpu));
+    eprintln!("fitted table: GPU vs CPU relative L1 {l1:.2e}, {:.3}% of lit pixels differ by more than {tolerance:.3}; GPU {gpu_stats:?}; CPU {cpu_stats:?}", 100.0 * mismatched);
     assert_eq!(gpu_stats.quads, cpu_stats.quads);
     assert!(cpu_image.total_flux(1.0)[1] > 0.0, "the frame has ghosts");
     assert!(mismatched < 0.01, "{mismatched}");

@@ -117,17 +117,25 @@ pub fn render_svg(system: &OpticalSystem, path: &RayPath, angle_deg: f64, ray_co
     let _ = writeln!(svg, r##"<polyline points="{}" stroke="#444" stroke-width="3" fill="none"/>"##, canvas.polyline(&sensor));
     // The ray fan across the entrance pupil (or the front aperture for ghosts).
     let theta = angle_deg.to_radians();
-    let pupil = paraxial_properties(system, wavelength_nm).entrance_pupil_radius_mm;
+    let paraxial = paraxial_properties(system, wavelength_nm);
+    let pupil = paraxial.entrance_pupil_radius_mm;
     let reach = if path.ghost.is_some() || !(pupil.is_finite() && pupil > 0.0) {
         system.interfaces[0].semi_aperture_mm
     } else {
-        pupil.min(system.interfaces[0].semi_aperture_mm)
+        pupil
+    };
+    // Centre the fan on the chief ray: it crosses the entrance plane where the line through
+    // the entrance pupil's centre does.
+    let centre = if paraxial.entrance_pupil_z_mm.is_finite() {
+        -(paraxial.entrance_pupil_z_mm - entrance_z) * theta.tan()
+    } else {
+        0.0
     };
     let prepared = PreparedPath::new(system, path, wavelength_nm);
     let colour = if path.ghost.is_some() { "#d9480f" } else { "#2b8a3e" };
     for k in 0..ray_count.max(1) {
         let fraction = if ray_count <= 1 { 0.5 } else { k as f64 / (ray_count - 1) as f64 };
-        let y = reach * (2.0 * fraction - 1.0) * 0.999;
+        let y = centre + reach * (2.0 * fraction - 1.0) * 0.999;
         // Start the ray a little in front of the entrance plane, on the same beam line.
         let start = beam_ray(theta, entrance_z, 0.0, y);
         let origin = start.origin - start.direction * (lead_in / theta.cos().max(0.2));

@@ -19,9 +19,14 @@ use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::{enumerate_ghosts, Ghost, GhostRule};
 use flarefit_runtime::coefficient_interpolation::interpolate_domain;
 use flarefit_runtime::cpu_rasterizer::{rasterize_ray_grids, RasterStats};
+use flarefit_runtime::gpu::{
+    best_hdr_format, create_hdr_target, read_texture, request_headless_gpu, GpuFlareRenderer,
+    GpuFrameReadback, GpuRendererConfig, HeadlessGpu,
+};
 use flarefit_runtime::ray_grid::grid_coordinate;
 use flarefit_runtime::{
-    evaluate_ray_grids, FlareTable, HdrImage, InterpolationMode, Iris, Light, PreparedLight, RayGrid, RayGridSlot, RaySample, RenderSettings, SpectralWeights,
+    evaluate_ray_grids, FlareTable, HdrImage, InterpolationMode, Iris, Light, PreparedLight,
+    RayGrid, RayGridSlot, RaySample, RenderSettings, SpectralWeights,
 };
 use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::coefficient_table::SamplingDomain;
@@ -82,8 +87,16 @@ pub struct RenderArguments {
 
 /// Parses `1920x1080`.
 pub fn parse_resolution(text: &str) -> Result<[u32; 2], String> {
-    let (w, h) = text.split_once(['x', 'X']).ok_or_else(|| format!("`{text}`: expected WIDTHxHEIGHT, like 1920x1080"))?;
-    let parse = |part: &str| part.trim().parse::<u32>().ok().filter(|v| (1..=16384).contains(v)).ok_or_else(|| format!("`{text}`: sizes must be 1 to 16384 pixels"));
+    let (w, h) = text
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{text}`: expected WIDTHxHEIGHT, like 1920x1080"))?;
+    let parse = |part: &str| {
+        part.trim()
+            .parse::<u32>()
+            .ok()
+            .filter(|v| (1..=16384).contains(v))
+            .ok_or_else(|| format!("`{text}`: sizes must be 1 to 16384 pixels"))
+    };
     Ok([parse(w)?, parse(h)?])
 }
 
@@ -93,8 +106,15 @@ pub fn parse_iris(text: &str) -> Result<Iris> {
         return Ok(Iris::Round);
     }
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    let number = |i: usize, default: f32| -> Result<f32> { parts.get(i).map_or(Ok(default), |p| p.parse::<f32>().map_err(|_| anyhow!("--iris `{text}`: `{p}` is not a number"))) };
-    let blades: u32 = parts[0].parse().map_err(|_| anyhow!("--iris `{text}`: expected `round` or BLADES[,ROTATION_DEG[,ROUNDNESS]]"))?;
+    let number = |i: usize, default: f32| -> Result<f32> {
+        parts.get(i).map_or(Ok(default), |p| {
+            p.parse::<f32>()
+                .map_err(|_| anyhow!("--iris `{text}`: `{p}` is not a number"))
+        })
+    };
+    let blades: u32 = parts[0].parse().map_err(|_| {
+        anyhow!("--iris `{text}`: expected `round` or BLADES[,ROTATION_DEG[,ROUNDNESS]]")
+    })?;
     Ok(Iris::Polygon {
         blades,
         rotation_deg: number(1, 0.0)?,
@@ -122,7 +142,11 @@ pub enum GhostSource {
 impl GhostSource {
     /// The source the arguments name.
     pub fn from_arguments(table: Option<&Path>, traced: Option<&str>) -> Result<GhostSource> {
-        let table = table.map(|path| FlareTable::load(path).with_context(|| format!("table `{}`", path.display()))).transpose()?;
+        let table = table
+            .map(|path| {
+                FlareTable::load(path).with_context(|| format!("table `{}`", path.display()))
+            })
+            .transpose()?;
         match (traced, table) {
             (None, None) => bail!("give a TABLE, or --traced LENS"),
             (None, Some(table)) => Ok(GhostSource::Table(table)),
@@ -134,24 +158,54 @@ impl GhostSource {
     pub fn traced(lens: ResolvedLens, table: Option<FlareTable>) -> Result<GhostSource> {
         let (ghosts, wavelengths_nm): (Vec<Ghost>, Vec<f32>) = match &table {
             Some(table) => (
-                table.ghosts().iter().map(|g| Ghost { a: g.interfaces[0] as usize, b: g.interfaces[1] as usize }).collect(),
+                table
+                    .ghosts()
+                    .iter()
+                    .map(|g| Ghost {
+                        a: g.interfaces[0] as usize,
+                        b: g.interfaces[1] as usize,
+                    })
+                    .collect(),
                 table.header().wavelengths_nm.clone(),
             ),
-            None => (enumerate_ghosts(&lens.system, GhostRule::SameSideOfStop), FitConfig::default().wavelengths_nm.iter().map(|&w| w as f32).collect()),
+            None => (
+                enumerate_ghosts(&lens.system, GhostRule::SameSideOfStop),
+                FitConfig::default()
+                    .wavelengths_nm
+                    .iter()
+                    .map(|&w| w as f32)
+                    .collect(),
+            ),
         };
         if let Some(ghost) = ghosts.iter().find(|g| g.a >= lens.system.interface_count()) {
-            bail!("the table's ghost ({},{}) is not a ghost of lens `{}`", ghost.a, ghost.b, lens.system.name);
+            bail!(
+                "the table's ghost ({},{}) is not a ghost of lens `{}`",
+                ghost.a,
+                ghost.b,
+                lens.system.name
+            );
         }
         let wavelengths: Vec<f64> = wavelengths_nm.iter().map(|&w| w as f64).collect();
-        let tracers = ghosts.into_iter().map(|ghost| GhostTracer::new(&lens.system, ghost, &wavelengths)).collect();
-        Ok(GhostSource::Traced { lens: Box::new(lens), tracers, wavelengths_nm, table })
+        let tracers = ghosts
+            .into_iter()
+            .map(|ghost| GhostTracer::new(&lens.system, ghost, &wavelengths))
+            .collect();
+        Ok(GhostSource::Traced {
+            lens: Box::new(lens),
+            tracers,
+            wavelengths_nm,
+            table,
+        })
     }
 
     /// Zone angles the lights are clamped to (a single zone at the light's own angle for an
     /// untabled trace).
     fn zone_angles_deg(&self, incidence_deg: f64) -> Vec<f32> {
         match self {
-            GhostSource::Table(table) | GhostSource::Traced { table: Some(table), .. } => table.header().zone_angles_deg.clone(),
+            GhostSource::Table(table)
+            | GhostSource::Traced {
+                table: Some(table), ..
+            } => table.header().zone_angles_deg.clone(),
             GhostSource::Traced { table: None, .. } => vec![incidence_deg as f32],
         }
     }
@@ -159,7 +213,10 @@ impl GhostSource {
     /// Sensor width and height, mm.
     pub fn sensor_mm(&self) -> [f32; 2] {
         match self {
-            GhostSource::Table(table) => [table.header().sensor_width_mm, table.header().sensor_height_mm],
+            GhostSource::Table(table) => [
+                table.header().sensor_width_mm,
+                table.header().sensor_height_mm,
+            ],
             GhostSource::Traced { lens, .. } => lens.system.sensor_size_mm.map(|v| v as f32),
         }
     }
@@ -175,7 +232,10 @@ impl GhostSource {
     /// The angle range of a sheet: the table's zones, else 0 to `last_deg`.
     pub fn sweep_range_deg(&self, last_deg: Option<f64>) -> [f64; 2] {
         match self {
-            GhostSource::Table(table) | GhostSource::Traced { table: Some(table), .. } => table.header().zone_range_deg.map(|a| a as f64),
+            GhostSource::Table(table)
+            | GhostSource::Traced {
+                table: Some(table), ..
+            } => table.header().zone_range_deg.map(|a| a as f64),
             GhostSource::Traced { table: None, .. } => [0.0, last_deg.unwrap_or(30.0)],
         }
     }
@@ -186,19 +246,41 @@ impl GhostSource {
             flarefit_runtime::LightDirection::Angles { incidence_deg, .. } => incidence_deg,
             _ => 0.0,
         };
-        Ok(PreparedLight::new(light, &self.zone_angles_deg(incidence), mode)?)
+        Ok(PreparedLight::new(
+            light,
+            &self.zone_angles_deg(incidence),
+            mode,
+        )?)
     }
 
     /// The ray grids of one light on the CPU (f32).
     pub fn ray_grid(&self, light: &PreparedLight, grid: usize) -> Result<RayGrid<f32>> {
         match self {
-            GhostSource::Table(table) => Ok(evaluate_ray_grids::<f32>(table, std::slice::from_ref(light), grid)?),
-            GhostSource::Traced { lens, tracers, table, .. } => {
+            GhostSource::Table(table) => Ok(evaluate_ray_grids::<f32>(
+                table,
+                std::slice::from_ref(light),
+                grid,
+            )?),
+            GhostSource::Traced {
+                lens,
+                tracers,
+                table,
+                ..
+            } => {
                 flarefit_runtime::cpu_evaluator::check_grid_size(grid)?;
                 let front = lens.system.interfaces[0].semi_aperture_mm as f32;
-                let aperture = SamplingDomain { x_min_mm: -front, x_max_mm: front, y_min_mm: -front, y_max_mm: front };
+                let aperture = SamplingDomain {
+                    x_min_mm: -front,
+                    x_max_mm: front,
+                    y_min_mm: -front,
+                    y_max_mm: front,
+                };
                 let domains: Vec<SamplingDomain> = match table {
-                    Some(table) => table.ghosts().iter().map(|g| interpolate_domain(g, &light.weights)).collect(),
+                    Some(table) => table
+                        .ghosts()
+                        .iter()
+                        .map(|g| interpolate_domain(g, &light.weights))
+                        .collect(),
                     None => vec![aperture; tracers.len()],
                 };
                 Ok(traced_ray_grid(tracers, &domains, light, grid))
@@ -210,7 +292,12 @@ impl GhostSource {
 /// The exact tracer's ray grids of one light, `domains[g]` for ghost `g`, laid out like the
 /// evaluator's: rays without outputs (missed, totally reflected) get NaN positions, which
 /// cull their quads.
-pub fn traced_ray_grid(tracers: &[GhostTracer], domains: &[SamplingDomain], light: &PreparedLight, grid: usize) -> RayGrid<f32> {
+pub fn traced_ray_grid(
+    tracers: &[GhostTracer],
+    domains: &[SamplingDomain],
+    light: &PreparedLight,
+    grid: usize,
+) -> RayGrid<f32> {
     let theta = light.angles.incidence_rad;
     let [cos, sin] = light.rotation();
     let rotate = |[x, y]: [f64; 2]| [(cos * x - sin * y) as f32, (sin * x + cos * y) as f32];
@@ -222,10 +309,16 @@ pub fn traced_ray_grid(tracers: &[GhostTracer], domains: &[SamplingDomain], ligh
             let mut slots = Vec::new();
             let mut samples = Vec::with_capacity(tracer.paths.len() * grid * grid);
             for (wavelength, path) in tracer.paths.iter().enumerate() {
-                slots.push(RayGridSlot { light: 0, ghost, wavelength, domain: *domain });
+                slots.push(RayGridSlot {
+                    light: 0,
+                    ghost,
+                    wavelength,
+                    domain: *domain,
+                });
                 for row in 0..grid {
                     for column in 0..grid {
-                        let [x, y] = domain.denormalize(grid_coordinate(column, grid), grid_coordinate(row, grid));
+                        let [x, y] = domain
+                            .denormalize(grid_coordinate(column, grid), grid_coordinate(row, grid));
                         let trace = path.trace(beam_ray(theta, tracer.entrance_z_mm, x, y));
                         samples.push(match trace.outputs {
                             Some(o) => RaySample {
@@ -234,7 +327,12 @@ pub fn traced_ray_grid(tracers: &[GhostTracer], domains: &[SamplingDomain], ligh
                                 tau: o.transmittance as f32,
                                 rho: o.relative_radius as f32,
                             },
-                            None => RaySample { sensor_mm: [f32::NAN; 2], stop: [f32::NAN; 2], tau: 0.0, rho: f32::INFINITY },
+                            None => RaySample {
+                                sensor_mm: [f32::NAN; 2],
+                                stop: [f32::NAN; 2],
+                                tau: 0.0,
+                                rho: f32::INFINITY,
+                            },
                         });
                     }
                 }
@@ -242,7 +340,11 @@ pub fn traced_ray_grid(tracers: &[GhostTracer], domains: &[SamplingDomain], ligh
             (slots, samples)
         })
         .collect();
-    let mut result = RayGrid { grid_size: grid, slots: Vec::new(), samples: Vec::new() };
+    let mut result = RayGrid {
+        grid_size: grid,
+        slots: Vec::new(),
+        samples: Vec::new(),
+    };
     for (slots, samples) in per_ghost {
         result.slots.extend(slots);
         result.samples.extend(samples);
@@ -261,26 +363,122 @@ pub struct RenderedFrame {
 }
 
 /// Renders one light of `source` on the CPU.
-pub fn render_on_cpu(source: &GhostSource, light: &Light, mode: InterpolationMode, grid: usize, settings: &RenderSettings) -> Result<RenderedFrame> {
+pub fn render_on_cpu(
+    source: &GhostSource,
+    light: &Light,
+    mode: InterpolationMode,
+    grid: usize,
+    settings: &RenderSettings,
+) -> Result<RenderedFrame> {
     let prepared = source.prepare(light, mode)?;
     let rays = source.ray_grid(&prepared, grid)?;
     let spectral = SpectralWeights::new(&source.wavelengths_nm());
     let mut image = HdrImage::black(settings.width, settings.height);
-    let stats = rasterize_ray_grids(&rays, std::slice::from_ref(&prepared), &spectral, settings, &mut image)?;
-    Ok(RenderedFrame { image, stats, light: prepared })
+    let stats = rasterize_ray_grids(
+        &rays,
+        std::slice::from_ref(&prepared),
+        &spectral,
+        settings,
+        &mut image,
+    )?;
+    Ok(RenderedFrame {
+        image,
+        stats,
+        light: prepared,
+    })
+}
+
+/// The GPU path: the table uploaded once to a headless device, each frame evaluated and
+/// rasterized there and read back.
+pub struct GpuFrameRenderer {
+    gpu: HeadlessGpu,
+    renderer: GpuFlareRenderer,
+    format: flarefit_runtime::wgpu::TextureFormat,
+}
+
+impl GpuFrameRenderer {
+    /// Uploads the table of `source` (the exact tracer renders on the CPU mirror only).
+    pub fn new(
+        source: &GhostSource,
+        grid: usize,
+        mode: InterpolationMode,
+    ) -> Result<GpuFrameRenderer> {
+        let GhostSource::Table(table) = source else {
+            bail!("--gpu renders tables; --traced renders through the CPU mirror of the rasterizer (use --cpu)");
+        };
+        let gpu = pollster::block_on(request_headless_gpu())?
+            .ok_or_else(|| anyhow!("--gpu: wgpu found no adapter"))?;
+        eprintln!("flarefit render: GPU {}", gpu.describe());
+        let format = best_hdr_format(&gpu.device);
+        let config = GpuRendererConfig {
+            grid_size: grid,
+            max_lights: 1,
+            target_format: format,
+            interpolation: mode,
+        };
+        let renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
+        Ok(GpuFrameRenderer {
+            gpu,
+            renderer,
+            format,
+        })
+    }
+
+    /// Renders one light at `settings`' size.
+    pub fn render(&mut self, light: &Light, settings: &RenderSettings) -> Result<RenderedFrame> {
+        let prepared =
+            self.renderer
+                .prepare(&self.gpu.queue, std::slice::from_ref(light), settings)?;
+        let target = create_hdr_target(
+            &self.gpu.device,
+            settings.width,
+            settings.height,
+            self.format,
+        );
+        let view = target.create_view(&Default::default());
+        let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
+        self.renderer.record_evaluation(&mut encoder);
+        self.renderer
+            .record_rasterization(&mut encoder, &view, true);
+        self.gpu.queue.submit([encoder.finish()]);
+        let image = read_texture(&self.gpu.device, &self.gpu.queue, &target)?;
+        let stats = self
+            .renderer
+            .read_stats(&self.gpu.device, &self.gpu.queue)?;
+        Ok(RenderedFrame {
+            image,
+            stats,
+            light: prepared[0],
+        })
+    }
 }
 
 /// Runs `flarefit render`.
 pub fn run(arguments: &RenderArguments) -> Result<()> {
     let start = Instant::now();
-    let source = GhostSource::from_arguments(arguments.table.as_deref(), arguments.traced.as_deref())?;
-    let mode = if arguments.cubic { InterpolationMode::CatmullRom } else { InterpolationMode::Linear };
+    let source =
+        GhostSource::from_arguments(arguments.table.as_deref(), arguments.traced.as_deref())?;
+    let mode = if arguments.cubic {
+        InterpolationMode::CatmullRom
+    } else {
+        InterpolationMode::Linear
+    };
     let angles: Vec<f64> = if arguments.sheet {
         let count = arguments.sheet_count.max(1);
         let [first, last] = source.sweep_range_deg(arguments.angle);
-        (0..count).map(|i| if count == 1 { first } else { first + (last - first) * i as f64 / (count - 1) as f64 }).collect()
+        (0..count)
+            .map(|i| {
+                if count == 1 {
+                    first
+                } else {
+                    first + (last - first) * i as f64 / (count - 1) as f64
+                }
+            })
+            .collect()
     } else {
-        vec![arguments.angle.ok_or_else(|| anyhow!("give --angle DEG (or --sheet)"))?]
+        vec![arguments
+            .angle
+            .ok_or_else(|| anyhow!("give --angle DEG (or --sheet)"))?]
     };
     let columns = (angles.len() as f64).sqrt().ceil() as u32;
     let rows = (angles.len() as u32).div_ceil(columns);
@@ -290,12 +488,17 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
     settings.iris = parse_iris(&arguments.iris)?;
     settings.validate()?;
     let mut sheet = HdrImage::black(width, height);
-    if arguments.gpu {
-        bail!("--gpu: the GPU path of `flarefit render` is not built yet; use --cpu");
-    }
+    let mut gpu = if arguments.gpu {
+        Some(GpuFrameRenderer::new(&source, arguments.grid, mode)?)
+    } else {
+        None
+    };
     for (index, angle) in angles.iter().enumerate() {
         let light = Light::white(*angle, arguments.azimuth, arguments.intensity);
-        let frame = render_on_cpu(&source, &light, mode, arguments.grid, &settings)?;
+        let frame = match gpu.as_mut() {
+            Some(gpu) => gpu.render(&light, &settings)?,
+            None => render_on_cpu(&source, &light, mode, arguments.grid, &settings)?,
+        };
         if let Some(clamp) = frame.light.clamp {
             eprintln!("flarefit render: angle {:.3}° is outside the table's zones {:.3}–{:.3}°; clamped to {:.3}°", clamp.requested_deg, clamp.range_deg[0], clamp.range_deg[1], clamp.used_deg);
         }
@@ -305,7 +508,15 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
         paste(&mut sheet, &frame.image, column * tile[0], row * tile[1]);
     }
     write_image(&sheet, &arguments.out, arguments.exposure)?;
-    println!("wrote {} ({}x{}, {} frame{}) in {:.2} s", arguments.out.display(), width, height, angles.len(), if angles.len() == 1 { "" } else { "s" }, start.elapsed().as_secs_f64());
+    println!(
+        "wrote {} ({}x{}, {} frame{}) in {:.2} s",
+        arguments.out.display(),
+        width,
+        height,
+        angles.len(),
+        if angles.len() == 1 { "" } else { "s" },
+        start.elapsed().as_secs_f64()
+    );
     Ok(())
 }
 
@@ -320,11 +531,17 @@ fn paste(sheet: &mut HdrImage, tile: &HdrImage, x: u32, y: u32) {
 
 /// Writes `image` as PNG or EXR by the extension of `path`, atomically.
 pub fn write_image(image: &HdrImage, path: &Path, exposure: Option<f32>) -> Result<()> {
-    let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+    let extension = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
     let bytes = match extension.as_deref() {
         Some("png") => png_bytes(image, exposure.unwrap_or_else(|| automatic_exposure(image)))?,
         Some("exr") => exr_bytes(image)?,
-        _ => bail!("--out `{}`: the file name must end in .png or .exr", path.display()),
+        _ => bail!(
+            "--out `{}`: the file name must end in .png or .exr",
+            path.display()
+        ),
     };
     write_atomically(path, &bytes).with_context(|| format!("writing `{}`", path.display()))
 }
@@ -337,7 +554,12 @@ fn luminance(pixel: &[f32; 4]) -> f32 {
 /// The exposure that maps the 99th percentile of lit pixels' luminance to 1 (1 for a
 /// black image).
 pub fn automatic_exposure(image: &HdrImage) -> f32 {
-    let mut lit: Vec<f32> = image.pixels.iter().map(luminance).filter(|&l| l > 0.0 && l.is_finite()).collect();
+    let mut lit: Vec<f32> = image
+        .pixels
+        .iter()
+        .map(luminance)
+        .filter(|&l| l > 0.0 && l.is_finite())
+        .collect();
     if lit.is_empty() {
         return 1.0;
     }
@@ -364,7 +586,8 @@ pub fn png_bytes(image: &HdrImage, exposure: f32) -> Result<Vec<u8>> {
             rgb.push((srgb_encode(mapped.clamp(0.0, 1.0)) * 255.0).round() as u8);
         }
     }
-    let buffer = image::RgbImage::from_raw(image.width, image.height, rgb).ok_or_else(|| anyhow!("image buffer size"))?;
+    let buffer = image::RgbImage::from_raw(image.width, image.height, rgb)
+        .ok_or_else(|| anyhow!("image buffer size"))?;
     let mut bytes = Vec::new();
     buffer.write_to(&mut Cursor::new(&mut bytes), image::ImageFormat::Png)?;
     Ok(bytes)

@@ -67,7 +67,11 @@ pub struct GpuFlareRenderer {
 
 impl GpuFlareRenderer {
     /// Uploads `table` and builds the pipelines on `device`.
-    pub fn new(device: &wgpu::Device, table: &FlareTable, config: GpuRendererConfig) -> Result<GpuFlareRenderer, RuntimeError> {
+    pub fn new(
+        device: &wgpu::Device,
+        table: &FlareTable,
+        config: GpuRendererConfig,
+    ) -> Result<GpuFlareRenderer, RuntimeError> {
         check_grid_size(config.grid_size)?;
         if config.max_lights == 0 {
             return Err(RuntimeError::setting("max_lights", 0, "must be at least 1"));
@@ -84,41 +88,102 @@ impl GpuFlareRenderer {
             ("ghosts × wavelengths", slots),
             ("lights", lights),
             ("workgroups of one grid", (n * n).div_ceil(WORKGROUP as u64)),
-            ("workgroups of one ghost's coefficients", (uploaded.largest_ghost_block as u64).div_ceil(WORKGROUP as u64)),
+            (
+                "workgroups of one ghost's coefficients",
+                (uploaded.largest_ghost_block as u64).div_ceil(WORKGROUP as u64),
+            ),
         ];
         for (what, value) in dispatch_checks {
             if value > MAX_WORKGROUPS as u64 {
-                return Err(RuntimeError::GpuCapacity { what: what.to_string(), value, limit: MAX_WORKGROUPS as u64 });
+                return Err(RuntimeError::GpuCapacity {
+                    what: what.to_string(),
+                    value,
+                    limit: MAX_WORKGROUPS as u64,
+                });
             }
         }
         let sizes = [
             ("ray buffer bytes", lights * slots * n * n * RAY_BYTES),
-            ("quad gain buffer bytes", lights * slots * (n - 1) * (n - 1) * 4),
-            ("blended coefficient bytes", lights * uploaded.blended_stride as u64 * 4),
+            (
+                "quad gain buffer bytes",
+                lights * slots * (n - 1) * (n - 1) * 4,
+            ),
+            (
+                "blended coefficient bytes",
+                lights * uploaded.blended_stride as u64 * 4,
+            ),
         ];
         let limit = (limits.max_storage_buffer_binding_size as u64).min(limits.max_buffer_size);
         for (what, value) in sizes {
             if value > limit {
-                return Err(RuntimeError::GpuCapacity { what: what.to_string(), value, limit });
+                return Err(RuntimeError::GpuCapacity {
+                    what: what.to_string(),
+                    value,
+                    limit,
+                });
             }
         }
         let storage = |label: &str, size: u64, extra: wgpu::BufferUsages| {
-            device.create_buffer(&wgpu::BufferDescriptor { label: Some(label), size: size.max(16), usage: wgpu::BufferUsages::STORAGE | extra, mapped_at_creation: false })
+            device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size: size.max(16),
+                usage: wgpu::BufferUsages::STORAGE | extra,
+                mapped_at_creation: false,
+            })
         };
         let copy = wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
-        let frame = device.create_buffer(&wgpu::BufferDescriptor { label: Some("flarefit frame"), size: std::mem::size_of::<FrameUniform>() as u64, usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST, mapped_at_creation: false });
-        let raster = device.create_buffer(&wgpu::BufferDescriptor { label: Some("flarefit raster"), size: std::mem::size_of::<RasterUniform>() as u64, usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST, mapped_at_creation: false });
-        let light_buffer = storage("flarefit lights", lights * std::mem::size_of::<LightParameters>() as u64, wgpu::BufferUsages::COPY_DST);
+        let frame = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("flarefit frame"),
+            size: std::mem::size_of::<FrameUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let raster = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("flarefit raster"),
+            size: std::mem::size_of::<RasterUniform>() as u64,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        });
+        let light_buffer = storage(
+            "flarefit lights",
+            lights * std::mem::size_of::<LightParameters>() as u64,
+            wgpu::BufferUsages::COPY_DST,
+        );
         let spectral = SpectralWeights::new(&table.header().wavelengths_nm);
-        let spectral_words: Vec<[f32; 4]> = spectral.rgb.iter().map(|c| [c[0], c[1], c[2], 0.0]).collect();
-        let spectral_rgb = device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some("flarefit spectral weights"), contents: bytemuck::cast_slice(&spectral_words), usage: wgpu::BufferUsages::STORAGE });
-        let blended = storage("flarefit blended coefficients", lights * uploaded.blended_stride as u64 * 4, copy);
-        let blended_domains = storage("flarefit blended domains", lights * ghost_count as u64 * 16, copy);
+        let spectral_words: Vec<[f32; 4]> = spectral
+            .rgb
+            .iter()
+            .map(|c| [c[0], c[1], c[2], 0.0])
+            .collect();
+        let spectral_rgb = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("flarefit spectral weights"),
+            contents: bytemuck::cast_slice(&spectral_words),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let blended = storage(
+            "flarefit blended coefficients",
+            lights * uploaded.blended_stride as u64 * 4,
+            copy,
+        );
+        let blended_domains = storage(
+            "flarefit blended domains",
+            lights * ghost_count as u64 * 16,
+            copy,
+        );
         let rays = storage("flarefit rays", lights * slots * n * n * RAY_BYTES, copy);
-        let gains = storage("flarefit quad gains", lights * slots * (n - 1) * (n - 1) * 4, copy);
+        let gains = storage(
+            "flarefit quad gains",
+            lights * slots * (n - 1) * (n - 1) * 4,
+            copy,
+        );
         let counters = storage("flarefit quad counters", 5 * 4, copy);
 
-        let module = |label: &str, source: &'static str| device.create_shader_module(wgpu::ShaderModuleDescriptor { label: Some(label), source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)) });
+        let module = |label: &str, source: &'static str| {
+            device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label: Some(label),
+                source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(source)),
+            })
+        };
         let compute = |label: &str, source: &'static str| {
             let shader = module(label, source);
             device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
@@ -130,16 +195,33 @@ impl GpuFlareRenderer {
                 cache: None,
             })
         };
-        let interpolation_pipeline = compute("flarefit coefficient interpolation", shader_sources::COEFFICIENT_INTERPOLATION);
-        let evaluation_pipeline = compute("flarefit grid evaluation", shader_sources::GRID_EVALUATION);
+        let interpolation_pipeline = compute(
+            "flarefit coefficient interpolation",
+            shader_sources::COEFFICIENT_INTERPOLATION,
+        );
+        let evaluation_pipeline =
+            compute("flarefit grid evaluation", shader_sources::GRID_EVALUATION);
         let quad_pipeline = compute("flarefit quad setup", shader_sources::QUAD_SETUP);
         let raster_shader = module("flarefit ghost raster", shader_sources::GHOST_RASTER);
-        let additive = wgpu::BlendComponent { src_factor: wgpu::BlendFactor::One, dst_factor: wgpu::BlendFactor::One, operation: wgpu::BlendOperation::Add };
+        let additive = wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::One,
+            dst_factor: wgpu::BlendFactor::One,
+            operation: wgpu::BlendOperation::Add,
+        };
         let raster_pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
             label: Some("flarefit ghost raster"),
             layout: None,
-            vertex: wgpu::VertexState { module: &raster_shader, entry_point: Some("vertex_main"), compilation_options: Default::default(), buffers: &[] },
-            primitive: wgpu::PrimitiveState { topology: wgpu::PrimitiveTopology::TriangleList, cull_mode: None, ..Default::default() },
+            vertex: wgpu::VertexState {
+                module: &raster_shader,
+                entry_point: Some("vertex_main"),
+                compilation_options: Default::default(),
+                buffers: &[],
+            },
+            primitive: wgpu::PrimitiveState {
+                topology: wgpu::PrimitiveTopology::TriangleList,
+                cull_mode: None,
+                ..Default::default()
+            },
             depth_stencil: None,
             multisample: wgpu::MultisampleState::default(),
             fragment: Some(wgpu::FragmentState {
@@ -148,7 +230,10 @@ impl GpuFlareRenderer {
                 compilation_options: Default::default(),
                 targets: &[Some(wgpu::ColorTargetState {
                     format: config.target_format,
-                    blend: Some(wgpu::BlendState { color: additive, alpha: additive }),
+                    blend: Some(wgpu::BlendState {
+                        color: additive,
+                        alpha: additive,
+                    }),
                     write_mask: wgpu::ColorWrites::ALL,
                 })],
             }),
@@ -156,14 +241,65 @@ impl GpuFlareRenderer {
             cache: None,
         });
         let group = |label: &str, layout: wgpu::BindGroupLayout, buffers: &[&wgpu::Buffer]| {
-            let entries: Vec<wgpu::BindGroupEntry> = buffers.iter().enumerate().map(|(binding, buffer)| wgpu::BindGroupEntry { binding: binding as u32, resource: buffer.as_entire_binding() }).collect();
-            device.create_bind_group(&wgpu::BindGroupDescriptor { label: Some(label), layout: &layout, entries: &entries })
+            let entries: Vec<wgpu::BindGroupEntry> = buffers
+                .iter()
+                .enumerate()
+                .map(|(binding, buffer)| wgpu::BindGroupEntry {
+                    binding: binding as u32,
+                    resource: buffer.as_entire_binding(),
+                })
+                .collect();
+            device.create_bind_group(&wgpu::BindGroupDescriptor {
+                label: Some(label),
+                layout: &layout,
+                entries: &entries,
+            })
         };
         let t = &uploaded;
-        let interpolation_group = group("flarefit interpolation", interpolation_pipeline.get_bind_group_layout(0), &[&frame, &light_buffer, &t.ghost_words, &t.coefficients, &t.domains, &blended, &blended_domains]);
-        let evaluation_group = group("flarefit evaluation", evaluation_pipeline.get_bind_group_layout(0), &[&frame, &light_buffer, &t.ghost_words, &t.monomials, &t.term_monomials, &blended, &rays]);
-        let quad_group = group("flarefit quad setup", quad_pipeline.get_bind_group_layout(0), &[&frame, &rays, &gains, &counters]);
-        let raster_group = group("flarefit raster", raster_pipeline.get_bind_group_layout(0), &[&frame, &raster, &light_buffer, &rays, &gains, &blended_domains, &spectral_rgb]);
+        let interpolation_group = group(
+            "flarefit interpolation",
+            interpolation_pipeline.get_bind_group_layout(0),
+            &[
+                &frame,
+                &light_buffer,
+                &t.ghost_words,
+                &t.coefficients,
+                &t.domains,
+                &blended,
+                &blended_domains,
+            ],
+        );
+        let evaluation_group = group(
+            "flarefit evaluation",
+            evaluation_pipeline.get_bind_group_layout(0),
+            &[
+                &frame,
+                &light_buffer,
+                &t.ghost_words,
+                &t.monomials,
+                &t.term_monomials,
+                &blended,
+                &rays,
+            ],
+        );
+        let quad_group = group(
+            "flarefit quad setup",
+            quad_pipeline.get_bind_group_layout(0),
+            &[&frame, &rays, &gains, &counters],
+        );
+        let raster_group = group(
+            "flarefit raster",
+            raster_pipeline.get_bind_group_layout(0),
+            &[
+                &frame,
+                &raster,
+                &light_buffer,
+                &rays,
+                &gains,
+                &blended_domains,
+                &spectral_rgb,
+            ],
+        );
         Ok(GpuFlareRenderer {
             table: uploaded,
             config,
@@ -196,10 +332,19 @@ impl GpuFlareRenderer {
     /// Resolves `lights` (at most `max_lights`; angles outside the zones are clamped and
     /// reported in the result) and writes this frame's parameters with `queue`; `settings`
     /// must describe the texture later drawn into.
-    pub fn prepare(&mut self, queue: &wgpu::Queue, lights: &[Light], settings: &RenderSettings) -> Result<Vec<PreparedLight>, RuntimeError> {
+    pub fn prepare(
+        &mut self,
+        queue: &wgpu::Queue,
+        lights: &[Light],
+        settings: &RenderSettings,
+    ) -> Result<Vec<PreparedLight>, RuntimeError> {
         settings.validate()?;
         if lights.len() > self.config.max_lights {
-            return Err(RuntimeError::setting("lights", lights.len(), format!("more than max_lights = {}", self.config.max_lights)));
+            return Err(RuntimeError::setting(
+                "lights",
+                lights.len(),
+                format!("more than max_lights = {}", self.config.max_lights),
+            ));
         }
         let prepared = prepare_lights(lights, &self.zone_angles_deg, self.config.interpolation)?;
         let parameters: Vec<LightParameters> = prepared
@@ -260,10 +405,17 @@ impl GpuFlareRenderer {
         let n = self.config.grid_size as u32;
         let slots = self.ghost_count * self.wavelength_count;
         let groups = |count: u32| count.div_ceil(WORKGROUP);
-        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("flarefit evaluation"), timestamp_writes: None });
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("flarefit evaluation"),
+            timestamp_writes: None,
+        });
         pass.set_pipeline(&self.interpolation_pipeline);
         pass.set_bind_group(0, &self.interpolation_group, &[]);
-        pass.dispatch_workgroups(groups(self.table.largest_ghost_block as u32).max(1), self.ghost_count, self.active_lights);
+        pass.dispatch_workgroups(
+            groups(self.table.largest_ghost_block as u32).max(1),
+            self.ghost_count,
+            self.active_lights,
+        );
         pass.set_pipeline(&self.evaluation_pipeline);
         pass.set_bind_group(0, &self.evaluation_group, &[]);
         pass.dispatch_workgroups(groups(n * n), slots, self.active_lights);
@@ -275,11 +427,28 @@ impl GpuFlareRenderer {
     /// Records stage 4 into `encoder`: every quad drawn additively into `target` (of the
     /// configured format and the size given to [`GpuFlareRenderer::prepare`]), cleared to
     /// black first when `clear` is set.
-    pub fn record_rasterization(&self, encoder: &mut wgpu::CommandEncoder, target: &wgpu::TextureView, clear: bool) {
-        let load = if clear { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load };
+    pub fn record_rasterization(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        clear: bool,
+    ) {
+        let load = if clear {
+            wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT)
+        } else {
+            wgpu::LoadOp::Load
+        };
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("flarefit ghosts"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment { view: target, depth_slice: None, resolve_target: None, ops: wgpu::Operations { load, store: wgpu::StoreOp::Store } })],
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: target,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load,
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
             depth_stencil_attachment: None,
             timestamp_writes: None,
             occlusion_query_set: None,
@@ -289,7 +458,8 @@ impl GpuFlareRenderer {
             return;
         }
         let cells = self.config.grid_size as u32 - 1;
-        let instances = self.active_lights * self.ghost_count * self.wavelength_count * cells * cells;
+        let instances =
+            self.active_lights * self.ghost_count * self.wavelength_count * cells * cells;
         pass.set_pipeline(&self.raster_pipeline);
         pass.set_bind_group(0, &self.raster_group, &[]);
         pass.draw(0..6, 0..instances);
@@ -301,6 +471,11 @@ impl GpuFlareRenderer {
         &self.rays
     }
 
+    /// The quad gain buffer: 1 / sensor area (mm⁻²) per quad, 0 when culled.
+    pub fn gain_buffer(&self) -> &wgpu::Buffer {
+        &self.gains
+    }
+
     /// The quad counters: quads, drawn, degenerate, folded, culled (5 × u32).
     pub fn counter_buffer(&self) -> &wgpu::Buffer {
         &self.counters
@@ -309,7 +484,12 @@ impl GpuFlareRenderer {
     /// Bytes of the rays of the lights of the last [`GpuFlareRenderer::prepare`].
     pub fn active_ray_bytes(&self) -> u64 {
         let n = self.config.grid_size as u64;
-        self.active_lights as u64 * self.ghost_count as u64 * self.wavelength_count as u64 * n * n * RAY_BYTES
+        self.active_lights as u64
+            * self.ghost_count as u64
+            * self.wavelength_count as u64
+            * n
+            * n
+            * RAY_BYTES
     }
 
     /// The configuration.

@@ -30,12 +30,17 @@ impl GpuTable {
     /// Flattens and uploads `table`.
     pub fn upload(device: &wgpu::Device, table: &FlareTable) -> Result<GpuTable, RuntimeError> {
         if table.ghosts().is_empty() {
-            return Err(RuntimeError::setting("table.ghosts", 0, "the GPU renderer needs at least one ghost"));
+            return Err(RuntimeError::setting(
+                "table.ghosts",
+                0,
+                "the GPU renderer needs at least one ghost",
+            ));
         }
         let wavelengths = table.wavelength_count();
         let zones = table.header().zone_count();
         let mut words = Vec::with_capacity(table.ghosts().len() * GHOST_WORDS);
-        let (mut coefficients, mut domains, mut monomials, mut term_monomials) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+        let (mut coefficients, mut domains, mut monomials, mut term_monomials) =
+            (Vec::new(), Vec::new(), Vec::new(), Vec::new());
         let (mut blended_stride, mut largest_ghost_block) = (0usize, 0usize);
         for (ghost, structure) in table.ghosts().iter().zip(table.structures()) {
             if structure.monomials.len() > MAX_GPU_MONOMIALS {
@@ -59,7 +64,12 @@ impl GpuTable {
             entry[14] = domains.len() as u32;
             words.extend_from_slice(&entry);
             coefficients.extend_from_slice(&ghost.coefficients);
-            domains.extend(ghost.domains.iter().map(|d| [d.x_min_mm, d.x_max_mm, d.y_min_mm, d.y_max_mm]));
+            domains.extend(
+                ghost
+                    .domains
+                    .iter()
+                    .map(|d| [d.x_min_mm, d.x_max_mm, d.y_min_mm, d.y_max_mm]),
+            );
             monomials.extend(structure.monomials.iter().map(|m| u32::from_le_bytes(*m)));
             term_monomials.extend(structure.term_monomials.iter().map(|&t| t as u32));
             let block = wavelengths * structure.total_terms();
@@ -79,7 +89,10 @@ impl GpuTable {
             coefficients: storage("flarefit coefficients", bytemuck::cast_slice(&coefficients)),
             domains: storage("flarefit domains", bytemuck::cast_slice(&domains)),
             monomials: storage("flarefit monomials", bytemuck::cast_slice(&monomials)),
-            term_monomials: storage("flarefit term monomials", bytemuck::cast_slice(&term_monomials)),
+            term_monomials: storage(
+                "flarefit term monomials",
+                bytemuck::cast_slice(&term_monomials),
+            ),
             blended_stride,
             largest_ghost_block,
         })

@@ -17,7 +17,10 @@ impl HeadlessGpu {
     /// `NAME (BACKEND, DEVICE TYPE, DRIVER)`.
     pub fn describe(&self) -> String {
         let info = &self.adapter_info;
-        format!("{} ({:?}, {:?}, {} {})", info.name, info.backend, info.device_type, info.driver, info.driver_info)
+        format!(
+            "{} ({:?}, {:?}, {} {})",
+            info.name, info.backend, info.device_type, info.driver, info.driver_info
+        )
     }
 }
 
@@ -25,7 +28,13 @@ impl HeadlessGpu {
 /// `Ok(None)` when wgpu finds no adapter at all.
 pub async fn request_headless_gpu() -> Result<Option<HeadlessGpu>, RuntimeError> {
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
-    let adapter = match instance.request_adapter(&wgpu::RequestAdapterOptions { power_preference: wgpu::PowerPreference::HighPerformance, ..Default::default() }).await {
+    let adapter = match instance
+        .request_adapter(&wgpu::RequestAdapterOptions {
+            power_preference: wgpu::PowerPreference::HighPerformance,
+            ..Default::default()
+        })
+        .await
+    {
         Ok(adapter) => adapter,
         Err(_) => return Ok(None),
     };
@@ -38,5 +47,9 @@ pub async fn request_headless_gpu() -> Result<Option<HeadlessGpu>, RuntimeError>
         })
         .await
         .map_err(|error| RuntimeError::Gpu(format!("request_device: {error}")))?;
-    Ok(Some(HeadlessGpu { device, queue, adapter_info: adapter.get_info() }))
+    Ok(Some(HeadlessGpu {
+        device,
+        queue,
+        adapter_info: adapter.get_info(),
+    }))
 }

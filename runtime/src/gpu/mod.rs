@@ -14,6 +14,7 @@
 mod flare_renderer;
 mod gpu_layout;
 mod gpu_table;
+mod hdr_target;
 mod headless;
 mod readback;
 pub mod shader_sources;
@@ -23,5 +24,6 @@ mod tests_gpu;
 
 pub use flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
 pub use gpu_table::MAX_GPU_MONOMIALS;
+pub use hdr_target::{best_hdr_format, create_hdr_target};
 pub use headless::{request_headless_gpu, HeadlessGpu};
 pub use readback::{read_buffer, read_texture, GpuFrameReadback};

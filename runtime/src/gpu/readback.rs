@@ -9,9 +9,22 @@ use crate::runtime_error::RuntimeError;
 use super::flare_renderer::GpuFlareRenderer;
 
 /// The bytes `offset..offset + size` of `buffer` (which needs `COPY_SRC`).
-pub fn read_buffer(device: &wgpu::Device, queue: &wgpu::Queue, buffer: &wgpu::Buffer, offset: u64, size: u64) -> Result<Vec<u8>, RuntimeError> {
-    let staging = device.create_buffer(&wgpu::BufferDescriptor { label: Some("flarefit readback"), size, usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST, mapped_at_creation: false });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("flarefit readback") });
+pub fn read_buffer(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    buffer: &wgpu::Buffer,
+    offset: u64,
+    size: u64,
+) -> Result<Vec<u8>, RuntimeError> {
+    let staging = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("flarefit readback"),
+        size,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("flarefit readback"),
+    });
     encoder.copy_buffer_to_buffer(buffer, offset, &staging, 0, size);
     queue.submit([encoder.finish()]);
     map_and_copy(device, &staging)
@@ -19,15 +32,23 @@ pub fn read_buffer(device: &wgpu::Device, queue: &wgpu::Queue, buffer: &wgpu::Bu
 
 fn map_and_copy(device: &wgpu::Device, staging: &wgpu::Buffer) -> Result<Vec<u8>, RuntimeError> {
     let (sender, receiver) = std::sync::mpsc::channel();
-    staging.slice(..).map_async(wgpu::MapMode::Read, move |result| {
-        let _ = sender.send(result);
-    });
-    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|error| RuntimeError::Gpu(format!("poll: {error}")))?;
+    staging
+        .slice(..)
+        .map_async(wgpu::MapMode::Read, move |result| {
+            let _ = sender.send(result);
+        });
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|error| RuntimeError::Gpu(format!("poll: {error}")))?;
     receiver
         .recv()
         .map_err(|_| RuntimeError::Gpu("map_async callback never ran".into()))?
         .map_err(|error| RuntimeError::Gpu(format!("map_async: {error}")))?;
-    let bytes = staging.slice(..).get_mapped_range().to_vec();
+    let bytes = staging
+        .slice(..)
+        .get_mapped_range()
+        .map_err(|error| RuntimeError::Gpu(format!("get_mapped_range: {error}")))?
+        .to_vec();
     staging.unmap();
     Ok(bytes)
 }
@@ -35,45 +56,119 @@ fn map_and_copy(device: &wgpu::Device, staging: &wgpu::Buffer) -> Result<Vec<u8>
 /// What a frame left on the GPU, read back.
 pub trait GpuFrameReadback {
     /// The rays of the last prepared lights, in [`crate::RayGrid`] order.
-    fn read_rays(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<RaySample<f32>>, RuntimeError>;
+    fn read_rays(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<RaySample<f32>>, RuntimeError>;
     /// The quad counts of the last evaluation.
-    fn read_stats(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<RasterStats, RuntimeError>;
+    fn read_stats(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<RasterStats, RuntimeError>;
 }
 
 impl GpuFrameReadback for GpuFlareRenderer {
-    fn read_rays(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<RaySample<f32>>, RuntimeError> {
+    fn read_rays(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<RaySample<f32>>, RuntimeError> {
         let size = self.active_ray_bytes();
         if size == 0 {
             return Ok(Vec::new());
         }
         let bytes = read_buffer(device, queue, self.ray_buffer(), 0, size)?;
-        let floats: Vec<f32> = bytes.chunks_exact(4).map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]])).collect();
-        Ok(floats.chunks_exact(6).map(|r| RaySample { sensor_mm: [r[0], r[1]], stop: [r[2], r[3]], tau: r[4], rho: r[5] }).collect())
+        let floats: Vec<f32> = bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+            .collect();
+        Ok(floats
+            .chunks_exact(6)
+            .map(|r| RaySample {
+                sensor_mm: [r[0], r[1]],
+                stop: [r[2], r[3]],
+                tau: r[4],
+                rho: r[5],
+            })
+            .collect())
     }
 
-    fn read_stats(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<RasterStats, RuntimeError> {
+    fn read_stats(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<RasterStats, RuntimeError> {
         let bytes = read_buffer(device, queue, self.counter_buffer(), 0, 20)?;
-        let word = |i: usize| u32::from_le_bytes([bytes[4 * i], bytes[4 * i + 1], bytes[4 * i + 2], bytes[4 * i + 3]]) as u64;
-        Ok(RasterStats { quads: word(0), drawn: word(1), degenerate: word(2), folded: word(3), culled: word(4) })
+        let word = |i: usize| {
+            u32::from_le_bytes([
+                bytes[4 * i],
+                bytes[4 * i + 1],
+                bytes[4 * i + 2],
+                bytes[4 * i + 3],
+            ]) as u64
+        };
+        Ok(RasterStats {
+            quads: word(0),
+            drawn: word(1),
+            degenerate: word(2),
+            folded: word(3),
+            culled: word(4),
+        })
     }
 }
 
 /// The RGBA texture `texture` (`Rgba16Float` or `Rgba32Float`, usage `COPY_SRC`) as an
 /// image.
-pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::Texture) -> Result<HdrImage, RuntimeError> {
+pub fn read_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+) -> Result<HdrImage, RuntimeError> {
     let (width, height) = (texture.width(), texture.height());
     let texel_bytes = match texture.format() {
         wgpu::TextureFormat::Rgba16Float => 8u32,
         wgpu::TextureFormat::Rgba32Float => 16u32,
-        other => return Err(RuntimeError::setting("texture.format", format!("{other:?}"), "read back supports Rgba16Float and Rgba32Float")),
+        other => {
+            return Err(RuntimeError::setting(
+                "texture.format",
+                format!("{other:?}"),
+                "read back supports Rgba16Float and Rgba32Float",
+            ))
+        }
     };
-    let row_bytes = (width * texel_bytes).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let staging = device.create_buffer(&wgpu::BufferDescriptor { label: Some("flarefit texture readback"), size: row_bytes as u64 * height as u64, usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST, mapped_at_creation: false });
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("flarefit texture readback") });
+    let row_bytes = (width * texel_bytes).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+        * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let staging = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("flarefit texture readback"),
+        size: row_bytes as u64 * height as u64,
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
+        label: Some("flarefit texture readback"),
+    });
     encoder.copy_texture_to_buffer(
-        wgpu::TexelCopyTextureInfo { texture, mip_level: 0, origin: wgpu::Origin3d::ZERO, aspect: wgpu::TextureAspect::All },
-        wgpu::TexelCopyBufferInfo { buffer: &staging, layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row_bytes), rows_per_image: Some(height) } },
-        wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer: &staging,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(row_bytes),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
     );
     queue.submit([encoder.finish()]);
     let bytes = map_and_copy(device, &staging)?;
@@ -82,10 +177,16 @@ pub fn read_texture(device: &wgpu::Device, queue: &wgpu::Queue, texture: &wgpu::
         for column in 0..width as usize {
             let start = row * row_bytes as usize + column * texel_bytes as usize;
             let texel = &bytes[start..start + texel_bytes as usize];
-            image.pixels[row * width as usize + column] = std::array::from_fn(|c| match texel_bytes {
-                8 => f16_to_f32(u16::from_le_bytes([texel[2 * c], texel[2 * c + 1]])),
-                _ => f32::from_le_bytes([texel[4 * c], texel[4 * c + 1], texel[4 * c + 2], texel[4 * c + 3]]),
-            });
+            image.pixels[row * width as usize + column] =
+                std::array::from_fn(|c| match texel_bytes {
+                    8 => f16_to_f32(u16::from_le_bytes([texel[2 * c], texel[2 * c + 1]])),
+                    _ => f32::from_le_bytes([
+                        texel[4 * c],
+                        texel[4 * c + 1],
+                        texel[4 * c + 2],
+                        texel[4 * c + 3],
+                    ]),
+                });
         }
     }
     Ok(image)

@@ -1,7 +1,8 @@
 //! The WGSL source of each GPU stage, compiled into the crate.
 
 /// Stage 1: coefficient and domain interpolation between zones.
-pub const COEFFICIENT_INTERPOLATION: &str = include_str!("../../shaders/coefficient_interpolation.wgsl");
+pub const COEFFICIENT_INTERPOLATION: &str =
+    include_str!("../../shaders/coefficient_interpolation.wgsl");
 /// Stage 2: ray grid evaluation.
 pub const GRID_EVALUATION: &str = include_str!("../../shaders/grid_evaluation.wgsl");
 /// Stage 3: quad gains and counts.
@@ -24,10 +25,14 @@ mod tests {
     #[test]
     fn every_shader_parses_and_validates_with_naga() {
         for (name, source) in ALL {
-            let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|error| panic!("{name}: {}", error.emit_to_string(source)));
-            naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
-                .validate(&module)
-                .unwrap_or_else(|error| panic!("{name}: {error:?}"));
+            let module = naga::front::wgsl::parse_str(source)
+                .unwrap_or_else(|error| panic!("{name}: {}", error.emit_to_string(source)));
+            naga::valid::Validator::new(
+                naga::valid::ValidationFlags::all(),
+                naga::valid::Capabilities::empty(),
+            )
+            .validate(&module)
+            .unwrap_or_else(|error| panic!("{name}: {error:?}"));
         }
     }
 }

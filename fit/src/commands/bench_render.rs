@@ -1,0 +1,219 @@
+//! `flarefit bench render [TABLE...]`: per-frame GPU time split into evaluation (stages 1–3)
+//! and rasterization (stage 4) at 1920×1080 with 64² and 128² grids, on the adapter wgpu
+//! finds (named), for heliar-tronnier, itoh-zoom@mid and canon-zoom@long; and CPU evaluation
+//! ns/ray (f32, f64) next to the exact tracer's ns/ray for the same rays, single thread.
+//!
+//! A lens without a TABLE given is fitted in-process with a small timing config (5 zones,
+//! 24² grid): its term structure is what timing depends on. Times are wall clock around a
+//! submit and a blocking poll, averaged over `--frames`; software adapters (llvmpipe) are
+//! good for ratios only.
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use flarefit_runtime::gpu::{
+    best_hdr_format, create_hdr_target, request_headless_gpu, GpuFlareRenderer, GpuRendererConfig,
+    HeadlessGpu,
+};
+use flarefit_runtime::wgpu;
+use flarefit_runtime::{
+    evaluate_ray_grids, FlareTable, InterpolationMode, Light, PreparedLight, RenderSettings,
+};
+use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
+
+use super::render_command::GhostSource;
+use crate::fitting::{fit_lens, FitProgress};
+use crate::lens_argument::resolve_lens_argument;
+
+/// The lenses of the benchmark.
+pub const BENCH_LENSES: [&str; 3] = ["heliar-tronnier", "itoh-zoom@mid", "canon-zoom@long"];
+
+/// The small config of tables fitted only for timing.
+pub fn timing_config() -> FitConfig {
+    let mut config = FitConfig::quick_preset();
+    config.zones = ZoneConfig {
+        min_deg: 0.0,
+        max_deg: 40.0,
+        count: 5,
+    };
+    config.grid = 24;
+    config.probe_grid = 24;
+    config.search.selection_zones = 3;
+    config.search.selection_samples = 400;
+    config
+}
+
+/// Runs the benchmark over `tables` (matched to the lenses by lens name and position) and
+/// `frames` frames per measurement.
+pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
+    let frames = frames.max(1);
+    let loaded: Vec<FlareTable> = tables
+        .iter()
+        .map(|p| FlareTable::load(p).with_context(|| format!("table `{}`", p.display())))
+        .collect::<Result<_>>()?;
+    let gpu = pollster::block_on(request_headless_gpu())?;
+    match &gpu {
+        Some(gpu) => println!("adapter: {}", gpu.describe()),
+        None => println!("adapter: none found (GPU columns skipped)"),
+    }
+    println!(
+        "{:<18} {:>6} {:>5} {:>12} {:>12} {:>12}",
+        "lens", "ghosts", "grid", "GPU eval ms", "GPU rast ms", "frame ms"
+    );
+    let mut cpu_rows = Vec::new();
+    for lens_name in BENCH_LENSES {
+        let lens = resolve_lens_argument(lens_name)?;
+        let table = match loaded.iter().find(|t| {
+            t.header().lens_name == lens.file.name && t.header().lens_position == lens.position
+        }) {
+            Some(table) => table.clone(),
+            None => {
+                let start = Instant::now();
+                let (table, _) = fit_lens(
+                    &lens.file,
+                    lens.position.as_deref(),
+                    &lens.system,
+                    &timing_config(),
+                    None,
+                    &FitProgress::hidden(),
+                )?;
+                eprintln!(
+                    "bench render: fitted a timing table for {lens_name} in {:.1} s",
+                    start.elapsed().as_secs_f64()
+                );
+                FlareTable::new(table)?
+            }
+        };
+        let range = table.header().zone_range_deg;
+        let light = Light::white(0.5 * (range[0] + range[1]) as f64, 30.0, 1.0);
+        for grid in [64usize, 128] {
+            let cells = match &gpu {
+                Some(gpu) => match time_gpu(gpu, &table, &light, grid, frames) {
+                    Ok([eval, raster]) => [
+                        format!("{eval:.2}"),
+                        format!("{raster:.2}"),
+                        format!("{:.2}", eval + raster),
+                    ],
+                    Err(error) => [format!("skipped: {error}"), String::new(), String::new()],
+                },
+                None => ["-".into(), "-".into(), "-".into()],
+            };
+            println!(
+                "{:<18} {:>6} {:>5} {:>12} {:>12} {:>12}",
+                lens_name,
+                table.ghosts().len(),
+                format!("{grid}²"),
+                cells[0],
+                cells[1],
+                cells[2]
+            );
+        }
+        cpu_rows.push((lens_name, time_cpu(&table, lens, &light, frames)?));
+    }
+    println!();
+    println!(
+        "{:<18} {:>14} {:>14} {:>16} {:>18}",
+        "lens", "CPU f32 ns/ray", "CPU f64 ns/ray", "tracer ns/ray", "tracer / CPU f32"
+    );
+    for (lens_name, [f32_ns, f64_ns, tracer_ns]) in cpu_rows {
+        println!(
+            "{:<18} {:>14.1} {:>14.1} {:>16.1} {:>18.1}",
+            lens_name,
+            f32_ns,
+            f64_ns,
+            tracer_ns,
+            tracer_ns / f32_ns
+        );
+    }
+    Ok(())
+}
+
+/// Mean milliseconds per frame of evaluation and of rasterization at 1920×1080.
+fn time_gpu(
+    gpu: &HeadlessGpu,
+    table: &FlareTable,
+    light: &Light,
+    grid: usize,
+    frames: usize,
+) -> Result<[f64; 2]> {
+    let format = best_hdr_format(&gpu.device);
+    let config = GpuRendererConfig {
+        grid_size: grid,
+        max_lights: 1,
+        target_format: format,
+        interpolation: InterpolationMode::Linear,
+    };
+    let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
+    let settings = RenderSettings::new(
+        1920,
+        1080,
+        [
+            table.header().sensor_width_mm,
+            table.header().sensor_height_mm,
+        ],
+    );
+    renderer.prepare(&gpu.queue, std::slice::from_ref(light), &settings)?;
+    let target = create_hdr_target(&gpu.device, 1920, 1080, format);
+    let view = target.create_view(&Default::default());
+    let run = |record: &dyn Fn(&mut wgpu::CommandEncoder)| -> Result<f64> {
+        let start = Instant::now();
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        record(&mut encoder);
+        gpu.queue.submit([encoder.finish()]);
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| anyhow::anyhow!("poll: {e}"))?;
+        Ok(start.elapsed().as_secs_f64() * 1e3)
+    };
+    let evaluate = |encoder: &mut wgpu::CommandEncoder| renderer.record_evaluation(encoder);
+    let rasterize =
+        |encoder: &mut wgpu::CommandEncoder| renderer.record_rasterization(encoder, &view, true);
+    run(&evaluate)?;
+    run(&rasterize)?;
+    let (mut eval, mut raster) = (0.0, 0.0);
+    for _ in 0..frames {
+        eval += run(&evaluate)?;
+        raster += run(&rasterize)?;
+    }
+    Ok([eval / frames as f64, raster / frames as f64])
+}
+
+/// ns/ray of the CPU evaluator in f32 and f64 (64² grid) and of the exact tracer over the
+/// same domains and grid, all single thread.
+fn time_cpu(
+    table: &FlareTable,
+    lens: crate::lens_argument::ResolvedLens,
+    light: &Light,
+    frames: usize,
+) -> Result<[f64; 3]> {
+    let grid = 64;
+    let prepared = PreparedLight::new(
+        light,
+        &table.header().zone_angles_deg,
+        InterpolationMode::Linear,
+    )?;
+    let rays = (table.ghosts().len() * table.wavelength_count() * grid * grid) as f64;
+    let time = |f: &dyn Fn() -> Result<()>| -> Result<f64> {
+        let start = Instant::now();
+        for _ in 0..frames {
+            f()?;
+        }
+        Ok(start.elapsed().as_secs_f64() * 1e9 / (frames as f64 * rays))
+    };
+    let lights = std::slice::from_ref(&prepared);
+    let f32_ns = time(&|| {
+        evaluate_ray_grids::<f32>(table, lights, grid)
+            .map(drop)
+            .map_err(Into::into)
+    })?;
+    let f64_ns = time(&|| {
+        evaluate_ray_grids::<f64>(table, lights, grid)
+            .map(drop)
+            .map_err(Into::into)
+    })?;
+    let source = GhostSource::traced(lens, Some(table.clone()))?;
+    let single = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let tracer_ns = single.install(|| time(&|| source.ray_grid(&prepared, grid).map(drop)))?;
+    Ok([f32_ns, f64_ns, tracer_ns])
+}
