@@ -141,7 +141,9 @@ pub fn parse_pair<T: std::str::FromStr>(text: &str) -> Result<[T; 2], String> {
             a.parse().map_err(|_| format!("`{a}` is not a number"))?,
             b.parse().map_err(|_| format!("`{b}` is not a number"))?,
         ]),
-        _ => Err(format!("`{text}`: expected two comma-separated numbers, like 3,1")),
+        _ => Err(format!(
+            "`{text}`: expected two comma-separated numbers, like 3,1"
+        )),
     }
 }
 
@@ -149,11 +151,15 @@ pub fn parse_pair<T: std::str::FromStr>(text: &str) -> Result<[T; 2], String> {
 pub fn parse_triple(text: &str) -> Result<[f64; 3], String> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     if parts.len() != 3 {
-        return Err(format!("`{text}`: expected three comma-separated numbers, like 0,5,-10"));
+        return Err(format!(
+            "`{text}`: expected three comma-separated numbers, like 0,5,-10"
+        ));
     }
     let mut out = [0.0; 3];
     for (slot, part) in out.iter_mut().zip(parts) {
-        let value: f64 = part.parse().map_err(|_| format!("`{part}` is not a number"))?;
+        let value: f64 = part
+            .parse()
+            .map_err(|_| format!("`{part}` is not a number"))?;
         if !value.is_finite() {
             return Err(format!("`{part}` is not finite"));
         }

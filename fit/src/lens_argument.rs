@@ -19,7 +19,13 @@ pub struct ResolvedLens {
 /// Resolves `text` (`canon-zoom@long`, `path/to/lens.toml`).
 pub fn resolve_lens_argument(text: &str) -> Result<ResolvedLens> {
     let reference = LensReference::parse(text).map_err(anyhow::Error::msg)?;
-    let (file, position) = resolve_lens_reference(&reference).map_err(|e| anyhow::anyhow!("{e}"))?;
-    let system = OpticalSystem::from_lens_file(&file, position.as_deref()).with_context(|| format!("lens `{text}`"))?;
-    Ok(ResolvedLens { file, position, system })
+    let (file, position) =
+        resolve_lens_reference(&reference).map_err(|e| anyhow::anyhow!("{e}"))?;
+    let system = OpticalSystem::from_lens_file(&file, position.as_deref())
+        .with_context(|| format!("lens `{text}`"))?;
+    Ok(ResolvedLens {
+        file,
+        position,
+        system,
+    })
 }

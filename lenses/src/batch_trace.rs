@@ -59,7 +59,12 @@ pub fn trace_rays(path: &PreparedPath, rays: &[Ray]) -> Vec<RayTrace> {
 
 /// Traces a collimated beam at `theta_rad` through every point of `grid` on the entrance
 /// plane z = `entrance_z_mm`. Row-major: index = row × n + column (row along y).
-pub fn trace_beam_grid(path: &PreparedPath, theta_rad: f64, entrance_z_mm: f64, grid: &EntranceGrid) -> Vec<RayTrace> {
+pub fn trace_beam_grid(
+    path: &PreparedPath,
+    theta_rad: f64,
+    entrance_z_mm: f64,
+    grid: &EntranceGrid,
+) -> Vec<RayTrace> {
     let n = grid.samples_per_side;
     (0..grid.len())
         .into_par_iter()

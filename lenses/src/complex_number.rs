@@ -33,7 +33,14 @@ impl Complex {
         let modulus = self.norm_squared().sqrt();
         let re = ((modulus + self.re) * 0.5).max(0.0).sqrt();
         let im_magnitude = ((modulus - self.re) * 0.5).max(0.0).sqrt();
-        Complex::new(re, if self.im < 0.0 { -im_magnitude } else { im_magnitude })
+        Complex::new(
+            re,
+            if self.im < 0.0 {
+                -im_magnitude
+            } else {
+                im_magnitude
+            },
+        )
     }
 
     /// e^(i·phase) · exp(−decay) for z = phase + i·decay: exp(i z).
@@ -60,7 +67,10 @@ impl Sub for Complex {
 impl Mul for Complex {
     type Output = Complex;
     fn mul(self, o: Complex) -> Complex {
-        Complex::new(self.re * o.re - self.im * o.im, self.re * o.im + self.im * o.re)
+        Complex::new(
+            self.re * o.re - self.im * o.im,
+            self.re * o.im + self.im * o.re,
+        )
     }
 }
 
@@ -88,7 +98,11 @@ mod tests {
 
     #[test]
     fn square_root_squares_back() {
-        for z in [Complex::new(3.0, 4.0), Complex::new(-2.0, 0.0), Complex::new(0.5, -1.5)] {
+        for z in [
+            Complex::new(3.0, 4.0),
+            Complex::new(-2.0, 0.0),
+            Complex::new(0.5, -1.5),
+        ] {
             let r = z.sqrt();
             let back = r * r;
             assert!((back.re - z.re).abs() < 1e-12 && (back.im - z.im).abs() < 1e-12);

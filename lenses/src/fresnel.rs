@@ -32,7 +32,12 @@ fn cosine_in_layer(n_sin: f64, n_layer: f64) -> Complex {
 
 /// Amplitude reflection coefficients (s, p) between two media, given each side's index and
 /// complex cosine.
-fn amplitude_coefficients(n_i: f64, cos_i: Complex, n_t: f64, cos_t: Complex) -> (Complex, Complex) {
+fn amplitude_coefficients(
+    n_i: f64,
+    cos_i: Complex,
+    n_t: f64,
+    cos_t: Complex,
+) -> (Complex, Complex) {
     let s = (cos_i * n_i - cos_t * n_t) / (cos_i * n_i + cos_t * n_t);
     let p = (cos_i * n_t - cos_t * n_i) / (cos_i * n_t + cos_t * n_i);
     (s, p)
@@ -55,14 +60,27 @@ pub fn uncoated_reflectance(n1: f64, n2: f64, cos_incidence: f64) -> f64 {
 /// Unpolarized reflectance of n₁ | film | n₂ at `wavelength_nm`, exact single-film (Airy)
 /// formula: r = (r₀₁ + r₁₂ e^{2iβ}) / (1 + r₀₁ r₁₂ e^{2iβ}), β = 2π n_c d cos θ_c / λ, for
 /// s and p, averaged. Valid for either side of incidence and for evanescent waves in the film.
-pub fn coated_reflectance(n1: f64, n2: f64, cos_incidence: f64, film: &ThinFilm, wavelength_nm: f64) -> f64 {
+pub fn coated_reflectance(
+    n1: f64,
+    n2: f64,
+    cos_incidence: f64,
+    film: &ThinFilm,
+    wavelength_nm: f64,
+) -> f64 {
     let cos_0 = cos_incidence.abs().min(1.0);
     let n_sin = n1 * (1.0 - cos_0 * cos_0).max(0.0).sqrt();
     if n_sin >= n2 {
         return 1.0;
     }
     if n_sin < film.index {
-        return coated_reflectance_propagating(n1, n2, cos_0, n_sin, film.index, film_phase_scale(film, wavelength_nm));
+        return coated_reflectance_propagating(
+            n1,
+            n2,
+            cos_0,
+            n_sin,
+            film.index,
+            film_phase_scale(film, wavelength_nm),
+        );
     }
     coated_reflectance_complex(n1, n2, cos_0, film, wavelength_nm)
 }
@@ -77,7 +95,14 @@ pub fn film_phase_scale(film: &ThinFilm, wavelength_nm: f64) -> f64 {
 /// real amplitude coefficients r₀₁, r₁₂ and phase δ = 4π n_c d cos θ_c / λ,
 /// |r|² = (r₀₁² + r₁₂² + 2 r₀₁ r₁₂ cos δ) / (1 + r₀₁² r₁₂² + 2 r₀₁ r₁₂ cos δ).
 /// `n_sin` is the invariant n₁ sin θ₁; `phase_scale` comes from [`film_phase_scale`].
-pub fn coated_reflectance_propagating(n1: f64, n2: f64, cos_0: f64, n_sin: f64, n_c: f64, phase_scale: f64) -> f64 {
+pub fn coated_reflectance_propagating(
+    n1: f64,
+    n2: f64,
+    cos_0: f64,
+    n_sin: f64,
+    n_c: f64,
+    phase_scale: f64,
+) -> f64 {
     let cos_c = (1.0 - (n_sin / n_c).powi(2)).max(0.0).sqrt();
     let cos_2 = (1.0 - (n_sin / n2).powi(2)).max(0.0).sqrt();
     let cos_delta = (phase_scale * cos_c).cos();
@@ -93,7 +118,13 @@ pub fn coated_reflectance_propagating(n1: f64, n2: f64, cos_0: f64, n_sin: f64, 
 }
 
 /// The general Airy formula with complex cosines, for reference and for evanescent films.
-pub fn coated_reflectance_complex(n1: f64, n2: f64, cos_incidence: f64, film: &ThinFilm, wavelength_nm: f64) -> f64 {
+pub fn coated_reflectance_complex(
+    n1: f64,
+    n2: f64,
+    cos_incidence: f64,
+    film: &ThinFilm,
+    wavelength_nm: f64,
+) -> f64 {
     let cos_0 = cos_incidence.abs().min(1.0);
     let n_sin = n1 * (1.0 - cos_0 * cos_0).max(0.0).sqrt();
     if n_sin >= n2 {
@@ -104,7 +135,8 @@ pub fn coated_reflectance_complex(n1: f64, n2: f64, cos_incidence: f64, film: &T
     let cos_2 = cosine_in_layer(n_sin, n2);
     let (r01_s, r01_p) = amplitude_coefficients(n1, cos_0, film.index, cos_film);
     let (r12_s, r12_p) = amplitude_coefficients(film.index, cos_film, n2, cos_2);
-    let phase = cos_film * (4.0 * std::f64::consts::PI * film.index * film.thickness_nm() / wavelength_nm);
+    let phase =
+        cos_film * (4.0 * std::f64::consts::PI * film.index * film.thickness_nm() / wavelength_nm);
     let propagation = phase.exp_i();
     let total = |r01: Complex, r12: Complex| {
         let one = Complex::real(1.0);
@@ -114,7 +146,13 @@ pub fn coated_reflectance_complex(n1: f64, n2: f64, cos_incidence: f64, film: &T
 }
 
 /// Reflectance of an interface with an optional film.
-pub fn interface_reflectance(n1: f64, n2: f64, cos_incidence: f64, film: Option<&ThinFilm>, wavelength_nm: f64) -> f64 {
+pub fn interface_reflectance(
+    n1: f64,
+    n2: f64,
+    cos_incidence: f64,
+    film: Option<&ThinFilm>,
+    wavelength_nm: f64,
+) -> f64 {
     match film {
         Some(film) => coated_reflectance(n1, n2, cos_incidence, film, wavelength_nm),
         None => uncoated_reflectance(n1, n2, cos_incidence),
@@ -157,7 +195,10 @@ mod tests {
         assert!((r - 0.5 * rs * rs).abs() < 1e-14);
         let critical = (1.0f64 / 1.5).asin();
         assert_eq!(uncoated_reflectance(1.5, 1.0, (critical + 0.01).cos()), 1.0);
-        assert_eq!(coated_reflectance(1.5, 1.0, (critical + 0.01).cos(), &MGF2_550, 500.0), 1.0);
+        assert_eq!(
+            coated_reflectance(1.5, 1.0, (critical + 0.01).cos(), &MGF2_550, 500.0),
+            1.0
+        );
     }
 
     #[test]
@@ -168,7 +209,10 @@ mod tests {
                 for wavelength in [420.0, 550.0, 680.0] {
                     let fast = coated_reflectance(n1, n2, cos, &MGF2_550, wavelength);
                     let slow = coated_reflectance_complex(n1, n2, cos, &MGF2_550, wavelength);
-                    assert!((fast - slow).abs() < 1e-13, "{n1} {n2} {cos} {wavelength}: {fast} vs {slow}");
+                    assert!(
+                        (fast - slow).abs() < 1e-13,
+                        "{n1} {n2} {cos} {wavelength}: {fast} vs {slow}"
+                    );
                 }
             }
         }
@@ -195,7 +239,10 @@ mod tests {
                     let cos = step as f64 / 100.0;
                     for wavelength in [400.0, 550.0, 700.0] {
                         let r = coated_reflectance(n1, n2, cos, &MGF2_550, wavelength);
-                        assert!(r.is_finite() && (0.0..=1.0).contains(&r), "{n1} {n2} {cos} {wavelength}: {r}");
+                        assert!(
+                            r.is_finite() && (0.0..=1.0).contains(&r),
+                            "{n1} {n2} {cos} {wavelength}: {r}"
+                        );
                     }
                 }
             }

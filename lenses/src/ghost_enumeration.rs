@@ -27,7 +27,9 @@ pub enum GhostRule {
 /// Every ghost of `system` under `rule`, ordered by (a, b).
 pub fn enumerate_ghosts(system: &OpticalSystem, rule: GhostRule) -> Vec<Ghost> {
     let stop = system.stop_index;
-    let reflecting: Vec<usize> = (0..system.interface_count()).filter(|&i| i != stop).collect();
+    let reflecting: Vec<usize> = (0..system.interface_count())
+        .filter(|&i| i != stop)
+        .collect();
     let mut ghosts = Vec::new();
     for &a in &reflecting {
         for &b in reflecting.iter().filter(|&&b| b < a) {

@@ -31,7 +31,12 @@ pub struct GhostIntensity {
 
 /// Estimates the on-axis brightness of `ghost` at `wavelength_nm` with an n × n ray grid
 /// over the entrance pupil.
-pub fn estimate_ghost_intensity(system: &OpticalSystem, ghost: Ghost, wavelength_nm: f64, samples_per_side: usize) -> GhostIntensity {
+pub fn estimate_ghost_intensity(
+    system: &OpticalSystem,
+    ghost: Ghost,
+    wavelength_nm: f64,
+    samples_per_side: usize,
+) -> GhostIntensity {
     let pupil = paraxial_properties(system, wavelength_nm).entrance_pupil_radius_mm;
     let radius = if pupil.is_finite() && pupil > 0.0 {
         pupil.min(system.interfaces[0].semi_aperture_mm)
@@ -39,7 +44,11 @@ pub fn estimate_ghost_intensity(system: &OpticalSystem, ghost: Ghost, wavelength
         system.interfaces[0].semi_aperture_mm
     };
     let grid = EntranceGrid::centred(radius, samples_per_side.max(2));
-    let path = PreparedPath::new(system, &RayPath::ghost(system.interface_count(), ghost), wavelength_nm);
+    let path = PreparedPath::new(
+        system,
+        &RayPath::ghost(system.interface_count(), ghost),
+        wavelength_nm,
+    );
     let entrance_z = system.entrance_plane_z_mm();
     let traces = trace_beam_grid(&path, 0.0, entrance_z, &grid);
     let n = grid.samples_per_side;
@@ -72,7 +81,9 @@ pub fn estimate_ghost_intensity(system: &OpticalSystem, ghost: Ghost, wavelength
         };
     }
     let c = count as f64;
-    let spot_rms = ((sxx / c) - (sx / c).powi(2) - (sy / c).powi(2)).max(0.0).sqrt();
+    let spot_rms = ((sxx / c) - (sx / c).powi(2) - (sy / c).powi(2))
+        .max(0.0)
+        .sqrt();
     let diagonal = system.sensor_size_mm[0].hypot(system.sensor_size_mm[1]);
     let floor = 1e-3 * diagonal;
     // A uniform disc of radius a has RMS radius a/√2.

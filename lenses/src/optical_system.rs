@@ -73,7 +73,10 @@ pub enum SystemError {
 
 impl OpticalSystem {
     /// Builds the system of `lens` at `position` (the default position of a zoom when `None`).
-    pub fn from_lens_file(lens: &LensFile, position: Option<&str>) -> Result<OpticalSystem, SystemError> {
+    pub fn from_lens_file(
+        lens: &LensFile,
+        position: Option<&str>,
+    ) -> Result<OpticalSystem, SystemError> {
         let position = resolve_position(lens, position)?;
         let stop_index = lens.stop_index().ok_or_else(|| SystemError::Invalid {
             lens: lens.name.clone(),
@@ -88,7 +91,8 @@ impl OpticalSystem {
                 CoatingChoice::Film(film) => Some(film),
                 CoatingChoice::Keyword(CoatingKeyword::None) => None,
                 CoatingChoice::Keyword(CoatingKeyword::Default) | CoatingChoice::Unspecified => {
-                    (medium_before.is_air() != medium_after.is_air()).then_some(lens.default_coating)
+                    (medium_before.is_air() != medium_after.is_air())
+                        .then_some(lens.default_coating)
                 }
             }
             .map(|film| ThinFilm {
@@ -103,10 +107,15 @@ impl OpticalSystem {
                 medium_after,
                 film,
             });
-            let thickness = spec.thickness_mm.at(position.as_deref()).ok_or_else(|| SystemError::Invalid {
-                lens: lens.name.clone(),
-                problem: format!("interface {index} has no thickness for position {position:?}"),
-            })?;
+            let thickness =
+                spec.thickness_mm
+                    .at(position.as_deref())
+                    .ok_or_else(|| SystemError::Invalid {
+                        lens: lens.name.clone(),
+                        problem: format!(
+                            "interface {index} has no thickness for position {position:?}"
+                        ),
+                    })?;
             z += thickness;
             medium_before = medium_after;
         }
@@ -164,7 +173,10 @@ impl OpticalSystem {
 }
 
 /// The position to use: the named one (checked), or a zoom's default, or none for a prime.
-fn resolve_position(lens: &LensFile, position: Option<&str>) -> Result<Option<String>, SystemError> {
+fn resolve_position(
+    lens: &LensFile,
+    position: Option<&str>,
+) -> Result<Option<String>, SystemError> {
     match (&lens.zoom, position) {
         (None, None) => Ok(None),
         (None, Some(p)) => Err(SystemError::NotAZoom {

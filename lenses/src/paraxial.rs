@@ -33,11 +33,20 @@ pub struct ParaxialProperties {
 
 /// Paraxial refraction at interface `index`: n'u' = n u − y (n' − n) / R, then transfer to
 /// the next vertex. Returns the ray just before the next vertex (after `thickness`).
-fn refract_and_transfer(system: &OpticalSystem, indices: &[f64], index: usize, ray: ParaxialRay) -> ParaxialRay {
+fn refract_and_transfer(
+    system: &OpticalSystem,
+    indices: &[f64],
+    index: usize,
+    ray: ParaxialRay,
+) -> ParaxialRay {
     let n_before = if index == 0 { 1.0 } else { indices[index - 1] };
     let n_after = indices[index];
     let interface = &system.interfaces[index];
-    let curvature = if interface.radius_mm == 0.0 { 0.0 } else { 1.0 / interface.radius_mm };
+    let curvature = if interface.radius_mm == 0.0 {
+        0.0
+    } else {
+        1.0 / interface.radius_mm
+    };
     let reduced_slope = n_before * ray.slope - ray.height_mm * (n_after - n_before) * curvature;
     let slope = reduced_slope / n_after;
     let next_z = system
@@ -52,7 +61,11 @@ fn refract_and_transfer(system: &OpticalSystem, indices: &[f64], index: usize, r
 
 /// Traces a paraxial ray that meets the first vertex with `ray`, and returns the ray at each
 /// vertex after the first (and finally at the sensor plane), plus the final slope.
-pub fn trace_paraxial(system: &OpticalSystem, wavelength_nm: f64, ray: ParaxialRay) -> Vec<ParaxialRay> {
+pub fn trace_paraxial(
+    system: &OpticalSystem,
+    wavelength_nm: f64,
+    ray: ParaxialRay,
+) -> Vec<ParaxialRay> {
     let indices = system.indices_at(wavelength_nm);
     let mut states = Vec::with_capacity(system.interfaces.len() + 1);
     states.push(ray);
@@ -69,17 +82,32 @@ pub fn paraxial_properties(system: &OpticalSystem, wavelength_nm: f64) -> Paraxi
     let last = system.interfaces.len() - 1;
     let last_z = system.interfaces[last].vertex_z_mm;
     let final_index = system.indices_at(wavelength_nm)[last];
-    let marginal = trace_paraxial(system, wavelength_nm, ParaxialRay { height_mm: 1.0, slope: 0.0 });
+    let marginal = trace_paraxial(
+        system,
+        wavelength_nm,
+        ParaxialRay {
+            height_mm: 1.0,
+            slope: 0.0,
+        },
+    );
     let final_slope = marginal[last + 1].slope;
     let height_at_last = marginal[last].height_mm;
     let efl_mm = -1.0 / (final_index * final_slope);
     let bfl_mm = -height_at_last / final_slope;
-    let tilted = trace_paraxial(system, wavelength_nm, ParaxialRay { height_mm: 0.0, slope: 1.0 });
+    let tilted = trace_paraxial(
+        system,
+        wavelength_nm,
+        ParaxialRay {
+            height_mm: 0.0,
+            slope: 1.0,
+        },
+    );
     let stop = system.stop_index;
     let marginal_at_stop = marginal[stop].height_mm;
     let tilted_at_stop = tilted[stop].height_mm;
     let entrance_pupil_z_mm = tilted_at_stop / marginal_at_stop;
-    let entrance_pupil_radius_mm = system.interfaces[stop].semi_aperture_mm / marginal_at_stop.abs();
+    let entrance_pupil_radius_mm =
+        system.interfaces[stop].semi_aperture_mm / marginal_at_stop.abs();
     ParaxialProperties {
         efl_mm,
         bfl_mm,

@@ -72,7 +72,9 @@ impl RayPath {
     /// Front to back through `interface_count` interfaces to the sensor.
     pub fn plain(interface_count: usize) -> RayPath {
         RayPath {
-            events: (0..interface_count).map(|i| refract(i, Travel::Forward)).collect(),
+            events: (0..interface_count)
+                .map(|i| refract(i, Travel::Forward))
+                .collect(),
             end: PathEnd::Sensor,
             ghost: None,
         }
@@ -97,7 +99,10 @@ impl RayPath {
     /// Back to front, from behind the last interface to the plane z = `object_plane_z_mm`.
     pub fn plain_reversed(interface_count: usize, object_plane_z_mm: f64) -> RayPath {
         RayPath {
-            events: (0..interface_count).rev().map(|i| refract(i, Travel::Backward)).collect(),
+            events: (0..interface_count)
+                .rev()
+                .map(|i| refract(i, Travel::Backward))
+                .collect(),
             end: PathEnd::ObjectPlane(object_plane_z_mm),
             ghost: None,
         }

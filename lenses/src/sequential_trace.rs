@@ -4,7 +4,9 @@
 //!
 //! Frame: lens frame, mm, +z toward the sensor. Directions are unit vectors.
 
-use crate::fresnel::{coated_reflectance_propagating, film_phase_scale, interface_reflectance, ThinFilm};
+use crate::fresnel::{
+    coated_reflectance_propagating, film_phase_scale, interface_reflectance, ThinFilm,
+};
 use crate::optical_system::OpticalSystem;
 use crate::ray_path::{Interaction, PathEnd, RayPath, Travel};
 use crate::ray_trace_result::{RayOutputs, RayStatus, RayTrace};
@@ -71,14 +73,19 @@ impl PreparedPath {
                     vertex_z_mm: interface.vertex_z_mm,
                     radius_mm: interface.radius_mm,
                     semi_aperture_mm: interface.semi_aperture_mm,
-                    inverse_semi_aperture_squared: 1.0 / (interface.semi_aperture_mm * interface.semi_aperture_mm),
+                    inverse_semi_aperture_squared: 1.0
+                        / (interface.semi_aperture_mm * interface.semi_aperture_mm),
                     is_stop: interface.is_stop,
                     interaction: event.interaction,
                     n_incident,
                     n_other,
                     film: interface.film,
-                    film_phase_scale: interface.film.map_or(0.0, |f| film_phase_scale(&f, wavelength_nm)),
-                    is_transparent: n_incident == n_other && interface.film.is_none() && event.interaction == Interaction::Refract,
+                    film_phase_scale: interface
+                        .film
+                        .map_or(0.0, |f| film_phase_scale(&f, wavelength_nm)),
+                    is_transparent: n_incident == n_other
+                        && interface.film.is_none()
+                        && event.interaction == Interaction::Refract,
                 }
             })
             .collect();
@@ -127,8 +134,15 @@ impl PreparedPath {
         };
         for event in &self.events {
             // Propagate to the interface, on the cap through its vertex.
-            let Some(hit) = intersect_surface(position, direction, event.vertex_z_mm, event.radius_mm) else {
-                return ended(RayStatus::Missed { interface: event.interface }, first_clip);
+            let Some(hit) =
+                intersect_surface(position, direction, event.vertex_z_mm, event.radius_mm)
+            else {
+                return ended(
+                    RayStatus::Missed {
+                        interface: event.interface,
+                    },
+                    first_clip,
+                );
             };
             position = hit.point;
             observe(event.interface, position);
@@ -137,7 +151,10 @@ impl PreparedPath {
             let ratio_squared = height_squared * event.inverse_semi_aperture_squared;
             if event.is_stop {
                 if stop_normalized.is_none() {
-                    stop_normalized = Some([position.x / event.semi_aperture_mm, position.y / event.semi_aperture_mm]);
+                    stop_normalized = Some([
+                        position.x / event.semi_aperture_mm,
+                        position.y / event.semi_aperture_mm,
+                    ]);
                 }
             } else {
                 relative_radius_squared = relative_radius_squared.max(ratio_squared);
@@ -167,7 +184,12 @@ impl PreparedPath {
                     let eta = event.n_incident / event.n_other;
                     let k = 1.0 - eta * eta * (1.0 - cos_incidence * cos_incidence);
                     if k < 0.0 {
-                        return ended(RayStatus::TotalInternalReflection { interface: event.interface }, first_clip);
+                        return ended(
+                            RayStatus::TotalInternalReflection {
+                                interface: event.interface,
+                            },
+                            first_clip,
+                        );
                     }
                     // Unit length is preserved exactly in exact arithmetic; no renormalization.
                     direction = direction * eta + normal * (eta * cos_incidence - k.sqrt());
@@ -181,7 +203,12 @@ impl PreparedPath {
             PathEnd::ObjectPlane(_) => direction.z < 0.0,
         };
         if !toward_end {
-            return ended(RayStatus::Missed { interface: self.end_index }, first_clip);
+            return ended(
+                RayStatus::Missed {
+                    interface: self.end_index,
+                },
+                first_clip,
+            );
         }
         let t = (self.end_plane_z_mm - position.z) / direction.z;
         let end_point = position + direction * t;
@@ -195,7 +222,9 @@ impl PreparedPath {
             end_direction: direction,
         };
         RayTrace {
-            status: first_clip.map_or(RayStatus::ReachedSensor, |interface| RayStatus::Clipped { interface }),
+            status: first_clip.map_or(RayStatus::ReachedSensor, |interface| RayStatus::Clipped {
+                interface,
+            }),
             unbounded_status: RayStatus::ReachedSensor,
             outputs: Some(outputs),
         }
@@ -211,12 +240,31 @@ fn reflectance_of(event: &PreparedEvent, cos_incidence: f64, wavelength_nm: f64)
             let cos_0 = cos_incidence.min(1.0);
             let n_sin = event.n_incident * (1.0 - cos_0 * cos_0).max(0.0).sqrt();
             if n_sin < film.index && n_sin < event.n_other {
-                coated_reflectance_propagating(event.n_incident, event.n_other, cos_0, n_sin, film.index, event.film_phase_scale)
+                coated_reflectance_propagating(
+                    event.n_incident,
+                    event.n_other,
+                    cos_0,
+                    n_sin,
+                    film.index,
+                    event.film_phase_scale,
+                )
             } else {
-                interface_reflectance(event.n_incident, event.n_other, cos_incidence, Some(film), wavelength_nm)
+                interface_reflectance(
+                    event.n_incident,
+                    event.n_other,
+                    cos_incidence,
+                    Some(film),
+                    wavelength_nm,
+                )
             }
         }
-        None => interface_reflectance(event.n_incident, event.n_other, cos_incidence, None, wavelength_nm),
+        None => interface_reflectance(
+            event.n_incident,
+            event.n_other,
+            cos_incidence,
+            None,
+            wavelength_nm,
+        ),
     }
 }
 

@@ -21,7 +21,12 @@ pub struct SurfaceHit {
 
 /// Intersects the ray `origin + t·direction` (unit direction) with the interface whose vertex
 /// is at z = `vertex_z_mm` and whose radius is `radius_mm` (0 = flat). `None` when it misses.
-pub fn intersect_surface(origin: Vector3, direction: Vector3, vertex_z_mm: f64, radius_mm: f64) -> Option<SurfaceHit> {
+pub fn intersect_surface(
+    origin: Vector3,
+    direction: Vector3,
+    vertex_z_mm: f64,
+    radius_mm: f64,
+) -> Option<SurfaceHit> {
     let local = Vector3::new(origin.x, origin.y, origin.z - vertex_z_mm);
     if radius_mm == 0.0 {
         if direction.z == 0.0 {
@@ -78,7 +83,13 @@ mod tests {
     #[test]
     fn axial_ray_meets_vertex() {
         for r in [50.0, -50.0, 0.0, 1e9] {
-            let hit = intersect_surface(Vector3::new(0.0, 0.0, -10.0), Vector3::new(0.0, 0.0, 1.0), 5.0, r).unwrap();
+            let hit = intersect_surface(
+                Vector3::new(0.0, 0.0, -10.0),
+                Vector3::new(0.0, 0.0, 1.0),
+                5.0,
+                r,
+            )
+            .unwrap();
             assert!((hit.point.z - 5.0).abs() < 1e-12, "R {r}: {:?}", hit.point);
             assert!((hit.normal.z + 1.0).abs() < 1e-12);
         }
@@ -88,13 +99,25 @@ mod tests {
     fn hits_lie_on_the_sphere_and_on_the_vertex_cap() {
         for r in [20.0, -20.0] {
             for h in [0.0, 3.0, 10.0, 19.0] {
-                let hit = intersect_surface(Vector3::new(0.0, h, -100.0), Vector3::new(0.0, 0.0, 1.0), 0.0, r).unwrap();
+                let hit = intersect_surface(
+                    Vector3::new(0.0, h, -100.0),
+                    Vector3::new(0.0, 0.0, 1.0),
+                    0.0,
+                    r,
+                )
+                .unwrap();
                 let centre = Vector3::new(0.0, 0.0, r);
                 assert!(((hit.point - centre).length() - r.abs()).abs() < 1e-9);
                 let expected_sag = r - r.signum() * (r * r - h * h).sqrt();
                 assert!((hit.point.z - expected_sag).abs() < 1e-9, "R {r} h {h}");
             }
-            let backward = intersect_surface(Vector3::new(0.0, 5.0, 100.0), Vector3::new(0.0, 0.0, -1.0), 0.0, r).unwrap();
+            let backward = intersect_surface(
+                Vector3::new(0.0, 5.0, 100.0),
+                Vector3::new(0.0, 0.0, -1.0),
+                0.0,
+                r,
+            )
+            .unwrap();
             let expected_sag = r - r.signum() * (r * r - 25.0f64).sqrt();
             assert!((backward.point.z - expected_sag).abs() < 1e-9);
         }
@@ -102,8 +125,26 @@ mod tests {
 
     #[test]
     fn misses_are_reported() {
-        assert!(intersect_surface(Vector3::new(0.0, 30.0, -10.0), Vector3::new(0.0, 0.0, 1.0), 0.0, 20.0).is_none());
-        assert!(intersect_surface(Vector3::new(0.0, 0.0, -10.0), Vector3::new(0.0, 1.0, 0.0), 0.0, 0.0).is_none());
-        assert!(intersect_surface(Vector3::new(0.0, 0.0, 10.0), Vector3::new(0.0, 0.0, 1.0), 0.0, 0.0).is_none());
+        assert!(intersect_surface(
+            Vector3::new(0.0, 30.0, -10.0),
+            Vector3::new(0.0, 0.0, 1.0),
+            0.0,
+            20.0
+        )
+        .is_none());
+        assert!(intersect_surface(
+            Vector3::new(0.0, 0.0, -10.0),
+            Vector3::new(0.0, 1.0, 0.0),
+            0.0,
+            0.0
+        )
+        .is_none());
+        assert!(intersect_surface(
+            Vector3::new(0.0, 0.0, 10.0),
+            Vector3::new(0.0, 0.0, 1.0),
+            0.0,
+            0.0
+        )
+        .is_none());
     }
 }

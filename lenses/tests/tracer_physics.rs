@@ -107,9 +107,17 @@ fn snell_invariant_holds_at_every_refraction_measured_from_hit_points() {
             let n2 = indices[index];
             let sin_in = incoming.cross(normal).length();
             let sin_out = outgoing.cross(normal).length();
-            assert!((n1 * sin_in - n2 * sin_out).abs() < 1e-12, "interface {index}: {} vs {}", n1 * sin_in, n2 * sin_out);
+            assert!(
+                (n1 * sin_in - n2 * sin_out).abs() < 1e-12,
+                "interface {index}: {} vs {}",
+                n1 * sin_in,
+                n2 * sin_out
+            );
             let coplanar = incoming.cross(normal).dot(outgoing);
-            assert!(coplanar.abs() < 1e-12, "interface {index} not coplanar: {coplanar}");
+            assert!(
+                coplanar.abs() < 1e-12,
+                "interface {index} not coplanar: {coplanar}"
+            );
         }
     }
 }
@@ -117,17 +125,36 @@ fn snell_invariant_holds_at_every_refraction_measured_from_hit_points() {
 #[test]
 fn a_ray_traced_back_from_its_sensor_hit_returns_to_its_origin() {
     let system = tessar();
-    let forward = PreparedPath::new(&system, &RayPath::plain(system.interface_count()), WAVELENGTH);
+    let forward = PreparedPath::new(
+        &system,
+        &RayPath::plain(system.interface_count()),
+        WAVELENGTH,
+    );
     let entrance_z = -5.0;
-    let backward = PreparedPath::new(&system, &RayPath::plain_reversed(system.interface_count(), entrance_z), WAVELENGTH);
+    let backward = PreparedPath::new(
+        &system,
+        &RayPath::plain_reversed(system.interface_count(), entrance_z),
+        WAVELENGTH,
+    );
     for (theta_deg, x, y) in [(0.0, 0.0, 10.0), (5.0, 7.0, -3.0), (12.0, -4.0, 2.0)] {
         let ray = beam_ray(f64::to_radians(theta_deg), entrance_z, x, y);
         let out = forward.trace(ray).outputs.unwrap();
-        let back = backward.trace(Ray { origin: out.end_point, direction: -out.end_direction });
+        let back = backward.trace(Ray {
+            origin: out.end_point,
+            direction: -out.end_direction,
+        });
         let returned = back.outputs.unwrap();
-        assert!((returned.end_point - ray.origin).length() < 1e-9, "{:?} vs {:?}", returned.end_point, ray.origin);
+        assert!(
+            (returned.end_point - ray.origin).length() < 1e-9,
+            "{:?} vs {:?}",
+            returned.end_point,
+            ray.origin
+        );
         assert!((returned.end_direction + ray.direction).length() < 1e-12);
-        assert!((returned.transmittance - out.transmittance).abs() < 1e-12, "reciprocity of τ");
+        assert!(
+            (returned.transmittance - out.transmittance).abs() < 1e-12,
+            "reciprocity of τ"
+        );
     }
 }
 
@@ -135,16 +162,31 @@ fn a_ray_traced_back_from_its_sensor_hit_returns_to_its_origin() {
 fn small_height_rays_match_the_paraxial_trace() {
     let system = tessar();
     let prepared = PreparedPath::new(&system, &RayPath::plain(system.interface_count()), 587.56);
-    let states = trace_paraxial(&system, 587.56, ParaxialRay { height_mm: 1.0, slope: 0.0 });
+    let states = trace_paraxial(
+        &system,
+        587.56,
+        ParaxialRay {
+            height_mm: 1.0,
+            slope: 0.0,
+        },
+    );
     let paraxial_sensor_height = states[system.interface_count()].height_mm;
     let h = 1e-4;
     let trace = prepared.trace(beam_ray(0.0, 0.0, 0.0, h));
     let exact = trace.outputs.unwrap().sensor_mm[1];
-    assert!((exact / h - paraxial_sensor_height).abs() < 1e-6 * paraxial_sensor_height.abs().max(1.0), "{} vs {}", exact / h, paraxial_sensor_height);
+    assert!(
+        (exact / h - paraxial_sensor_height).abs() < 1e-6 * paraxial_sensor_height.abs().max(1.0),
+        "{} vs {}",
+        exact / h,
+        paraxial_sensor_height
+    );
     let slope = trace.outputs.unwrap().end_direction.y / trace.outputs.unwrap().end_direction.z;
     let efl = -h / slope;
     let paraxial_efl = paraxial_properties(&system, 587.56).efl_mm;
-    assert!((efl - paraxial_efl).abs() / paraxial_efl < 1e-6, "{efl} vs {paraxial_efl}");
+    assert!(
+        (efl - paraxial_efl).abs() / paraxial_efl < 1e-6,
+        "{efl} vs {paraxial_efl}"
+    );
 }
 
 #[test]
@@ -172,9 +214,18 @@ fn transmittance_is_the_product_of_interface_factors() {
             Interaction::Refract => 1.0 - r,
         };
     }
-    assert!((out.transmittance - expected).abs() < 1e-15, "{} vs {expected}", out.transmittance);
+    assert!(
+        (out.transmittance - expected).abs() < 1e-15,
+        "{} vs {expected}",
+        out.transmittance
+    );
     assert!(out.transmittance > 0.0 && out.transmittance < 0.02 * 0.02);
-    let plain = PreparedPath::new(&system, &RayPath::plain(system.interface_count()), WAVELENGTH).trace(ray);
+    let plain = PreparedPath::new(
+        &system,
+        &RayPath::plain(system.interface_count()),
+        WAVELENGTH,
+    )
+    .trace(ray);
     let tau = plain.outputs.unwrap().transmittance;
     assert!(tau > 0.9 && tau < 1.0, "plain τ {tau}");
 }
@@ -185,19 +236,33 @@ fn default_coating_sits_on_air_glass_interfaces_only() {
     let coated: Vec<bool> = system.interfaces.iter().map(|i| i.film.is_some()).collect();
     // 0 air|glass, 1 glass|glass (cemented), 2 glass|air, 3 stop air|air, 4 air|glass,
     // 5 glass|air, 6 air|glass, 7 glass|air.
-    assert_eq!(coated, vec![true, false, true, false, true, true, true, true]);
+    assert_eq!(
+        coated,
+        vec![true, false, true, false, true, true, true, true]
+    );
     assert_eq!(
         system.interfaces[0].film,
-        Some(ThinFilm { index: 1.38, design_wavelength_nm: 550.0 })
+        Some(ThinFilm {
+            index: 1.38,
+            design_wavelength_nm: 550.0
+        })
     );
 }
 
 #[test]
 fn clipped_rays_keep_their_unbounded_outputs() {
     let system = tessar();
-    let prepared = PreparedPath::new(&system, &RayPath::plain(system.interface_count()), WAVELENGTH);
+    let prepared = PreparedPath::new(
+        &system,
+        &RayPath::plain(system.interface_count()),
+        WAVELENGTH,
+    );
     let trace = prepared.trace(beam_ray(0.0, -5.0, 0.0, 18.0));
-    assert!(matches!(trace.status, RayStatus::Clipped { interface: 3 }), "{:?}", trace.status);
+    assert!(
+        matches!(trace.status, RayStatus::Clipped { interface: 3 }),
+        "{:?}",
+        trace.status
+    );
     assert_eq!(trace.unbounded_status, RayStatus::ReachedSensor);
     let out = trace.outputs.unwrap();
     assert!(out.stop_normalized[1] > 1.0);
@@ -210,7 +275,11 @@ fn clipped_rays_keep_their_unbounded_outputs() {
 #[test]
 fn misses_and_total_internal_reflection_are_reported_as_statuses() {
     let system = tessar();
-    let prepared = PreparedPath::new(&system, &RayPath::plain(system.interface_count()), WAVELENGTH);
+    let prepared = PreparedPath::new(
+        &system,
+        &RayPath::plain(system.interface_count()),
+        WAVELENGTH,
+    );
     // Far outside the first sphere (R = 42.97): no intersection at all.
     let trace = prepared.trace(beam_ray(0.0, -5.0, 0.0, 60.0));
     assert_eq!(trace.status, RayStatus::Missed { interface: 0 });
@@ -245,15 +314,26 @@ semi_aperture_mm = 11.5
     let prepared = PreparedPath::new(&block, &RayPath::plain(block.interface_count()), WAVELENGTH);
     // Parallel to the axis at 8 mm the rear sphere (R = −12) is met at sin i = 2/3 > 1/1.9.
     let trace = prepared.trace(beam_ray(0.0, -1.0, 0.0, 8.0));
-    assert_eq!(trace.status, RayStatus::TotalInternalReflection { interface: 2 });
-    assert_eq!(trace.unbounded_status, RayStatus::TotalInternalReflection { interface: 2 });
+    assert_eq!(
+        trace.status,
+        RayStatus::TotalInternalReflection { interface: 2 }
+    );
+    assert_eq!(
+        trace.unbounded_status,
+        RayStatus::TotalInternalReflection { interface: 2 }
+    );
 }
 
 #[test]
 fn ghost_enumeration_follows_the_rule() {
     let system = tessar();
     // 7 reflecting interfaces: 3 in front of the stop, 4 behind: C(3,2) + C(4,2) = 9.
-    assert_eq!(enumerate_ghosts(&system, GhostRule::SameSideOfStop).len(), 9);
+    assert_eq!(
+        enumerate_ghosts(&system, GhostRule::SameSideOfStop).len(),
+        9
+    );
     assert_eq!(enumerate_ghosts(&system, GhostRule::AllPairs).len(), 21);
-    assert!(enumerate_ghosts(&system, GhostRule::AllPairs).iter().all(|g| g.a > g.b && g.a != 3 && g.b != 3));
+    assert!(enumerate_ghosts(&system, GhostRule::AllPairs)
+        .iter()
+        .all(|g| g.a > g.b && g.a != 3 && g.b != 3));
 }

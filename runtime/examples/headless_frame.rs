@@ -40,6 +40,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         max_lights: 1,
         target_format: format,
         interpolation: InterpolationMode::Linear,
+        max_ray_buffer_bytes: None,
     };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, &table, config)?;
 
@@ -60,8 +61,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    renderer.record_evaluation(&mut encoder);
-    renderer.record_rasterization(&mut encoder, &view, true);
+    renderer.record_frame(&mut encoder, &view, true);
     gpu.queue.submit([encoder.finish()]);
 
     let image = read_texture(&gpu.device, &gpu.queue, &target)?;

@@ -12,6 +12,11 @@ struct Frame {
     blended_stride: u32,
     slot_count: u32,
     min_quad_area_mm2: f32,
+    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
+    // gain buffers hold [light][slot − slot_base].
+    slot_base: u32,
+    batch_slot_count: u32,
+    padding: vec2<u32>,
 }
 
 struct LightParameters {

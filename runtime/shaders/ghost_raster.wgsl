@@ -1,7 +1,7 @@
 // Stage 4: draw every quad of every ray grid as two triangles, additively, into an HDR
 // target. Mirrors `cpu_rasterizer.rs` and `iris.rs`: a fragment gets
 // flux_rgb × gain × max(τ, 0) × ρ weight × iris weight, with τ, ρ and the stop position
-// interpolated linearly in screen space. One instance per quad, six vertices.
+// interpolated linearly in screen space. One instance per quad of the batch, six vertices.
 
 struct Frame {
     light_count: u32,
@@ -12,6 +12,11 @@ struct Frame {
     blended_stride: u32,
     slot_count: u32,
     min_quad_area_mm2: f32,
+    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
+    // gain buffers hold [light][slot − slot_base].
+    slot_base: u32,
+    batch_slot_count: u32,
+    padding: vec2<u32>,
 }
 
 struct LightParameters {
@@ -68,8 +73,8 @@ fn vertex_main(@builtin(vertex_index) vertex: u32, @builtin(instance_index) inst
     let cells = n - 1u;
     let grid = instance / (cells * cells);
     let quad = instance % (cells * cells);
-    let light_index = grid / frame.slot_count;
-    let slot = grid % frame.slot_count;
+    let light_index = grid / frame.batch_slot_count;
+    let slot = frame.slot_base + grid % frame.batch_slot_count;
     var out: Varyings;
     let gain = gains[instance];
     if (gain == 0.0) {

@@ -12,6 +12,11 @@ struct Frame {
     blended_stride: u32,
     slot_count: u32,
     min_quad_area_mm2: f32,
+    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
+    // gain buffers hold [light][slot − slot_base].
+    slot_base: u32,
+    batch_slot_count: u32,
+    padding: vec2<u32>,
 }
 
 struct LightParameters {
@@ -50,9 +55,11 @@ const MAX_MONOMIALS: u32 = 64u;
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let n = frame.grid_size;
     let ray_index = id.x;
-    let slot = id.y;
+    let local_slot = id.y;
+    let slot = frame.slot_base + local_slot;
     let light_index = id.z;
-    if (ray_index >= n * n || slot >= frame.slot_count || light_index >= frame.light_count) {
+    if (ray_index >= n * n || local_slot >= frame.batch_slot_count || slot >= frame.slot_count
+        || light_index >= frame.light_count) {
         return;
     }
     let ghost = slot / frame.wavelength_count;
@@ -104,5 +111,5 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     ray.sensor_mm = vec2<f32>(c * outputs[2] - s * outputs[3], s * outputs[2] + c * outputs[3]);
     ray.tau = outputs[4];
     ray.rho = outputs[5];
-    rays[(light_index * frame.slot_count + slot) * n * n + ray_index] = ray;
+    rays[(light_index * frame.batch_slot_count + local_slot) * n * n + ray_index] = ray;
 }

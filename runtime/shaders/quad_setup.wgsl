@@ -1,6 +1,6 @@
 // Stage 3: the flux-conserving gain of every quad (2 × 2 neighbourhood) of every ray grid,
 // and the counts of degenerate, folded and culled quads. Mirrors `quad_intensity.rs`.
-// One invocation per (quad, slot, light).
+// One invocation per (quad, slot of the batch, light).
 
 struct Frame {
     light_count: u32,
@@ -11,6 +11,11 @@ struct Frame {
     blended_stride: u32,
     slot_count: u32,
     min_quad_area_mm2: f32,
+    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
+    // gain buffers hold [light][slot − slot_base].
+    slot_base: u32,
+    batch_slot_count: u32,
+    padding: vec2<u32>,
 }
 
 struct Ray {
@@ -40,14 +45,15 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let n = frame.grid_size;
     let cells = n - 1u;
     let quad = id.x;
-    let slot = id.y;
+    let local_slot = id.y;
     let light_index = id.z;
-    if (quad >= cells * cells || slot >= frame.slot_count || light_index >= frame.light_count) {
+    if (quad >= cells * cells || local_slot >= frame.batch_slot_count || light_index >= frame.light_count) {
         return;
     }
     let row = quad / cells;
     let column = quad % cells;
-    let grid_base = (light_index * frame.slot_count + slot) * n * n;
+    let grid = light_index * frame.batch_slot_count + local_slot;
+    let grid_base = grid * n * n;
     let first = grid_base + row * n + column;
     let corners = array<Ray, 4>(rays[first], rays[first + 1u], rays[first + n + 1u], rays[first + n]);
     var finite = true;
@@ -60,7 +66,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
         all_clipped = all_clipped && r.rho >= 1.0;
         all_dark = all_dark && r.tau <= 0.0;
     }
-    let output_index = (light_index * frame.slot_count + slot) * cells * cells + quad;
+    let output_index = grid * cells * cells + quad;
     atomicAdd(&counters[0], 1u);
     if (!finite || all_clipped || all_dark) {
         gains[output_index] = 0.0;

@@ -9,7 +9,10 @@
 //! - [`rasterize_ray_grids`] is the CPU rasterizer: every 2 × 2 neighbourhood of a grid is
 //!   a quad drawn additively with flux-conserving irradiance, faded by ρ and the iris, in
 //!   colour through CIE matching.
-//! - [`gpu`] holds the same two stages as WGSL passes recorded into an engine's encoder.
+//! - [`gpu`] holds the same stages as WGSL passes: [`gpu::GpuFlareRenderer`] is created
+//!   with the engine's `wgpu::Device`, takes the frame's lights through the engine's
+//!   `Queue`, records into the engine's `CommandEncoder` and draws additively into the
+//!   engine's HDR texture view (no window, no event loop).
 
 pub mod cie_colour;
 pub mod coefficient_interpolation;

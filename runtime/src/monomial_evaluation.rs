@@ -3,22 +3,25 @@
 //! terms reuse the monomial values. The GPU kernel (`shaders/grid_evaluation.wgsl`) does
 //! the same operations in the same order.
 
-use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
+use flarefit_schemas::coefficient_table::{MAX_MONOMIAL_EXPONENT, OUTPUT_COUNT};
 
 use crate::flare_table::GhostStructure;
 use crate::scalar::EvalScalar;
 
+/// Powers kept per input: exponents 0 to the format's largest, 15.
+const POWER_SLOTS: usize = MAX_MONOMIAL_EXPONENT as usize + 1;
+
 /// Reusable per-ray storage: input powers and monomial values.
 #[derive(Debug, Clone)]
 pub struct EvaluationScratch<S> {
-    powers: [Vec<S>; 4],
+    powers: [[S; POWER_SLOTS]; 4],
     monomial_values: Vec<S>,
 }
 
-impl<S> Default for EvaluationScratch<S> {
+impl<S: EvalScalar> Default for EvaluationScratch<S> {
     fn default() -> Self {
         EvaluationScratch {
-            powers: [Vec::new(), Vec::new(), Vec::new(), Vec::new()],
+            powers: [[S::ONE; POWER_SLOTS]; 4],
             monomial_values: Vec::new(),
         }
     }
@@ -39,19 +42,19 @@ pub fn evaluate_outputs<S: EvalScalar>(
     scratch: &mut EvaluationScratch<S>,
 ) -> [S; OUTPUT_COUNT] {
     for (input, powers) in scratch.powers.iter_mut().enumerate() {
-        powers.clear();
-        powers.push(S::ONE);
+        powers[0] = S::ONE;
         for exponent in 1..=structure.max_exponents[input] as usize {
-            let previous = powers[exponent - 1];
-            powers.push(previous * inputs[input]);
+            powers[exponent] = powers[exponent - 1] * inputs[input];
         }
     }
+    let [p0, p1, p2, p3] = &scratch.powers;
     scratch.monomial_values.clear();
-    for [i, j, k, l] in &structure.monomials {
-        let [p0, p1, p2, p3] = &scratch.powers;
-        let value = p0[*i as usize] * p1[*j as usize] * p2[*k as usize] * p3[*l as usize];
-        scratch.monomial_values.push(value);
-    }
+    scratch.monomial_values.extend(
+        structure
+            .monomials
+            .iter()
+            .map(|&[i, j, k, l]| p0[i as usize] * p1[j as usize] * p2[k as usize] * p3[l as usize]),
+    );
     let mut outputs = [S::ZERO; OUTPUT_COUNT];
     for (output, value) in outputs.iter_mut().enumerate() {
         let terms = structure.output_term_starts[output]..structure.output_term_starts[output + 1];

@@ -39,7 +39,9 @@ impl ZoneConfig {
             return vec![self.min_deg];
         }
         let step = (self.max_deg - self.min_deg) / (self.count - 1) as f64;
-        (0..self.count).map(|i| self.min_deg + step * i as f64).collect()
+        (0..self.count)
+            .map(|i| self.min_deg + step * i as f64)
+            .collect()
     }
 
     /// Spacing between zone centres, degrees (0 for one zone).
@@ -204,7 +206,9 @@ impl FitConfig {
     pub fn from_toml_str(source: &str, file: &str) -> Result<FitConfig, FitConfigError> {
         let config: FitConfig = toml::from_str(source).map_err(|e| FitConfigError {
             file: file.to_string(),
-            line: e.span().map(|s| crate::source_location::line_column_of_offset(source, s.start).line),
+            line: e
+                .span()
+                .map(|s| crate::source_location::line_column_of_offset(source, s.start).line),
             field: "(syntax)".to_string(),
             value: String::new(),
             problem: e.message().trim().to_string(),
@@ -230,7 +234,11 @@ impl FitConfig {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(RuleViolation::new(field, v, "must be a finite number greater than 0"))
+                Err(RuleViolation::new(
+                    field,
+                    v,
+                    "must be a finite number greater than 0",
+                ))
             }
         };
         let finite_non_negative = |field: &str, v: f64| {
@@ -241,55 +249,115 @@ impl FitConfig {
             }
         };
         if self.format != FIT_CONFIG_FORMAT_NAME {
-            return Err(RuleViolation::new("format", format!("{:?}", self.format), format!("must be \"{FIT_CONFIG_FORMAT_NAME}\"")));
+            return Err(RuleViolation::new(
+                "format",
+                format!("{:?}", self.format),
+                format!("must be \"{FIT_CONFIG_FORMAT_NAME}\""),
+            ));
         }
         if self.format_version != 1 {
-            return Err(RuleViolation::new("format_version", self.format_version, "this flarefit reads fit config version 1"));
+            return Err(RuleViolation::new(
+                "format_version",
+                self.format_version,
+                "this flarefit reads fit config version 1",
+            ));
         }
         let z = &self.zones;
-        if !(z.min_deg.is_finite() && z.max_deg.is_finite() && z.min_deg >= 0.0 && z.max_deg < 90.0 && z.min_deg <= z.max_deg) {
-            return Err(RuleViolation::new("zones.max_deg", z.max_deg, format!("zones need 0 ≤ min_deg ≤ max_deg < 90 (min_deg = {})", z.min_deg)));
+        if !(z.min_deg.is_finite()
+            && z.max_deg.is_finite()
+            && z.min_deg >= 0.0
+            && z.max_deg < 90.0
+            && z.min_deg <= z.max_deg)
+        {
+            return Err(RuleViolation::new(
+                "zones.max_deg",
+                z.max_deg,
+                format!(
+                    "zones need 0 ≤ min_deg ≤ max_deg < 90 (min_deg = {})",
+                    z.min_deg
+                ),
+            ));
         }
         if z.count == 0 || z.count > 10_000 || (z.count > 1 && z.min_deg == z.max_deg) {
-            return Err(RuleViolation::new("zones.count", z.count, "must be 1..=10000, and > 1 only for a non-empty angle range"));
+            return Err(RuleViolation::new(
+                "zones.count",
+                z.count,
+                "must be 1..=10000, and > 1 only for a non-empty angle range",
+            ));
         }
         if self.wavelengths_nm.is_empty() || self.wavelengths_nm.len() > 64 {
-            return Err(RuleViolation::new("wavelengths_nm", self.wavelengths_nm.len(), "give 1 to 64 wavelengths"));
+            return Err(RuleViolation::new(
+                "wavelengths_nm",
+                self.wavelengths_nm.len(),
+                "give 1 to 64 wavelengths",
+            ));
         }
         for (i, w) in self.wavelengths_nm.iter().enumerate() {
             if !(w.is_finite() && (200.0..=2000.0).contains(w)) {
-                return Err(RuleViolation::new(format!("wavelengths_nm[{i}]"), w, "must be between 200 and 2000 nm"));
+                return Err(RuleViolation::new(
+                    format!("wavelengths_nm[{i}]"),
+                    w,
+                    "must be between 200 and 2000 nm",
+                ));
             }
         }
         if !(4..=1024).contains(&self.grid) {
-            return Err(RuleViolation::new("grid", self.grid, "samples per side must be 4..=1024"));
+            return Err(RuleViolation::new(
+                "grid",
+                self.grid,
+                "samples per side must be 4..=1024",
+            ));
         }
         if !(8..=1024).contains(&self.probe_grid) {
-            return Err(RuleViolation::new("probe_grid", self.probe_grid, "probe samples per side must be 8..=1024"));
+            return Err(RuleViolation::new(
+                "probe_grid",
+                self.probe_grid,
+                "probe samples per side must be 8..=1024",
+            ));
         }
         finite_non_negative("weights.interior", self.weights.interior)?;
         finite_non_negative("weights.boundary", self.weights.boundary)?;
         finite_non_negative("weights.exterior", self.weights.exterior)?;
         finite_non_negative("weights.outside_range", self.weights.outside_range)?;
         if self.weights.interior + self.weights.boundary == 0.0 {
-            return Err(RuleViolation::new("weights.interior", 0, "valid rays need a weight above 0"));
+            return Err(RuleViolation::new(
+                "weights.interior",
+                0,
+                "valid rays need a weight above 0",
+            ));
         }
         let s = &self.search;
         if !(1..=64).contains(&s.max_terms) {
-            return Err(RuleViolation::new("search.max_terms", s.max_terms, "must be 1..=64"));
+            return Err(RuleViolation::new(
+                "search.max_terms",
+                s.max_terms,
+                "must be 1..=64",
+            ));
         }
         if !(1..=15).contains(&s.max_exponent) {
-            return Err(RuleViolation::new("search.max_exponent", s.max_exponent, "must be 1..=15"));
+            return Err(RuleViolation::new(
+                "search.max_exponent",
+                s.max_exponent,
+                "must be 1..=15",
+            ));
         }
         for (i, v) in s.stop_rmse.iter().enumerate() {
             finite_non_negative(&format!("search.stop_rmse[{i}]"), *v)?;
         }
         finite_non_negative("search.accept_margin", s.accept_margin)?;
         if s.selection_zones == 0 {
-            return Err(RuleViolation::new("search.selection_zones", 0, "must be at least 1"));
+            return Err(RuleViolation::new(
+                "search.selection_zones",
+                0,
+                "must be at least 1",
+            ));
         }
         if s.selection_samples < 16 {
-            return Err(RuleViolation::new("search.selection_samples", s.selection_samples, "must be at least 16"));
+            return Err(RuleViolation::new(
+                "search.selection_samples",
+                s.selection_samples,
+                "must be at least 16",
+            ));
         }
         finite_positive("zones.spacing", z.spacing_deg().max(f64::MIN_POSITIVE))?;
         Ok(())
@@ -323,7 +391,11 @@ mod tests {
         check_error("grid = 2\n", "grid", 1);
         check_error("seed = 3\n[search]\nmax_terms = 0\n", "search.max_terms", 3);
         check_error("wavelengths_nm = [550.0, nan]\n", "wavelengths_nm[1]", 1);
-        check_error("[zones]\nmin_deg = 10.0\nmax_deg = 5.0\n", "zones.max_deg", 3);
+        check_error(
+            "[zones]\nmin_deg = 10.0\nmax_deg = 5.0\n",
+            "zones.max_deg",
+            3,
+        );
         check_error("[weights]\nexterior = -1.0\n", "weights.exterior", 2);
         let error = FitConfig::from_toml_str("[search]\nmax_term = 3\n", "fit.toml").unwrap_err();
         assert_eq!(error.line, Some(2), "{error}");

@@ -127,7 +127,13 @@ mod tests {
 
     #[test]
     fn offsets_become_lines_and_columns() {
-        assert_eq!(line_column_of_offset("ab\ncd", 4), LineColumn { line: 2, column: 2 });
-        assert_eq!(line_column_of_offset("ab\ncd", 0), LineColumn { line: 1, column: 1 });
+        assert_eq!(
+            line_column_of_offset("ab\ncd", 4),
+            LineColumn { line: 2, column: 2 }
+        );
+        assert_eq!(
+            line_column_of_offset("ab\ncd", 0),
+            LineColumn { line: 1, column: 1 }
+        );
     }
 }

@@ -12,7 +12,11 @@ use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
 
 fn small_config() -> FitConfig {
     let mut config = FitConfig::quick_preset();
-    config.zones = ZoneConfig { min_deg: 0.0, max_deg: 12.0, count: 4 };
+    config.zones = ZoneConfig {
+        min_deg: 0.0,
+        max_deg: 12.0,
+        count: 4,
+    };
     config.wavelengths_nm = vec![480.0, 620.0];
     config.grid = 32;
     config.probe_grid = 24;
@@ -23,14 +27,25 @@ fn small_config() -> FitConfig {
 
 fn fit_heliar(config: &FitConfig) -> CoefficientTable {
     let lens = resolve_lens_argument("heliar-tronnier").unwrap();
-    fit_lens(&lens.file, lens.position.as_deref(), &lens.system, config, None, &FitProgress::hidden()).unwrap().0
+    fit_lens(
+        &lens.file,
+        lens.position.as_deref(),
+        &lens.system,
+        config,
+        None,
+        &FitProgress::hidden(),
+    )
+    .unwrap()
+    .0
 }
 
 /// A deterministic pseudo-random sequence in [0, 1) (held-out pupil samples).
 fn unit_sequence(count: usize, mut state: u64) -> Vec<f64> {
     (0..count)
         .map(|_| {
-            state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
             (state >> 11) as f64 / (1u64 << 53) as f64
         })
         .collect()
@@ -44,34 +59,57 @@ fn fitted_heliar_predicts_held_out_rays_of_the_exact_tracer() {
     let system = &lens.system;
     assert_eq!(table.ghosts.len(), 13);
     let entrance_z = table.header.entrance_plane_z_mm as f64;
-    let half = [0.5 * system.sensor_size_mm[0], 0.5 * system.sensor_size_mm[1]];
+    let half = [
+        0.5 * system.sensor_size_mm[0],
+        0.5 * system.sensor_size_mm[1],
+    ];
     let mut sum_squared = 0.0;
     let mut count = 0usize;
     let mut worst_ghost = (0.0f64, [0u16; 2]);
     for ghost_table in &table.ghosts {
         let [a, b] = ghost_table.interfaces;
-        let ghost = Ghost { a: a as usize, b: b as usize };
+        let ghost = Ghost {
+            a: a as usize,
+            b: b as usize,
+        };
         let sets: Vec<Vec<Monomial>> = (0..2)
-            .map(|o| ghost_table.monomials_of(2 + o).unwrap().into_iter().map(Monomial::new).collect())
+            .map(|o| {
+                ghost_table
+                    .monomials_of(2 + o)
+                    .unwrap()
+                    .into_iter()
+                    .map(Monomial::new)
+                    .collect()
+            })
             .collect();
         let (mut ghost_sum, mut ghost_count) = (0.0, 0usize);
         for (zone, &angle) in table.header.zone_angles_deg.iter().enumerate() {
             let domain = ghost_table.domains[zone];
             for (wavelength_index, &wavelength) in table.header.wavelengths_nm.iter().enumerate() {
-                let path = PreparedPath::new(system, &RayPath::ghost(system.interface_count(), ghost), wavelength as f64);
+                let path = PreparedPath::new(
+                    system,
+                    &RayPath::ghost(system.interface_count(), ghost),
+                    wavelength as f64,
+                );
                 let xs = unit_sequence(300, 17 + zone as u64 * 31 + wavelength_index as u64);
                 let ys = unit_sequence(300, 9001 + zone as u64 * 37 + wavelength_index as u64);
                 for (u, v) in xs.iter().zip(&ys) {
                     let [x, y] = domain.denormalize(2.0 * u - 1.0, 2.0 * v - 1.0);
                     let trace = path.trace(beam_ray((angle as f64).to_radians(), entrance_z, x, y));
                     let Some(out) = trace.outputs else { continue };
-                    let on_sensor = out.sensor_mm[0].abs() <= half[0] && out.sensor_mm[1].abs() <= half[1];
+                    let on_sensor =
+                        out.sensor_mm[0].abs() <= half[0] && out.sensor_mm[1].abs() <= half[1];
                     if trace.status != RayStatus::ReachedSensor || !on_sensor {
                         continue;
                     }
                     let inputs = domain.normalized_inputs(x, y);
                     for axis in 0..2 {
-                        let coefficients: Vec<f64> = ghost_table.coefficients_of(zone, wavelength_index, 2 + axis).unwrap().iter().map(|&c| c as f64).collect();
+                        let coefficients: Vec<f64> = ghost_table
+                            .coefficients_of(zone, wavelength_index, 2 + axis)
+                            .unwrap()
+                            .iter()
+                            .map(|&c| c as f64)
+                            .collect();
                         let predicted = evaluate_polynomial(&sets[axis], &coefficients, &inputs);
                         let error = predicted - out.sensor_mm[axis];
                         ghost_sum += error * error;
@@ -101,7 +139,10 @@ fn fitted_heliar_predicts_held_out_rays_of_the_exact_tracer() {
 fn tables_are_byte_identical_across_thread_counts() {
     let config = small_config();
     let bytes_with = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
         pool.install(|| fit_heliar(&config).to_bytes().unwrap())
     };
     let one = bytes_with(1);
@@ -110,7 +151,10 @@ fn tables_are_byte_identical_across_thread_counts() {
     assert!(one == two, "tables differ between 1 and 2 threads");
     let mut other_seed = config.clone();
     other_seed.seed += 1;
-    assert!(fit_heliar(&other_seed).to_bytes().unwrap() != one, "the seed must matter (subsampling)");
+    assert!(
+        fit_heliar(&other_seed).to_bytes().unwrap() != one,
+        "the seed must matter (subsampling)"
+    );
 }
 
 #[test]
@@ -120,8 +164,32 @@ fn fitting_from_a_written_dataset_equals_fitting_by_tracing() {
     config.grid = 20;
     let directory = tempfile::tempdir().unwrap();
     let lens = resolve_lens_argument("heliar-tronnier").unwrap();
-    flarefit::commands::dataset_command::write_dataset(&lens, &config, directory.path(), &FitProgress::hidden()).unwrap();
-    let traced = fit_lens(&lens.file, None, &lens.system, &config, None, &FitProgress::hidden()).unwrap().0;
-    let stored = fit_lens(&lens.file, None, &lens.system, &config, Some(directory.path()), &FitProgress::hidden()).unwrap().0;
+    flarefit::commands::dataset_command::write_dataset(
+        &lens,
+        &config,
+        directory.path(),
+        &FitProgress::hidden(),
+    )
+    .unwrap();
+    let traced = fit_lens(
+        &lens.file,
+        None,
+        &lens.system,
+        &config,
+        None,
+        &FitProgress::hidden(),
+    )
+    .unwrap()
+    .0;
+    let stored = fit_lens(
+        &lens.file,
+        None,
+        &lens.system,
+        &config,
+        Some(directory.path()),
+        &FitProgress::hidden(),
+    )
+    .unwrap()
+    .0;
     assert!(traced.to_bytes().unwrap() == stored.to_bytes().unwrap());
 }

@@ -15,8 +15,20 @@ struct Reference {
     ghosts: Option<(usize, usize)>,
 }
 
-const fn fact(lens: &'static str, position: Option<&'static str>, efl_mm: f64, decimals: i32, ghosts: Option<(usize, usize)>) -> Reference {
-    Reference { lens, position, efl_mm, decimals, ghosts }
+const fn fact(
+    lens: &'static str,
+    position: Option<&'static str>,
+    efl_mm: f64,
+    decimals: i32,
+    ghosts: Option<(usize, usize)>,
+) -> Reference {
+    Reference {
+        lens,
+        position,
+        efl_mm,
+        decimals,
+        ghosts,
+    }
 }
 
 const REFERENCES: &[Reference] = &[
@@ -43,7 +55,8 @@ const REFERENCES: &[Reference] = &[
 ];
 
 fn system(reference: &Reference) -> OpticalSystem {
-    let lens = load_library_lens(reference.lens).unwrap_or_else(|e| panic!("{}: {e}", reference.lens));
+    let lens =
+        load_library_lens(reference.lens).unwrap_or_else(|e| panic!("{}: {e}", reference.lens));
     OpticalSystem::from_lens_file(&lens, reference.position).unwrap()
 }
 
@@ -57,7 +70,10 @@ fn focal_lengths_match_the_measured_reference_values() {
         let rounding = 0.5 * 10f64.powi(-reference.decimals);
         let tolerance = (1e-3 * reference.efl_mm).max(rounding);
         let error = (efl - reference.efl_mm).abs();
-        report.push(format!("{}@{:?}: {efl:.3} vs {} (±{tolerance:.3})", reference.lens, reference.position, reference.efl_mm));
+        report.push(format!(
+            "{}@{:?}: {efl:.3} vs {} (±{tolerance:.3})",
+            reference.lens, reference.position, reference.efl_mm
+        ));
         assert!(error <= tolerance, "{}", report.last().unwrap());
     }
     println!("{}", report.join("\n"));
@@ -66,10 +82,22 @@ fn focal_lengths_match_the_measured_reference_values() {
 #[test]
 fn ghost_counts_are_the_published_ones() {
     for reference in REFERENCES {
-        let Some((same_side, all_pairs)) = reference.ghosts else { continue };
+        let Some((same_side, all_pairs)) = reference.ghosts else {
+            continue;
+        };
         let system = system(reference);
-        assert_eq!(enumerate_ghosts(&system, GhostRule::SameSideOfStop).len(), same_side, "{}", reference.lens);
-        assert_eq!(enumerate_ghosts(&system, GhostRule::AllPairs).len(), all_pairs, "{}", reference.lens);
+        assert_eq!(
+            enumerate_ghosts(&system, GhostRule::SameSideOfStop).len(),
+            same_side,
+            "{}",
+            reference.lens
+        );
+        assert_eq!(
+            enumerate_ghosts(&system, GhostRule::AllPairs).len(),
+            all_pairs,
+            "{}",
+            reference.lens
+        );
     }
 }
 
@@ -83,6 +111,10 @@ fn every_library_lens_traces_an_axial_ray_to_the_axis() {
         let trace = path.trace(beam_ray(0.0, system.entrance_plane_z_mm(), 0.0, 0.0));
         assert_eq!(trace.status, RayStatus::ReachedSensor, "{}", reference.lens);
         let sensor = trace.outputs.unwrap().sensor_mm;
-        assert!(sensor[0].abs() < 1e-12 && sensor[1].abs() < 1e-12, "{}: {sensor:?}", reference.lens);
+        assert!(
+            sensor[0].abs() < 1e-12 && sensor[1].abs() < 1e-12,
+            "{}: {sensor:?}",
+            reference.lens
+        );
     }
 }

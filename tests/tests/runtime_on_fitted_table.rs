@@ -150,12 +150,13 @@ fn gpu_evaluation_matches_cpu_f32_on_every_ghost() {
         max_lights: 3,
         target_format: wgpu_format(&gpu),
         interpolation: InterpolationMode::CatmullRom,
+        max_ray_buffer_bytes: None,
     };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config).unwrap();
     let settings = RenderSettings::new(64, 36, [36.0, 24.0]);
     let prepared = renderer.prepare(&gpu.queue, &lights(), &settings).unwrap();
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    renderer.record_evaluation(&mut encoder);
+    renderer.record_evaluation(&mut encoder).unwrap();
     gpu.queue.submit([encoder.finish()]);
     let gpu_rays = renderer.read_rays(&gpu.device, &gpu.queue).unwrap();
     let cpu = evaluate_ray_grids::<f32>(table, &prepared, 32).unwrap();
@@ -229,6 +230,7 @@ fn gpu_image_matches_the_cpu_mirror_on_a_fitted_table() {
         max_lights: 3,
         target_format: wgpu_format(&gpu),
         interpolation: InterpolationMode::Linear,
+        max_ray_buffer_bytes: None,
     };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config).unwrap();
     let prepared = renderer.prepare(&gpu.queue, &lights(), &settings).unwrap();
@@ -240,8 +242,10 @@ fn gpu_image_matches_the_cpu_mirror_on_a_fitted_table() {
     );
     let view = target.create_view(&Default::default());
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    renderer.record_evaluation(&mut encoder);
-    renderer.record_rasterization(&mut encoder, &view, true);
+    renderer.record_evaluation(&mut encoder).unwrap();
+    renderer
+        .record_rasterization(&mut encoder, &view, true)
+        .unwrap();
     gpu.queue.submit([encoder.finish()]);
     let gpu_image = read_texture(&gpu.device, &gpu.queue, &target).unwrap();
     let gpu_stats = renderer.read_stats(&gpu.device, &gpu.queue).unwrap();

@@ -50,22 +50,32 @@ fn expand_lenses(names: &[String]) -> Result<Vec<String>> {
 pub fn run(arguments: &BatchArguments) -> Result<()> {
     let config = arguments.options.resolve(true)?;
     let config_hash = content_hash(config.to_toml_string().as_bytes());
-    std::fs::create_dir_all(&arguments.out_dir).with_context(|| format!("creating {}", arguments.out_dir.display()))?;
+    std::fs::create_dir_all(&arguments.out_dir)
+        .with_context(|| format!("creating {}", arguments.out_dir.display()))?;
     let mut failures = Vec::new();
     let (mut fitted, mut skipped) = (0, 0);
     for lens in expand_lenses(&arguments.lenses)? {
         let outcome = (|| -> Result<bool> {
             let resolved = resolve_lens_argument(&lens)?;
-            let out = arguments.out_dir.join(format!("{}.fft", resolved.system.name.replace('@', "-")));
+            let out = arguments
+                .out_dir
+                .join(format!("{}.fft", resolved.system.name.replace('@', "-")));
             let lens_hash = lens_content_hash(&resolved.file, resolved.position.as_deref());
             if let Ok(existing) = CoefficientTable::load(&out) {
-                if existing.header.lens_hash == lens_hash && existing.header.fit_config_hash == config_hash {
+                if existing.header.lens_hash == lens_hash
+                    && existing.header.fit_config_hash == config_hash
+                {
                     return Ok(false);
                 }
             }
             let report = fit_and_write(&resolved, &config, &out, None, &arguments.options)?;
             if !arguments.options.quiet {
-                println!("{lens}: {} ghosts in {:.1} s -> {}", report.ghosts.len(), report.seconds, out.display());
+                println!(
+                    "{lens}: {} ghosts in {:.1} s -> {}",
+                    report.ghosts.len(),
+                    report.seconds,
+                    out.display()
+                );
             }
             Ok(true)
         })();
@@ -84,10 +94,17 @@ pub fn run(arguments: &BatchArguments) -> Result<()> {
         }
     }
     if !arguments.options.quiet {
-        println!("batch: {fitted} fitted, {skipped} up to date, {} failed", failures.len());
+        println!(
+            "batch: {fitted} fitted, {skipped} up to date, {} failed",
+            failures.len()
+        );
     }
     if !failures.is_empty() {
-        bail!("{} of the lenses failed: {}", failures.len(), failures.join(", "));
+        bail!(
+            "{} of the lenses failed: {}",
+            failures.len(),
+            failures.join(", ")
+        );
     }
     Ok(())
 }

@@ -9,7 +9,12 @@ use crate::fitting::fit_lens;
 use crate::lens_argument::resolve_lens_argument;
 
 /// The lenses of the benchmark.
-pub const BENCH_FIT_LENSES: [&str; 4] = ["heliar-tronnier", "double-gauss-angenieux", "itoh-zoom@mid", "canon-zoom@long"];
+pub const BENCH_FIT_LENSES: [&str; 4] = [
+    "heliar-tronnier",
+    "double-gauss-angenieux",
+    "itoh-zoom@mid",
+    "canon-zoom@long",
+];
 
 /// Arguments of `flarefit bench fit`.
 #[derive(Debug, Args)]
@@ -24,17 +29,31 @@ pub struct BenchFitArguments {
 /// Fits each lens and prints one row per lens.
 pub fn run(arguments: &BenchFitArguments) -> Result<()> {
     let config = arguments.options.resolve(true)?;
-    let lenses: Vec<String> = if arguments.lenses.is_empty() { BENCH_FIT_LENSES.iter().map(|s| s.to_string()).collect() } else { arguments.lenses.clone() };
+    let lenses: Vec<String> = if arguments.lenses.is_empty() {
+        BENCH_FIT_LENSES.iter().map(|s| s.to_string()).collect()
+    } else {
+        arguments.lenses.clone()
+    };
     let threads = rayon::current_num_threads();
     println!(
         "fit benchmark: {} zones over {}–{}°, {} wavelengths, {}² grid, ≤{} terms, {threads} threads",
         config.zones.count, config.zones.min_deg, config.zones.max_deg, config.wavelengths_nm.len(), config.grid, config.search.max_terms
     );
-    println!("{:<24} {:>7} {:>10} {:>11} {:>12} {:>16} {:>9}", "lens", "ghosts", "fit s", "s / ghost", "KB / ghost", "median RMSE mm", "px@1920");
+    println!(
+        "{:<24} {:>7} {:>10} {:>11} {:>12} {:>16} {:>9}",
+        "lens", "ghosts", "fit s", "s / ghost", "KB / ghost", "median RMSE mm", "px@1920"
+    );
     for lens in &lenses {
         let resolved = resolve_lens_argument(lens)?;
         let progress = arguments.options.progress(&resolved.system.name);
-        let (table, report) = fit_lens(&resolved.file, resolved.position.as_deref(), &resolved.system, &config, None, &progress)?;
+        let (table, report) = fit_lens(
+            &resolved.file,
+            resolved.position.as_deref(),
+            &resolved.system,
+            &config,
+            None,
+            &progress,
+        )?;
         let bytes = table.to_bytes()?.len();
         let ghosts = table.ghosts.len().max(1);
         let median = report.median_sensor_rmse_mm();

@@ -2,6 +2,7 @@
 //! and rasterization (stage 4) at 1920×1080 with 64² and 128² grids, on the adapter wgpu
 //! finds (named), for heliar-tronnier, itoh-zoom@mid and canon-zoom@long; and CPU evaluation
 //! ns/ray (f32, f64) next to the exact tracer's ns/ray for the same rays, single thread.
+//! Grids beyond the device's storage binding limit are drawn in batches (column `batches`).
 //!
 //! A lens without a TABLE given is fitted in-process with a small timing config (5 zones,
 //! 24² grid): its term structure is what timing depends on. Times are wall clock around a
@@ -58,8 +59,8 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
         None => println!("adapter: none found (GPU columns skipped)"),
     }
     println!(
-        "{:<18} {:>6} {:>5} {:>12} {:>12} {:>12}",
-        "lens", "ghosts", "grid", "GPU eval ms", "GPU rast ms", "frame ms"
+        "{:<18} {:>6} {:>5} {:>8} {:>12} {:>12} {:>12}",
+        "lens", "ghosts", "grid", "batches", "GPU eval ms", "GPU rast ms", "frame ms"
     );
     let mut cpu_rows = Vec::new();
     for lens_name in BENCH_LENSES {
@@ -90,23 +91,30 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
         for grid in [64usize, 128] {
             let cells = match &gpu {
                 Some(gpu) => match time_gpu(gpu, &table, &light, grid, frames) {
-                    Ok([eval, raster]) => [
+                    Ok((eval, raster, batches)) => [
+                        batches.to_string(),
                         format!("{eval:.2}"),
                         format!("{raster:.2}"),
                         format!("{:.2}", eval + raster),
                     ],
-                    Err(error) => [format!("skipped: {error}"), String::new(), String::new()],
+                    Err(error) => [
+                        String::new(),
+                        format!("skipped: {error}"),
+                        String::new(),
+                        String::new(),
+                    ],
                 },
-                None => ["-".into(), "-".into(), "-".into()],
+                None => ["-".into(), "-".into(), "-".into(), "-".into()],
             };
             println!(
-                "{:<18} {:>6} {:>5} {:>12} {:>12} {:>12}",
+                "{:<18} {:>6} {:>5} {:>8} {:>12} {:>12} {:>12}",
                 lens_name,
                 table.ghosts().len(),
                 format!("{grid}²"),
                 cells[0],
                 cells[1],
-                cells[2]
+                cells[2],
+                cells[3]
             );
         }
         cpu_rows.push((lens_name, time_cpu(&table, lens, &light, frames)?));
@@ -129,20 +137,22 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
     Ok(())
 }
 
-/// Mean milliseconds per frame of evaluation and of rasterization at 1920×1080.
+/// Mean milliseconds per frame of evaluation (stages 1–3 of every batch) and of
+/// rasterization (a whole frame's time less the evaluation's) at 1920×1080.
 fn time_gpu(
     gpu: &HeadlessGpu,
     table: &FlareTable,
     light: &Light,
     grid: usize,
     frames: usize,
-) -> Result<[f64; 2]> {
+) -> Result<(f64, f64, usize)> {
     let format = best_hdr_format(&gpu.device);
     let config = GpuRendererConfig {
         grid_size: grid,
         max_lights: 1,
         target_format: format,
         interpolation: InterpolationMode::Linear,
+        max_ray_buffer_bytes: None,
     };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
     let settings = RenderSettings::new(
@@ -166,17 +176,23 @@ fn time_gpu(
             .map_err(|e| anyhow::anyhow!("poll: {e}"))?;
         Ok(start.elapsed().as_secs_f64() * 1e3)
     };
-    let evaluate = |encoder: &mut wgpu::CommandEncoder| renderer.record_evaluation(encoder);
-    let rasterize =
-        |encoder: &mut wgpu::CommandEncoder| renderer.record_rasterization(encoder, &view, true);
+    let evaluate =
+        |encoder: &mut wgpu::CommandEncoder| renderer.record_evaluation_of_every_batch(encoder);
+    let whole_frame =
+        |encoder: &mut wgpu::CommandEncoder| renderer.record_frame(encoder, &view, true);
     run(&evaluate)?;
-    run(&rasterize)?;
-    let (mut eval, mut raster) = (0.0, 0.0);
+    run(&whole_frame)?;
+    let (mut eval, mut frame) = (0.0, 0.0);
     for _ in 0..frames {
         eval += run(&evaluate)?;
-        raster += run(&rasterize)?;
+        frame += run(&whole_frame)?;
     }
-    Ok([eval / frames as f64, raster / frames as f64])
+    let raster = (frame - eval).max(0.0);
+    Ok((
+        eval / frames as f64,
+        raster / frames as f64,
+        renderer.batch_count(),
+    ))
 }
 
 /// ns/ray of the CPU evaluator in f32 and f64 (64² grid) and of the exact tracer over the

@@ -4,15 +4,26 @@
 use std::time::Instant;
 
 use anyhow::{Context, Result};
-use flarefit_lenses::{enumerate_ghosts, trace_beam_grid, EntranceGrid, GhostRule, PreparedPath, RayPath};
+use flarefit_lenses::{
+    enumerate_ghosts, trace_beam_grid, EntranceGrid, GhostRule, PreparedPath, RayPath,
+};
 
 use crate::lens_argument::resolve_lens_argument;
 
 /// Rays per second of tracing `rays` rays of an on-axis and a 10° beam through `path`.
-fn measure(path: &PreparedPath, half_width: f64, entrance_z: f64, rays: usize, threads: usize) -> Result<(f64, usize)> {
+fn measure(
+    path: &PreparedPath,
+    half_width: f64,
+    entrance_z: f64,
+    rays: usize,
+    threads: usize,
+) -> Result<(f64, usize)> {
     let side = (rays as f64).sqrt().ceil() as usize;
     let grid = EntranceGrid::centred(half_width, side);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().context("thread pool")?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .context("thread pool")?;
     let start = Instant::now();
     let valid = pool.install(|| {
         let mut valid = 0;
@@ -38,11 +49,27 @@ pub fn run(lens: &str, rays: usize) -> Result<()> {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     let half_width = system.interfaces[0].semi_aperture_mm;
     let entrance_z = system.entrance_plane_z_mm();
-    println!("exact tracer on {} ({count} interfaces), {rays} rays per measurement, f64", system.name);
-    println!("{:<28} {:>8} {:>16} {:>16} {:>8}", "path", "events", "1 thread rays/s", format!("{cores} threads rays/s"), "speedup");
+    println!(
+        "exact tracer on {} ({count} interfaces), {rays} rays per measurement, f64",
+        system.name
+    );
+    println!(
+        "{:<28} {:>8} {:>16} {:>16} {:>8}",
+        "path",
+        "events",
+        "1 thread rays/s",
+        format!("{cores} threads rays/s"),
+        "speedup"
+    );
     let plain = RayPath::plain(count);
     let ghost = RayPath::ghost(count, longest);
-    for (label, path) in [("plain".to_string(), plain), (format!("ghost ({}, {}) longest", longest.a, longest.b), ghost)] {
+    for (label, path) in [
+        ("plain".to_string(), plain),
+        (
+            format!("ghost ({}, {}) longest", longest.a, longest.b),
+            ghost,
+        ),
+    ] {
         let prepared = PreparedPath::new(system, &path, 550.0);
         // Warm up caches and the pool once before timing.
         measure(&prepared, half_width, entrance_z, rays / 10 + 1, 1)?;

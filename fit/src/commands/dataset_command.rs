@@ -37,18 +37,32 @@ pub fn run(arguments: &DatasetArguments) -> Result<()> {
     let progress = arguments.options.progress(&resolved.system.name);
     let manifest = write_dataset(&resolved, &config, &arguments.out, &progress)?;
     if !arguments.options.quiet {
-        println!("wrote {} ghost files and {}", manifest.ghosts.len(), DatasetManifest::path_in(&arguments.out).display());
+        println!(
+            "wrote {} ghost files and {}",
+            manifest.ghosts.len(),
+            DatasetManifest::path_in(&arguments.out).display()
+        );
     }
     Ok(())
 }
 
 /// Traces every ghost of `resolved` with `config` and writes one file per ghost plus the
 /// manifest into `directory`; one ghost's data is in memory at a time.
-pub fn write_dataset(resolved: &ResolvedLens, config: &FitConfig, directory: &Path, progress: &FitProgress) -> Result<DatasetManifest> {
+pub fn write_dataset(
+    resolved: &ResolvedLens,
+    config: &FitConfig,
+    directory: &Path,
+    progress: &FitProgress,
+) -> Result<DatasetManifest> {
     let system = &resolved.system;
     let header = table_header(&resolved.file, resolved.position.as_deref(), system, config);
-    std::fs::create_dir_all(directory).with_context(|| format!("creating {}", directory.display()))?;
-    let rule = if config.all_pairs { GhostRule::AllPairs } else { GhostRule::SameSideOfStop };
+    std::fs::create_dir_all(directory)
+        .with_context(|| format!("creating {}", directory.display()))?;
+    let rule = if config.all_pairs {
+        GhostRule::AllPairs
+    } else {
+        GhostRule::SameSideOfStop
+    };
     let ghosts = enumerate_ghosts(system, rule);
     let mut manifest = DatasetManifest::new(
         header.lens_name.clone(),
@@ -61,8 +75,15 @@ pub fn write_dataset(resolved: &ResolvedLens, config: &FitConfig, directory: &Pa
     progress.ghosts.set_length(ghosts.len() as u64);
     let zone_angles: Vec<f64> = header.zone_angles_deg.iter().map(|&a| a as f64).collect();
     for ghost in ghosts {
-        let source = BlockSource::traced(GhostTracer::new(system, ghost, &config.wavelengths_nm), &zone_angles, config.grid, config.probe_grid);
-        let pairs: Vec<(usize, usize)> = (0..zone_angles.len()).flat_map(|z| (0..config.wavelengths_nm.len()).map(move |w| (z, w))).collect();
+        let source = BlockSource::traced(
+            GhostTracer::new(system, ghost, &config.wavelengths_nm),
+            &zone_angles,
+            config.grid,
+            config.probe_grid,
+        );
+        let pairs: Vec<(usize, usize)> = (0..zone_angles.len())
+            .flat_map(|z| (0..config.wavelengths_nm.len()).map(move |w| (z, w)))
+            .collect();
         let blocks = pairs
             .par_iter()
             .map(|&(z, w)| source.block(z, w).map(|b| b.into_owned()))

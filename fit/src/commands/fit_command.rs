@@ -64,10 +64,15 @@ impl FitOptions {
     pub fn resolve(&self, lens_given: bool) -> Result<FitConfig> {
         let mut config = match &self.config {
             Some(path) => {
-                let text = std::fs::read_to_string(path).with_context(|| format!("reading fit config {}", path.display()))?;
+                let text = std::fs::read_to_string(path)
+                    .with_context(|| format!("reading fit config {}", path.display()))?;
                 FitConfig::from_toml_str(&text, &path.display().to_string())?
             }
-            None => match self.preset.unwrap_or(if lens_given { Preset::Reference } else { Preset::Quick }) {
+            None => match self.preset.unwrap_or(if lens_given {
+                Preset::Reference
+            } else {
+                Preset::Quick
+            }) {
                 Preset::Quick => FitConfig::quick_preset(),
                 Preset::Reference => FitConfig::default(),
             },
@@ -93,7 +98,9 @@ impl FitOptions {
         if let Some(v) = self.seed {
             config.seed = v;
         }
-        config.validate().map_err(|v| anyhow::anyhow!("fit options: {} = {}: {}", v.field, v.value, v.problem))?;
+        config.validate().map_err(|v| {
+            anyhow::anyhow!("fit options: {} = {}: {}", v.field, v.value, v.problem)
+        })?;
         Ok(config)
     }
 
@@ -105,10 +112,16 @@ impl FitOptions {
         let multi = MultiProgress::with_draw_target(ProgressDrawTarget::stderr());
         let ghosts = multi.add(ProgressBar::new(0));
         ghosts.set_style(
-            ProgressStyle::with_template(&format!("{lens} {{bar:30}} {{pos}}/{{len}} ghosts  {{msg}}  ETA {{eta}}")).unwrap_or_else(|_| ProgressStyle::default_bar()),
+            ProgressStyle::with_template(&format!(
+                "{lens} {{bar:30}} {{pos}}/{{len}} ghosts  {{msg}}  ETA {{eta}}"
+            ))
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
         );
         let zones = multi.add(ProgressBar::new(0));
-        zones.set_style(ProgressStyle::with_template("  zones {bar:30} {pos}/{len}  ETA {eta}").unwrap_or_else(|_| ProgressStyle::default_bar()));
+        zones.set_style(
+            ProgressStyle::with_template("  zones {bar:30} {pos}/{len}  ETA {eta}")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
         FitProgress { ghosts, zones }
     }
 }
@@ -135,24 +148,53 @@ pub fn default_table_path(resolved: &ResolvedLens) -> PathBuf {
 }
 
 /// Fits `resolved` with `config` and writes the table and its JSON sidecar atomically.
-pub fn fit_and_write(resolved: &ResolvedLens, config: &FitConfig, out: &Path, dataset: Option<&Path>, options: &FitOptions) -> Result<LensFitReport> {
+pub fn fit_and_write(
+    resolved: &ResolvedLens,
+    config: &FitConfig,
+    out: &Path,
+    dataset: Option<&Path>,
+    options: &FitOptions,
+) -> Result<LensFitReport> {
     let progress = options.progress(&resolved.system.name);
-    let (table, report) = fit_lens(&resolved.file, resolved.position.as_deref(), &resolved.system, config, dataset, &progress)?;
+    let (table, report) = fit_lens(
+        &resolved.file,
+        resolved.position.as_deref(),
+        &resolved.system,
+        config,
+        dataset,
+        &progress,
+    )?;
     table.save(out)?;
     table.write_sidecar(out)?;
     Ok(report)
 }
 
 /// Prints the short report of a fit.
-pub fn print_report(name: &str, out: &Path, report: &LensFitReport, config: &FitConfig, sensor_width_mm: f64) -> Result<()> {
+pub fn print_report(
+    name: &str,
+    out: &Path,
+    report: &LensFitReport,
+    config: &FitConfig,
+    sensor_width_mm: f64,
+) -> Result<()> {
     let bytes = std::fs::metadata(out).map(|m| m.len()).unwrap_or(0);
     let ghosts = report.ghosts.len().max(1);
     let pixel_mm = sensor_width_mm / 1920.0;
     let median = report.median_sensor_rmse_mm();
-    let worst = report.ghosts.iter().map(|(_, g)| g.worst_sensor_rmse_mm).fold(0.0, f64::max);
+    let worst = report
+        .ghosts
+        .iter()
+        .map(|(_, g)| g.worst_sensor_rmse_mm)
+        .fold(0.0, f64::max);
     let flagged: usize = report.ghosts.iter().map(|(_, g)| g.flagged_zones).sum();
     let terms = report.mean_terms();
-    println!("{name}: {} ghosts × {} zones × {} wavelengths in {:.1} s", report.ghosts.len(), config.zones.count, config.wavelengths_nm.len(), report.seconds);
+    println!(
+        "{name}: {} ghosts × {} zones × {} wavelengths in {:.1} s",
+        report.ghosts.len(),
+        config.zones.count,
+        config.wavelengths_nm.len(),
+        report.seconds
+    );
     println!(
         "  mean terms per output: x_a {:.1}, y_a {:.1}, x_s {:.1}, y_s {:.1}, tau {:.1}, rho {:.1}",
         terms[0], terms[1], terms[2], terms[3], terms[4], terms[5]
@@ -165,7 +207,12 @@ pub fn print_report(name: &str, out: &Path, report: &LensFitReport, config: &Fit
         worst / pixel_mm
     );
     println!("  flagged zones: {flagged}");
-    println!("  wrote {} ({} bytes, {:.1} KB per ghost) and its .json summary", out.display(), bytes, bytes as f64 / ghosts as f64 / 1000.0);
+    println!(
+        "  wrote {} ({} bytes, {:.1} KB per ghost) and its .json summary",
+        out.display(),
+        bytes,
+        bytes as f64 / ghosts as f64 / 1000.0
+    );
     Ok(())
 }
 
@@ -174,10 +221,25 @@ pub fn run(arguments: &FitArguments) -> Result<()> {
     let lens = arguments.lens.as_deref().unwrap_or(DEFAULT_LENS);
     let resolved = resolve_lens_argument(lens)?;
     let config = arguments.options.resolve(arguments.lens.is_some())?;
-    let out = arguments.out.clone().unwrap_or_else(|| default_table_path(&resolved));
-    let report = fit_and_write(&resolved, &config, &out, arguments.dataset.as_deref(), &arguments.options)?;
+    let out = arguments
+        .out
+        .clone()
+        .unwrap_or_else(|| default_table_path(&resolved));
+    let report = fit_and_write(
+        &resolved,
+        &config,
+        &out,
+        arguments.dataset.as_deref(),
+        &arguments.options,
+    )?;
     if !arguments.options.quiet {
-        print_report(&resolved.system.name, &out, &report, &config, resolved.system.sensor_size_mm[0])?;
+        print_report(
+            &resolved.system.name,
+            &out,
+            &report,
+            &config,
+            resolved.system.sensor_size_mm[0],
+        )?;
     }
     Ok(())
 }

@@ -29,7 +29,11 @@ pub struct GhostsArguments {
 /// Prints the ghost list.
 pub fn run(arguments: &GhostsArguments) -> Result<()> {
     let resolved = resolve_lens_argument(&arguments.lens)?;
-    let rule = if arguments.all_pairs { GhostRule::AllPairs } else { GhostRule::SameSideOfStop };
+    let rule = if arguments.all_pairs {
+        GhostRule::AllPairs
+    } else {
+        GhostRule::SameSideOfStop
+    };
     let ghosts = enumerate_ghosts(&resolved.system, rule);
     let mut estimates: Vec<_> = ghosts
         .par_iter()
@@ -57,8 +61,16 @@ pub fn run(arguments: &GhostsArguments) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(());
     }
-    println!("{}: {} ghosts at {} nm, on-axis, brightest first", resolved.system.name, estimates.len(), arguments.wavelength);
-    println!("{:>4} {:>4} {:>14} {:>11} {:>7} {:>11}", "a", "b", "rel. irrad.", "mean τ", "valid", "spot rms mm");
+    println!(
+        "{}: {} ghosts at {} nm, on-axis, brightest first",
+        resolved.system.name,
+        estimates.len(),
+        arguments.wavelength
+    );
+    println!(
+        "{:>4} {:>4} {:>14} {:>11} {:>7} {:>11}",
+        "a", "b", "rel. irrad.", "mean τ", "valid", "spot rms mm"
+    );
     for e in &estimates {
         println!(
             "{:>4} {:>4} {:>14.4e} {:>11.3e} {:>6.1}% {:>11.3}",

@@ -71,20 +71,39 @@ pub fn run(arguments: &ImportArguments) -> Result<()> {
                 lenses.len()
             );
         }
-        let name = arguments.name.clone().unwrap_or_else(|| lenses[0].name.clone());
-        merge_zoom_positions(&name, arguments.positions.iter().cloned().zip(lenses).collect())?
+        let name = arguments
+            .name
+            .clone()
+            .unwrap_or_else(|| lenses[0].name.clone());
+        merge_zoom_positions(
+            &name,
+            arguments.positions.iter().cloned().zip(lenses).collect(),
+        )?
     };
     if let Some(name) = &arguments.name {
         lens.name = name.clone();
     }
-    let sources: Vec<String> = arguments.files.iter().map(|f| f.display().to_string()).collect();
-    let header = format!("converted by flarefit {} from {}", env!("CARGO_PKG_VERSION"), sources.join(", "));
+    let sources: Vec<String> = arguments
+        .files
+        .iter()
+        .map(|f| f.display().to_string())
+        .collect();
+    let header = format!(
+        "converted by flarefit {} from {}",
+        env!("CARGO_PKG_VERSION"),
+        sources.join(", ")
+    );
     let text = lens_file_to_toml(&lens, &[header.as_str()]);
     parse_lens_file(&text, "converted lens").context("the converted lens does not validate")?;
     match &arguments.out {
         Some(out) => {
-            write_atomically(out, text.as_bytes()).with_context(|| format!("writing {}", out.display()))?;
-            eprintln!("wrote {} ({} interfaces)", out.display(), lens.interfaces.len());
+            write_atomically(out, text.as_bytes())
+                .with_context(|| format!("writing {}", out.display()))?;
+            eprintln!(
+                "wrote {} ({} interfaces)",
+                out.display(),
+                lens.interfaces.len()
+            );
         }
         None => print!("{text}"),
     }

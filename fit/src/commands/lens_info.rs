@@ -62,15 +62,25 @@ pub fn run(lens: &str, as_json: bool) -> Result<()> {
         return Ok(());
     }
     println!("{}  ({})", system.name, resolved.file.provenance.source);
-    println!("{:>3} {:>11} {:>10} {:>10} {:>9} {:>8}  notes", "#", "R mm", "t mm", "z mm", "n_d", "semi mm");
+    println!(
+        "{:>3} {:>11} {:>10} {:>10} {:>9} {:>8}  notes",
+        "#", "R mm", "t mm", "z mm", "n_d", "semi mm"
+    );
     for (index, interface) in system.interfaces.iter().enumerate() {
-        let thickness = system.interfaces.get(index + 1).map_or(system.sensor_z_mm, |n| n.vertex_z_mm) - interface.vertex_z_mm;
+        let thickness = system
+            .interfaces
+            .get(index + 1)
+            .map_or(system.sensor_z_mm, |n| n.vertex_z_mm)
+            - interface.vertex_z_mm;
         let mut notes = Vec::new();
         if interface.is_stop {
             notes.push("STOP".to_string());
         }
         if let Some(film) = interface.film {
-            notes.push(format!("coated n={} @{} nm", film.index, film.design_wavelength_nm));
+            notes.push(format!(
+                "coated n={} @{} nm",
+                film.index, film.design_wavelength_nm
+            ));
         }
         println!(
             "{index:>3} {:>11.4} {:>10.4} {:>10.4} {:>9.5} {:>8.3}  {}",
@@ -82,14 +92,22 @@ pub fn run(lens: &str, as_json: bool) -> Result<()> {
             notes.join(", ")
         );
     }
-    println!("sensor plane at z = {:.4} mm, {} x {} mm", system.sensor_z_mm, system.sensor_size_mm[0], system.sensor_size_mm[1]);
+    println!(
+        "sensor plane at z = {:.4} mm, {} x {} mm",
+        system.sensor_z_mm, system.sensor_size_mm[0], system.sensor_size_mm[1]
+    );
     let stated = stated_efl.map_or(String::new(), |s| format!(" (stated {s} mm)"));
-    println!("EFL {:.3} mm{stated}, BFL {:.3} mm, f/{:.2}", paraxial.efl_mm, paraxial.bfl_mm, paraxial.f_number);
+    println!(
+        "EFL {:.3} mm{stated}, BFL {:.3} mm, f/{:.2}",
+        paraxial.efl_mm, paraxial.bfl_mm, paraxial.f_number
+    );
     println!(
         "entrance pupil: radius {:.3} mm at z = {:.3} mm",
         paraxial.entrance_pupil_radius_mm, paraxial.entrance_pupil_z_mm
     );
-    println!("ghosts: {ghosts} (both reflections on one side of the stop), {all_pairs} (all pairs)");
+    println!(
+        "ghosts: {ghosts} (both reflections on one side of the stop), {all_pairs} (all pairs)"
+    );
     Ok(())
 }
 
@@ -98,7 +116,11 @@ pub fn list_library() -> Result<()> {
     for name in library_names() {
         let lens = load_library_lens(name)?;
         let positions = lens.position_names();
-        let suffix = if positions.is_empty() { String::new() } else { format!(" @{}", positions.join("|")) };
+        let suffix = if positions.is_empty() {
+            String::new()
+        } else {
+            format!(" @{}", positions.join("|"))
+        };
         println!("{name}{suffix}  — {}", lens.provenance.source);
     }
     Ok(())

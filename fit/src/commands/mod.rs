@@ -1,8 +1,8 @@
 //! One module per `flarefit` command. Each exposes `run(...)` and prints its own output.
 
 pub mod batch_command;
-pub mod bench_render;
 pub mod bench_fit;
+pub mod bench_render;
 pub mod bench_trace;
 pub mod dataset_command;
 pub mod fit_command;

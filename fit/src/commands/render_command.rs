@@ -244,7 +244,9 @@ impl GhostSource {
     pub fn prepare(&self, light: &Light, mode: InterpolationMode) -> Result<PreparedLight> {
         let incidence = match light.direction {
             flarefit_runtime::LightDirection::Angles { incidence_deg, .. } => incidence_deg,
-            _ => 0.0,
+            direction => direction
+                .angles()
+                .map_or(0.0, |angles| angles.incidence_rad.to_degrees()),
         };
         Ok(PreparedLight::new(
             light,
@@ -415,6 +417,7 @@ impl GpuFrameRenderer {
             max_lights: 1,
             target_format: format,
             interpolation: mode,
+            max_ray_buffer_bytes: None,
         };
         let renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
         Ok(GpuFrameRenderer {
@@ -437,9 +440,7 @@ impl GpuFrameRenderer {
         );
         let view = target.create_view(&Default::default());
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
-        self.renderer.record_evaluation(&mut encoder);
-        self.renderer
-            .record_rasterization(&mut encoder, &view, true);
+        self.renderer.record_frame(&mut encoder, &view, true);
         self.gpu.queue.submit([encoder.finish()]);
         let image = read_texture(&self.gpu.device, &self.gpu.queue, &target)?;
         let stats = self
@@ -456,6 +457,7 @@ impl GpuFrameRenderer {
 /// Runs `flarefit render`.
 pub fn run(arguments: &RenderArguments) -> Result<()> {
     let start = Instant::now();
+    output_kind(&arguments.out)?;
     let source =
         GhostSource::from_arguments(arguments.table.as_deref(), arguments.traced.as_deref())?;
     let mode = if arguments.cubic {
@@ -529,19 +531,37 @@ fn paste(sheet: &mut HdrImage, tile: &HdrImage, x: u32, y: u32) {
     }
 }
 
-/// Writes `image` as PNG or EXR by the extension of `path`, atomically.
-pub fn write_image(image: &HdrImage, path: &Path, exposure: Option<f32>) -> Result<()> {
-    let extension = path
+/// The image formats `flarefit render` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputKind {
+    /// Tone-mapped 8-bit sRGB.
+    Png,
+    /// Linear f32 RGB.
+    Exr,
+}
+
+/// The format named by the extension of `path`.
+pub fn output_kind(path: &Path) -> Result<OutputKind> {
+    match path
         .extension()
         .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase);
-    let bytes = match extension.as_deref() {
-        Some("png") => png_bytes(image, exposure.unwrap_or_else(|| automatic_exposure(image)))?,
-        Some("exr") => exr_bytes(image)?,
+        .map(str::to_ascii_lowercase)
+        .as_deref()
+    {
+        Some("png") => Ok(OutputKind::Png),
+        Some("exr") => Ok(OutputKind::Exr),
         _ => bail!(
             "--out `{}`: the file name must end in .png or .exr",
             path.display()
         ),
+    }
+}
+
+/// Writes `image` as PNG or EXR by the extension of `path`, atomically.
+pub fn write_image(image: &HdrImage, path: &Path, exposure: Option<f32>) -> Result<()> {
+    let bytes = match output_kind(path)? {
+        OutputKind::Png => png_bytes(image, exposure.unwrap_or_else(|| automatic_exposure(image)))?,
+        OutputKind::Exr => exr_bytes(image)?,
     };
     write_atomically(path, &bytes).with_context(|| format!("writing `{}`", path.display()))
 }
@@ -606,4 +626,75 @@ pub fn exr_bytes(image: &HdrImage) -> Result<Vec<u8>> {
         .to_buffered(Cursor::new(&mut bytes))
         .map_err(|e| anyhow!("encoding EXR: {e}"))?;
     Ok(bytes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn resolutions_and_irises_parse_or_explain() {
+        assert_eq!(parse_resolution("1920x1080"), Ok([1920, 1080]));
+        assert_eq!(parse_resolution("256X144"), Ok([256, 144]));
+        assert!(parse_resolution("1920")
+            .unwrap_err()
+            .contains("WIDTHxHEIGHT"));
+        assert!(parse_resolution("0x10").is_err());
+        assert_eq!(parse_iris("round").unwrap(), Iris::Round);
+        assert_eq!(
+            parse_iris("7,12.5,0.25").unwrap(),
+            Iris::Polygon {
+                blades: 7,
+                rotation_deg: 12.5,
+                roundness: 0.25
+            }
+        );
+        assert!(parse_iris("seven").is_err());
+    }
+
+    fn gradient() -> HdrImage {
+        let mut image = HdrImage::black(8, 4);
+        for (i, pixel) in image.pixels.iter_mut().enumerate() {
+            *pixel = [i as f32 * 0.1, 0.5, 2.0, 0.0];
+        }
+        image
+    }
+
+    #[test]
+    fn png_is_tone_mapped_and_exr_keeps_linear_values() {
+        let image = gradient();
+        let png = image::load_from_memory(&png_bytes(&image, 1.0).unwrap())
+            .unwrap()
+            .to_rgb8();
+        assert_eq!(png.dimensions(), (8, 4));
+        let expected = (srgb_encode(1.0 - (-0.5f32).exp()) * 255.0).round() as u8;
+        assert_eq!(png.get_pixel(3, 1)[1], expected);
+        assert_eq!(png.get_pixel(0, 0)[0], 0);
+        let directory = tempfile::tempdir().unwrap();
+        let path = directory.path().join("frame.exr");
+        write_image(&image, &path, None).unwrap();
+        let read = exr::prelude::read_first_rgba_layer_from_file(
+            &path,
+            |size, _| vec![[0.0f32; 3]; size.width() * size.height()],
+            |pixels: &mut Vec<[f32; 3]>, position, (r, g, b, _): (f32, f32, f32, f32)| {
+                pixels[position.y() * 8 + position.x()] = [r, g, b]
+            },
+        )
+        .unwrap();
+        let pixels = read.layer_data.channel_data.pixels;
+        assert_eq!(pixels[9], [9.0f32 * 0.1, 0.5, 2.0]);
+        assert!(write_image(&image, &directory.path().join("frame.jpg"), None).is_err());
+    }
+
+    #[test]
+    fn automatic_exposure_maps_the_99th_percentile_to_one() {
+        let mut image = HdrImage::black(10, 10);
+        for (i, pixel) in image.pixels.iter_mut().enumerate().skip(50) {
+            let value = i as f32;
+            *pixel = [value, value, value, 0.0];
+        }
+        let exposure = automatic_exposure(&image);
+        assert!((exposure - 1.0 / 99.0).abs() < 1e-6, "{exposure}");
+        assert_eq!(automatic_exposure(&HdrImage::black(2, 2)), 1.0);
+    }
 }

@@ -18,20 +18,43 @@ pub fn run(path: &Path, as_json: bool) -> Result<()> {
         return Ok(());
     }
     let h = &table.header;
-    let position = h.lens_position.as_deref().map_or(String::new(), |p| format!("@{p}"));
+    let position = h
+        .lens_position
+        .as_deref()
+        .map_or(String::new(), |p| format!("@{p}"));
     println!("{}{position}: {} ghosts, {} zones ({}°–{}° every {}°), wavelengths {:?} nm, {} bytes ({:.1} KB per ghost)",
         h.lens_name, table.ghosts.len(), h.zone_count(), h.zone_range_deg[0], h.zone_range_deg[1], h.zone_spacing_deg,
         h.wavelengths_nm, bytes, bytes as f64 / table.ghosts.len().max(1) as f64 / 1000.0);
-    println!("generator {}, EFL {:.2} mm, sensor {} x {} mm", h.generator, h.efl_mm, h.sensor_width_mm, h.sensor_height_mm);
-    println!("{:>9} {:>11} {:>9} {:>22} {:>12} {:>8}", "ghost", "energy", "peak tau", "terms x_a..rho", "med. xs/ys mm", "flagged");
+    println!(
+        "generator {}, EFL {:.2} mm, sensor {} x {} mm",
+        h.generator, h.efl_mm, h.sensor_width_mm, h.sensor_height_mm
+    );
+    println!(
+        "{:>9} {:>11} {:>9} {:>22} {:>12} {:>8}",
+        "ghost", "energy", "peak tau", "terms x_a..rho", "med. xs/ys mm", "flagged"
+    );
     let mut order: Vec<usize> = (0..table.ghosts.len()).collect();
-    order.sort_by(|&i, &j| table.ghosts[j].energy_rank.total_cmp(&table.ghosts[i].energy_rank).then(i.cmp(&j)));
+    order.sort_by(|&i, &j| {
+        table.ghosts[j]
+            .energy_rank
+            .total_cmp(&table.ghosts[i].energy_rank)
+            .then(i.cmp(&j))
+    });
     for index in order {
         let ghost = &table.ghosts[index];
-        let terms: Vec<String> = ghost.output_terms.iter().map(|t| t.len().to_string()).collect();
+        let terms: Vec<String> = ghost
+            .output_terms
+            .iter()
+            .map(|t| t.len().to_string())
+            .collect();
         let mut sensor: Vec<f32> = (0..ghost.zone_count())
             .filter(|&z| ghost.valid_fraction[z] > 0.0)
-            .map(|z| ghost.rmse_of(z, 2).unwrap_or(0.0).max(ghost.rmse_of(z, 3).unwrap_or(0.0)))
+            .map(|z| {
+                ghost
+                    .rmse_of(z, 2)
+                    .unwrap_or(0.0)
+                    .max(ghost.rmse_of(z, 3).unwrap_or(0.0))
+            })
             .collect();
         sensor.sort_by(f32::total_cmp);
         let median = sensor.get(sensor.len() / 2).copied().unwrap_or(0.0);

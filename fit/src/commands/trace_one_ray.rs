@@ -51,13 +51,19 @@ pub fn run(arguments: &TraceArguments) -> Result<()> {
                 bail!("--ghost {a},{b}: need A > B and A < {count} (the interface count)");
             }
             if a == system.stop_index || b == system.stop_index {
-                bail!("--ghost {a},{b}: interface {} is the aperture stop, which never reflects", system.stop_index);
+                bail!(
+                    "--ghost {a},{b}: interface {} is the aperture stop, which never reflects",
+                    system.stop_index
+                );
             }
             RayPath::ghost(count, Ghost { a, b })
         }
     };
     if !(arguments.wavelength.is_finite() && arguments.wavelength > 0.0) {
-        bail!("--wavelength {}: must be a positive number of nanometres", arguments.wavelength);
+        bail!(
+            "--wavelength {}: must be a positive number of nanometres",
+            arguments.wavelength
+        );
     }
     let [dx, dy, dz] = arguments.direction;
     let direction = Vector3::new(dx, dy, dz);
@@ -65,7 +71,10 @@ pub fn run(arguments: &TraceArguments) -> Result<()> {
         bail!("--direction 0,0,0: a direction needs a length");
     }
     let [x, y, z] = arguments.origin;
-    let ray = Ray { origin: Vector3::new(x, y, z), direction: direction.normalized() };
+    let ray = Ray {
+        origin: Vector3::new(x, y, z),
+        direction: direction.normalized(),
+    };
     let prepared = PreparedPath::new(system, &path, arguments.wavelength);
     let mut hits = Vec::new();
     let mut met = Vec::new();
@@ -96,18 +105,41 @@ pub fn run(arguments: &TraceArguments) -> Result<()> {
         println!("{}", serde_json::to_string_pretty(&report)?);
         return Ok(());
     }
-    println!("{} at {} nm: {}", system.name, arguments.wavelength, status_word(&trace.status));
+    println!(
+        "{} at {} nm: {}",
+        system.name,
+        arguments.wavelength,
+        status_word(&trace.status)
+    );
     for (interface, point) in met.iter().zip(&hits) {
-        println!("  interface {interface:>2}: ({:>10.5}, {:>10.5}, {:>10.5}) mm", point[0], point[1], point[2]);
+        println!(
+            "  interface {interface:>2}: ({:>10.5}, {:>10.5}, {:>10.5}) mm",
+            point[0], point[1], point[2]
+        );
     }
     match outputs {
         Some(o) => {
-            let note = if trace.status == RayStatus::ReachedSensor { "" } else { "  (with unbounded apertures)" };
-            println!("  sensor: ({:.6}, {:.6}) mm{note}", o.sensor_mm[0], o.sensor_mm[1]);
-            println!("  stop (x_a, y_a): ({:.6}, {:.6})", o.stop_normalized[0], o.stop_normalized[1]);
-            println!("  tau {:.6e}, rho {:.6}", o.transmittance, o.relative_radius);
+            let note = if trace.status == RayStatus::ReachedSensor {
+                ""
+            } else {
+                "  (with unbounded apertures)"
+            };
+            println!(
+                "  sensor: ({:.6}, {:.6}) mm{note}",
+                o.sensor_mm[0], o.sensor_mm[1]
+            );
+            println!(
+                "  stop (x_a, y_a): ({:.6}, {:.6})",
+                o.stop_normalized[0], o.stop_normalized[1]
+            );
+            println!(
+                "  tau {:.6e}, rho {:.6}",
+                o.transmittance, o.relative_radius
+            );
         }
-        None => println!("  no outputs: the ray ends before the sensor even with unbounded apertures"),
+        None => {
+            println!("  no outputs: the ray ends before the sensor even with unbounded apertures")
+        }
     }
     Ok(())
 }

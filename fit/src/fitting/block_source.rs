@@ -28,7 +28,12 @@ pub enum BlockSource<'a> {
 
 impl<'a> BlockSource<'a> {
     /// A traced source: probes every zone's sampling domain (in parallel over zones).
-    pub fn traced(tracer: GhostTracer, zone_angles_deg: &[f64], grid: usize, probe_grid: usize) -> BlockSource<'a> {
+    pub fn traced(
+        tracer: GhostTracer,
+        zone_angles_deg: &[f64],
+        grid: usize,
+        probe_grid: usize,
+    ) -> BlockSource<'a> {
         let thetas_rad: Vec<f64> = zone_angles_deg.iter().map(|a| a.to_radians()).collect();
         let middle = tracer.paths.len() / 2;
         let probes: Vec<_> = thetas_rad
@@ -45,8 +50,17 @@ impl<'a> BlockSource<'a> {
             })
             .collect();
         let domains = probes.iter().map(|p| p.domain).collect();
-        let probed_valid = probes.iter().map(|p| p.valid_probe_fraction > 0.0).collect();
-        BlockSource::Traced { tracer, domains, probed_valid, thetas_rad, grid }
+        let probed_valid = probes
+            .iter()
+            .map(|p| p.valid_probe_fraction > 0.0)
+            .collect();
+        BlockSource::Traced {
+            tracer,
+            domains,
+            probed_valid,
+            thetas_rad,
+            grid,
+        }
     }
 
     /// Number of zones.
@@ -60,8 +74,14 @@ impl<'a> BlockSource<'a> {
     /// The sampling domain of `zone`.
     pub fn domain(&self, zone: usize) -> Result<SamplingDomain> {
         match self {
-            BlockSource::Traced { domains, .. } => domains.get(zone).copied().ok_or_else(|| anyhow!("no zone {zone}")),
-            BlockSource::Stored(dataset) => dataset.block(zone, 0).map(|b| b.domain).ok_or_else(|| anyhow!("dataset has no zone {zone}")),
+            BlockSource::Traced { domains, .. } => domains
+                .get(zone)
+                .copied()
+                .ok_or_else(|| anyhow!("no zone {zone}")),
+            BlockSource::Stored(dataset) => dataset
+                .block(zone, 0)
+                .map(|b| b.domain)
+                .ok_or_else(|| anyhow!("dataset has no zone {zone}")),
         }
     }
 
@@ -69,15 +89,27 @@ impl<'a> BlockSource<'a> {
     /// to fit and need not be traced densely. Stored zones always report true.
     pub fn zone_may_have_data(&self, zone: usize) -> bool {
         match self {
-            BlockSource::Traced { probed_valid, .. } => probed_valid.get(zone).copied().unwrap_or(false),
+            BlockSource::Traced { probed_valid, .. } => {
+                probed_valid.get(zone).copied().unwrap_or(false)
+            }
             BlockSource::Stored(_) => true,
         }
     }
 
     /// The block of `zone` at `wavelength` (index into the config's wavelengths).
-    pub fn block(&self, zone: usize, wavelength: usize) -> Result<std::borrow::Cow<'_, DatasetBlock>> {
+    pub fn block(
+        &self,
+        zone: usize,
+        wavelength: usize,
+    ) -> Result<std::borrow::Cow<'_, DatasetBlock>> {
         match self {
-            BlockSource::Traced { tracer, domains, thetas_rad, grid, .. } => Ok(std::borrow::Cow::Owned(trace_zone_block(
+            BlockSource::Traced {
+                tracer,
+                domains,
+                thetas_rad,
+                grid,
+                ..
+            } => Ok(std::borrow::Cow::Owned(trace_zone_block(
                 tracer,
                 zone,
                 thetas_rad[zone],
@@ -88,7 +120,9 @@ impl<'a> BlockSource<'a> {
             BlockSource::Stored(dataset) => dataset
                 .block(zone, wavelength)
                 .map(std::borrow::Cow::Borrowed)
-                .ok_or_else(|| anyhow!("dataset has no block for zone {zone}, wavelength {wavelength}")),
+                .ok_or_else(|| {
+                    anyhow!("dataset has no block for zone {zone}, wavelength {wavelength}")
+                }),
         }
     }
 }

@@ -2,9 +2,9 @@
 //! repair zones without data from their neighbours, and assemble the ghost's table.
 
 use anyhow::{Context, Result};
+use flarefit_schemas::coefficient_table::ZoneFlag;
 use flarefit_schemas::coefficient_table::{GhostTableParts, OUTPUT_COUNT, OUTPUT_NAMES};
 use flarefit_schemas::fit_config::FitConfig;
-use flarefit_schemas::coefficient_table::ZoneFlag;
 use rayon::prelude::*;
 
 use super::block_source::BlockSource;
@@ -37,7 +37,11 @@ pub fn solver_configs(config: &FitConfig, peak_tau: f64) -> Vec<GreedyConfig> {
         .map(|output| GreedyConfig {
             max_terms: config.search.max_terms,
             max_exponent: config.search.max_exponent,
-            stop_rmse: if output == 4 { config.search.stop_rmse[output] * peak_tau } else { config.search.stop_rmse[output] },
+            stop_rmse: if output == 4 {
+                config.search.stop_rmse[output] * peak_tau
+            } else {
+                config.search.stop_rmse[output]
+            },
             accept_margin: config.search.accept_margin,
             parity_in_first_input: config.search.use_symmetry.then(|| {
                 if OUTPUT_NAMES[output].starts_with('x') {
@@ -57,17 +61,26 @@ pub fn selection_zones(zone_count: usize, wanted: usize) -> Vec<usize> {
     if wanted == 1 || zone_count <= 1 {
         return vec![zone_count / 2];
     }
-    let mut zones: Vec<usize> = (0..wanted).map(|i| (i * (zone_count - 1) + (wanted - 1) / 2) / (wanted - 1)).collect();
+    let mut zones: Vec<usize> = (0..wanted)
+        .map(|i| (i * (zone_count - 1) + (wanted - 1) / 2) / (wanted - 1))
+        .collect();
     zones.dedup();
     zones
 }
 
 /// Chooses the monomial set of every output on the selection zones; returns the sets and
 /// the solver settings used (which depend on the selection blocks' peak τ).
-fn choose_monomials(source: &BlockSource<'_>, ghost_key: u64, config: &FitConfig) -> Result<(Vec<Vec<Monomial>>, Vec<GreedyConfig>)> {
+fn choose_monomials(
+    source: &BlockSource<'_>,
+    ghost_key: u64,
+    config: &FitConfig,
+) -> Result<(Vec<Vec<Monomial>>, Vec<GreedyConfig>)> {
     let zones = selection_zones(source.zone_count(), config.search.selection_zones);
     let wavelengths = config.wavelengths_nm.len();
-    let pairs: Vec<(usize, usize)> = zones.iter().flat_map(|&z| (0..wavelengths).map(move |w| (z, w))).collect();
+    let pairs: Vec<(usize, usize)> = zones
+        .iter()
+        .flat_map(|&z| (0..wavelengths).map(move |w| (z, w)))
+        .collect();
     let blocks = pairs
         .par_iter()
         .map(|&(zone, wavelength)| source.block(zone, wavelength).map(|b| b.into_owned()))
@@ -86,18 +99,24 @@ fn choose_monomials(source: &BlockSource<'_>, ghost_key: u64, config: &FitConfig
             .zip(&pairs)
             .map(|(block, &(zone, wavelength))| {
                 let seed = derived_seed(config.seed, &[ghost_key, zone as u64, wavelength as u64]);
-                let indices = subsample_indices(block.samples.len(), config.search.selection_samples, seed);
+                let indices =
+                    subsample_indices(block.samples.len(), config.search.selection_samples, seed);
                 output_system(block, output, &config.weights, Some(&indices))
             })
             .filter(|system| !system.targets.is_empty())
             .collect();
         if systems.is_empty() {
             // No data anywhere: a single admissible term whose coefficients come out zero.
-            let exponents = if solver[output].parity_in_first_input == Some(Parity::Odd) { [1, 0, 0, 0] } else { [0, 0, 0, 0] };
+            let exponents = if solver[output].parity_in_first_input == Some(Parity::Odd) {
+                [1, 0, 0, 0]
+            } else {
+                [0, 0, 0, 0]
+            };
             sets.push(vec![Monomial::new(exponents)]);
             continue;
         }
-        let fit = greedy_fit(&systems, &solver[output]).with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))?;
+        let fit = greedy_fit(&systems, &solver[output])
+            .with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))?;
         sets.push(fit.monomials);
     }
     Ok((sets, solver))
@@ -110,7 +129,11 @@ fn merge_monomial_sets(sets: &[Vec<Monomial>]) -> (Vec<[u8; 4]>, Vec<Vec<u16>>) 
     all.dedup();
     let terms = sets
         .iter()
-        .map(|set| set.iter().map(|m| all.binary_search(&m.exponents).unwrap_or(0) as u16).collect())
+        .map(|set| {
+            set.iter()
+                .map(|m| all.binary_search(&m.exponents).unwrap_or(0) as u16)
+                .collect()
+        })
         .collect();
     (all, terms)
 }
@@ -118,16 +141,30 @@ fn merge_monomial_sets(sets: &[Vec<Monomial>]) -> (Vec<[u8; 4]>, Vec<Vec<u16>>) 
 /// The flag of a zone from its fit.
 fn zone_flag(fit: &ZoneFit, ridge_lambda: f64) -> ZoneFlag {
     if fit.valid_fraction < FEW_VALID_FRACTION {
-        return ZoneFlag::FewValidSamples { valid_fraction: fit.valid_fraction as f32 };
+        return ZoneFlag::FewValidSamples {
+            valid_fraction: fit.valid_fraction as f32,
+        };
     }
-    if fit.flags.iter().any(|f| matches!(f, SystemFlag::IllConditioned { .. } | SystemFlag::UnderSampled { .. })) {
-        return ZoneFlag::Regularized { lambda: ridge_lambda as f32 };
+    if fit.flags.iter().any(|f| {
+        matches!(
+            f,
+            SystemFlag::IllConditioned { .. } | SystemFlag::UnderSampled { .. }
+        )
+    }) {
+        return ZoneFlag::Regularized {
+            lambda: ridge_lambda as f32,
+        };
     }
     ZoneFlag::Ok
 }
 
 /// Fits one ghost: its table parts and a summary. Its interfaces seed its subsamples.
-pub fn fit_ghost(source: &BlockSource<'_>, interfaces: [u16; 2], config: &FitConfig, on_zone: &(dyn Fn() + Sync)) -> Result<(GhostTableParts, GhostFitReport)> {
+pub fn fit_ghost(
+    source: &BlockSource<'_>,
+    interfaces: [u16; 2],
+    config: &FitConfig,
+    on_zone: &(dyn Fn() + Sync),
+) -> Result<(GhostTableParts, GhostFitReport)> {
     let ghost_key = ((interfaces[0] as u64) << 16) | interfaces[1] as u64;
     let (sets, solver) = choose_monomials(source, ghost_key, config)?;
     let zone_count = source.zone_count();
@@ -139,37 +176,68 @@ pub fn fit_ghost(source: &BlockSource<'_>, interfaces: [u16; 2], config: &FitCon
             fit
         })
         .collect::<Result<Vec<ZoneFit>>>()?;
-    let mut flags: Vec<ZoneFlag> = fits.iter().map(|f| zone_flag(f, solver[0].ridge_lambda)).collect();
+    let mut flags: Vec<ZoneFlag> = fits
+        .iter()
+        .map(|f| zone_flag(f, solver[0].ridge_lambda))
+        .collect();
     // Zones without a single valid ray take the coefficients of the nearest zone with some.
-    let with_data: Vec<usize> = (0..zone_count).filter(|&z| fits[z].valid_fraction > 0.0).collect();
+    let with_data: Vec<usize> = (0..zone_count)
+        .filter(|&z| fits[z].valid_fraction > 0.0)
+        .collect();
     if !with_data.is_empty() {
         for zone in 0..zone_count {
             if fits[zone].valid_fraction > 0.0 {
                 continue;
             }
-            let nearest = *with_data.iter().min_by_key(|&&z| (z as i64 - zone as i64).abs()).unwrap_or(&zone);
+            let nearest = *with_data
+                .iter()
+                .min_by_key(|&&z| (z as i64 - zone as i64).abs())
+                .unwrap_or(&zone);
             fits[zone].coefficients = fits[nearest].coefficients.clone();
-            flags[zone] = ZoneFlag::UsedNeighbour { zone: nearest as u16 };
+            flags[zone] = ZoneFlag::UsedNeighbour {
+                zone: nearest as u16,
+            };
         }
     }
     let flagged_zones = flags.iter().filter(|f| !matches!(f, ZoneFlag::Ok)).count();
     let (monomials, output_terms) = merge_monomial_sets(&sets);
-    let mut sensor_rmse: Vec<f64> = fits.iter().filter(|f| f.valid_fraction > 0.0).map(|f| f.rmse[2].max(f.rmse[3])).collect();
+    let mut sensor_rmse: Vec<f64> = fits
+        .iter()
+        .filter(|f| f.valid_fraction > 0.0)
+        .map(|f| f.rmse[2].max(f.rmse[3]))
+        .collect();
     sensor_rmse.sort_by(f64::total_cmp);
-    let median = sensor_rmse.get(sensor_rmse.len() / 2).copied().unwrap_or(0.0);
+    let median = sensor_rmse
+        .get(sensor_rmse.len() / 2)
+        .copied()
+        .unwrap_or(0.0);
     let worst = sensor_rmse.last().copied().unwrap_or(0.0);
     let parts = GhostTableParts {
         interfaces,
-        domains: (0..zone_count).map(|z| source.domain(z)).collect::<Result<_>>()?,
+        domains: (0..zone_count)
+            .map(|z| source.domain(z))
+            .collect::<Result<_>>()?,
         monomials,
         output_terms,
         coefficients: fits
             .iter()
-            .map(|f| f.coefficients.iter().map(|w| w.iter().map(|o| o.iter().map(|&c| c as f32).collect()).collect()).collect())
+            .map(|f| {
+                f.coefficients
+                    .iter()
+                    .map(|w| {
+                        w.iter()
+                            .map(|o| o.iter().map(|&c| c as f32).collect())
+                            .collect()
+                    })
+                    .collect()
+            })
             .collect(),
         rmse: fits.iter().map(|f| f.rmse.map(|r| r as f32)).collect(),
         zone_flags: flags,
-        zone_condition: fits.iter().map(|f| f.condition.min(f32::MAX as f64) as f32).collect(),
+        zone_condition: fits
+            .iter()
+            .map(|f| f.condition.min(f32::MAX as f64) as f32)
+            .collect(),
         peak_tau: fits.iter().map(|f| f.peak_tau).fold(0.0, f64::max) as f32,
         energy_rank: fits.iter().map(|f| f.flux_mm2).fold(0.0, f64::max) as f32,
         valid_fraction: fits.iter().map(|f| f.valid_fraction as f32).collect(),

@@ -7,7 +7,9 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 use flarefit_lenses::{enumerate_ghosts, paraxial_properties, GhostRule, OpticalSystem};
 use flarefit_schemas::codec::content_hash;
-use flarefit_schemas::coefficient_table::{uniform_zone_angles_deg, CoefficientTable, GhostTable, TableHeader, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::{
+    uniform_zone_angles_deg, CoefficientTable, GhostTable, TableHeader, OUTPUT_COUNT,
+};
 use flarefit_schemas::dataset::DatasetManifest;
 use flarefit_schemas::fit_config::FitConfig;
 use flarefit_schemas::lens::{lens_file_to_toml, LensFile};
@@ -47,7 +49,11 @@ pub struct LensFitReport {
 impl LensFitReport {
     /// Median over ghosts of each ghost's median sensor RMSE, mm.
     pub fn median_sensor_rmse_mm(&self) -> f64 {
-        let mut values: Vec<f64> = self.ghosts.iter().map(|(_, g)| g.median_sensor_rmse_mm).collect();
+        let mut values: Vec<f64> = self
+            .ghosts
+            .iter()
+            .map(|(_, g)| g.median_sensor_rmse_mm)
+            .collect();
         values.sort_by(f64::total_cmp);
         values.get(values.len() / 2).copied().unwrap_or(0.0)
     }
@@ -55,7 +61,13 @@ impl LensFitReport {
     /// Mean terms per output over ghosts.
     pub fn mean_terms(&self) -> [f64; OUTPUT_COUNT] {
         let n = self.ghosts.len().max(1) as f64;
-        std::array::from_fn(|o| self.ghosts.iter().map(|(_, g)| g.terms[o] as f64).sum::<f64>() / n)
+        std::array::from_fn(|o| {
+            self.ghosts
+                .iter()
+                .map(|(_, g)| g.terms[o] as f64)
+                .sum::<f64>()
+                / n
+        })
     }
 }
 
@@ -71,9 +83,18 @@ pub fn lens_content_hash(lens: &LensFile, position: Option<&str>) -> [u8; 32] {
 }
 
 /// The table header of `system` fitted with `config`.
-pub fn table_header(lens: &LensFile, position: Option<&str>, system: &OpticalSystem, config: &FitConfig) -> TableHeader {
+pub fn table_header(
+    lens: &LensFile,
+    position: Option<&str>,
+    system: &OpticalSystem,
+    config: &FitConfig,
+) -> TableHeader {
     let config_toml = config.to_toml_string();
-    let (zone_angles_deg, zone_spacing_deg) = uniform_zone_angles_deg(config.zones.min_deg, config.zones.max_deg, config.zones.count);
+    let (zone_angles_deg, zone_spacing_deg) = uniform_zone_angles_deg(
+        config.zones.min_deg,
+        config.zones.max_deg,
+        config.zones.count,
+    );
     TableHeader {
         lens_name: lens.name.clone(),
         lens_position: position.map(str::to_string),
@@ -81,7 +102,10 @@ pub fn table_header(lens: &LensFile, position: Option<&str>, system: &OpticalSys
         fit_config_hash: content_hash(config_toml.as_bytes()),
         fit_config_toml: config_toml,
         wavelengths_nm: config.wavelengths_nm.iter().map(|&w| w as f32).collect(),
-        zone_range_deg: [zone_angles_deg[0], *zone_angles_deg.last().unwrap_or(&zone_angles_deg[0])],
+        zone_range_deg: [
+            zone_angles_deg[0],
+            *zone_angles_deg.last().unwrap_or(&zone_angles_deg[0]),
+        ],
         zone_angles_deg,
         zone_spacing_deg,
         sensor_width_mm: system.sensor_size_mm[0] as f32,
@@ -95,10 +119,21 @@ pub fn table_header(lens: &LensFile, position: Option<&str>, system: &OpticalSys
 }
 
 /// Fits every ghost of `system` (or reads the training data from `dataset_dir`).
-pub fn fit_lens(lens: &LensFile, position: Option<&str>, system: &OpticalSystem, config: &FitConfig, dataset_dir: Option<&Path>, progress: &FitProgress) -> Result<(CoefficientTable, LensFitReport)> {
+pub fn fit_lens(
+    lens: &LensFile,
+    position: Option<&str>,
+    system: &OpticalSystem,
+    config: &FitConfig,
+    dataset_dir: Option<&Path>,
+    progress: &FitProgress,
+) -> Result<(CoefficientTable, LensFitReport)> {
     let start = Instant::now();
     let header = table_header(lens, position, system, config);
-    let rule = if config.all_pairs { GhostRule::AllPairs } else { GhostRule::SameSideOfStop };
+    let rule = if config.all_pairs {
+        GhostRule::AllPairs
+    } else {
+        GhostRule::SameSideOfStop
+    };
     let ghosts = enumerate_ghosts(system, rule);
     let manifest = match dataset_dir {
         Some(dir) => Some(DatasetManifest::load(dir)?),
@@ -110,7 +145,9 @@ pub fn fit_lens(lens: &LensFile, position: Option<&str>, system: &OpticalSystem,
     let mut reports = Vec::with_capacity(ghosts.len());
     for ghost in ghosts {
         let interfaces = [ghost.a as u16, ghost.b as u16];
-        progress.ghosts.set_message(format!("ghost ({},{})", ghost.a, ghost.b));
+        progress
+            .ghosts
+            .set_message(format!("ghost ({},{})", ghost.a, ghost.b));
         progress.zones.reset();
         progress.zones.set_length(zone_angles.len() as u64);
         let stored;
@@ -119,18 +156,28 @@ pub fn fit_lens(lens: &LensFile, position: Option<&str>, system: &OpticalSystem,
                 stored = manifest.load_ghost(dir, interfaces)?;
                 BlockSource::Stored(&stored)
             }
-            _ => BlockSource::traced(GhostTracer::new(system, ghost, &config.wavelengths_nm), &zone_angles, config.grid, config.probe_grid),
+            _ => BlockSource::traced(
+                GhostTracer::new(system, ghost, &config.wavelengths_nm),
+                &zone_angles,
+                config.grid,
+                config.probe_grid,
+            ),
         };
         let tick = || progress.zones.inc(1);
-        let (parts, report) = fit_ghost(&source, interfaces, config, &tick).with_context(|| format!("{} ghost ({},{})", system.name, ghost.a, ghost.b))?;
-        let table = GhostTable::from_parts(parts, &header).map_err(|p| anyhow::anyhow!("ghost ({},{}): {p}", ghost.a, ghost.b))?;
+        let (parts, report) = fit_ghost(&source, interfaces, config, &tick)
+            .with_context(|| format!("{} ghost ({},{})", system.name, ghost.a, ghost.b))?;
+        let table = GhostTable::from_parts(parts, &header)
+            .map_err(|p| anyhow::anyhow!("ghost ({},{}): {p}", ghost.a, ghost.b))?;
         tables.push(table);
         reports.push((interfaces, report));
         progress.ghosts.inc(1);
     }
     progress.zones.finish_and_clear();
     progress.ghosts.finish_and_clear();
-    let table = CoefficientTable { header, ghosts: tables };
+    let table = CoefficientTable {
+        header,
+        ghosts: tables,
+    };
     table.validate(&system.name)?;
     Ok((
         table,

@@ -9,7 +9,12 @@ use crate::training::block_weights;
 
 /// The system of `output` from the samples `indices` of `block` (all when `None`), keeping
 /// only samples with a positive weight.
-pub fn output_system(block: &DatasetBlock, output: usize, weights: &ClassWeights, indices: Option<&[usize]>) -> FitSystem {
+pub fn output_system(
+    block: &DatasetBlock,
+    output: usize,
+    weights: &ClassWeights,
+    indices: Option<&[usize]>,
+) -> FitSystem {
     let all_weights = block_weights(block, output, weights);
     let mut inputs = Vec::new();
     let mut targets = Vec::new();

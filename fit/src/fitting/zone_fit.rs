@@ -31,10 +31,16 @@ pub struct ZoneFit {
 }
 
 /// RMSE of the polynomial of `output` over the valid samples of `block`.
-pub fn valid_rmse(block: &DatasetBlock, output: usize, monomials: &[Monomial], coefficients: &[f64]) -> f64 {
+pub fn valid_rmse(
+    block: &DatasetBlock,
+    output: usize,
+    monomials: &[Monomial],
+    coefficients: &[f64],
+) -> f64 {
     let (mut sum, mut count) = (0.0, 0usize);
     for sample in block.samples.iter().filter(|s| is_valid_class(s.class)) {
-        let error = evaluate_polynomial(monomials, coefficients, &sample.inputs) - sample.outputs[output];
+        let error =
+            evaluate_polynomial(monomials, coefficients, &sample.inputs) - sample.outputs[output];
         sum += error * error;
         count += 1;
     }
@@ -46,7 +52,13 @@ pub fn valid_rmse(block: &DatasetBlock, output: usize, monomials: &[Monomial], c
 }
 
 /// Fits zone `zone` of `source` with the monomial set of each output.
-pub fn fit_zone(source: &BlockSource<'_>, zone: usize, sets: &[Vec<Monomial>], config: &FitConfig, solver: &[GreedyConfig]) -> Result<ZoneFit> {
+pub fn fit_zone(
+    source: &BlockSource<'_>,
+    zone: usize,
+    sets: &[Vec<Monomial>],
+    config: &FitConfig,
+    solver: &[GreedyConfig],
+) -> Result<ZoneFit> {
     let wavelengths = config.wavelengths_nm.len();
     let mut fit = ZoneFit {
         coefficients: Vec::with_capacity(wavelengths),
@@ -65,18 +77,37 @@ pub fn fit_zone(source: &BlockSource<'_>, zone: usize, sets: &[Vec<Monomial>], c
         let block = source.block(zone, wavelength)?;
         let n = block.grid as f64;
         let d = &block.domain;
-        let cell_area = (d.x_max_mm - d.x_min_mm) as f64 * (d.y_max_mm - d.y_min_mm) as f64 / ((n - 1.0).max(1.0)).powi(2);
-        let valid: Vec<_> = block.samples.iter().filter(|s| is_valid_class(s.class)).collect();
-        fit.valid_fraction += valid.len() as f64 / block.samples.len().max(1) as f64 / wavelengths as f64;
-        fit.flux_mm2 += valid.iter().map(|s| s.outputs[4]).sum::<f64>() * cell_area / wavelengths as f64;
-        fit.peak_tau = valid.iter().map(|s| s.outputs[4]).fold(fit.peak_tau, f64::max);
+        let cell_area = (d.x_max_mm - d.x_min_mm) as f64 * (d.y_max_mm - d.y_min_mm) as f64
+            / ((n - 1.0).max(1.0)).powi(2);
+        let valid: Vec<_> = block
+            .samples
+            .iter()
+            .filter(|s| is_valid_class(s.class))
+            .collect();
+        fit.valid_fraction +=
+            valid.len() as f64 / block.samples.len().max(1) as f64 / wavelengths as f64;
+        fit.flux_mm2 +=
+            valid.iter().map(|s| s.outputs[4]).sum::<f64>() * cell_area / wavelengths as f64;
+        fit.peak_tau = valid
+            .iter()
+            .map(|s| s.outputs[4])
+            .fold(fit.peak_tau, f64::max);
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
             let system = output_system(&block, output, &config.weights, None);
             let result = fit_coefficients(std::slice::from_ref(&system), set, &solver[output])?;
-            let coefficients = result.coefficients.into_iter().next().unwrap_or_else(|| vec![0.0; set.len()]);
+            let coefficients = result
+                .coefficients
+                .into_iter()
+                .next()
+                .unwrap_or_else(|| vec![0.0; set.len()]);
             fit.rmse[output] = fit.rmse[output].max(valid_rmse(&block, output, set, &coefficients));
-            fit.condition = result.condition_numbers.iter().copied().filter(|c| c.is_finite()).fold(fit.condition, f64::max);
+            fit.condition = result
+                .condition_numbers
+                .iter()
+                .copied()
+                .filter(|c| c.is_finite())
+                .fold(fit.condition, f64::max);
             fit.flags.extend(result.flags.into_iter().flatten());
             per_output.push(coefficients);
         }

@@ -23,19 +23,24 @@ pub const SENSOR_MARGIN: f64 = 1.1;
 
 /// The largest aperture ratio of a ray: max(ρ, stop radius).
 pub fn aperture_ratio(stop_normalized: [f64; 2], relative_radius: f64) -> f64 {
-    stop_normalized[0].hypot(stop_normalized[1]).max(relative_radius)
+    stop_normalized[0]
+        .hypot(stop_normalized[1])
+        .max(relative_radius)
 }
 
 /// Classifies one traced ray; `sensor_half_mm` is the sensor's half width and half height.
 pub fn classify_trace(trace: &RayTrace, sensor_half_mm: [f64; 2]) -> SampleClass {
     let Some(outputs) = trace.outputs else {
         return match trace.unbounded_status {
-            RayStatus::TotalInternalReflection { .. } => SampleClass::Invalid(InvalidReason::TotalInternalReflection),
+            RayStatus::TotalInternalReflection { .. } => {
+                SampleClass::Invalid(InvalidReason::TotalInternalReflection)
+            }
             _ => SampleClass::Invalid(InvalidReason::Missed),
         };
     };
     let ratio = aperture_ratio(outputs.stop_normalized, outputs.relative_radius);
-    let on_sensor = outputs.sensor_mm[0].abs() <= SENSOR_MARGIN * sensor_half_mm[0] && outputs.sensor_mm[1].abs() <= SENSOR_MARGIN * sensor_half_mm[1];
+    let on_sensor = outputs.sensor_mm[0].abs() <= SENSOR_MARGIN * sensor_half_mm[0]
+        && outputs.sensor_mm[1].abs() <= SENSOR_MARGIN * sensor_half_mm[1];
     match trace.status {
         RayStatus::ReachedSensor if !on_sensor => SampleClass::Exterior,
         RayStatus::ReachedSensor if ratio < BOUNDARY_RATIO => SampleClass::Interior,

@@ -22,7 +22,14 @@ pub struct ProbedDomain {
 /// Probes `probe_grid` × `probe_grid` rays of a beam at `theta_rad` over the square
 /// [−half, half]² (half = front semi-aperture) on the entrance plane, through every path of
 /// `paths` (one per wavelength), and bounds the rays valid on any of them.
-pub fn probe_sampling_domain(paths: &[PreparedPath], theta_rad: f64, entrance_z_mm: f64, front_semi_aperture_mm: f64, sensor_half_mm: [f64; 2], probe_grid: usize) -> ProbedDomain {
+pub fn probe_sampling_domain(
+    paths: &[PreparedPath],
+    theta_rad: f64,
+    entrance_z_mm: f64,
+    front_semi_aperture_mm: f64,
+    sensor_half_mm: [f64; 2],
+    probe_grid: usize,
+) -> ProbedDomain {
     let n = probe_grid.max(2);
     let half = front_semi_aperture_mm;
     let step = 2.0 * half / (n - 1) as f64;
@@ -32,7 +39,12 @@ pub fn probe_sampling_domain(paths: &[PreparedPath], theta_rad: f64, entrance_z_
     for row in 0..n {
         for column in 0..n {
             let (x, y) = (coordinate(column), coordinate(row));
-            let reaches = paths.iter().any(|path| is_valid_class(classify_trace(&path.trace(beam_ray(theta_rad, entrance_z_mm, x, y)), sensor_half_mm)));
+            let reaches = paths.iter().any(|path| {
+                is_valid_class(classify_trace(
+                    &path.trace(beam_ray(theta_rad, entrance_z_mm, x, y)),
+                    sensor_half_mm,
+                ))
+            });
             if reaches {
                 valid += 1;
                 x_extent = x_extent.max(x.abs());

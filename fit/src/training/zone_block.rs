@@ -28,10 +28,16 @@ impl GhostTracer {
         let path = RayPath::ghost(system.interface_count(), ghost);
         GhostTracer {
             ghost,
-            paths: wavelengths_nm.iter().map(|&w| PreparedPath::new(system, &path, w)).collect(),
+            paths: wavelengths_nm
+                .iter()
+                .map(|&w| PreparedPath::new(system, &path, w))
+                .collect(),
             entrance_z_mm: system.entrance_plane_z_mm(),
             front_semi_aperture_mm: system.interfaces[0].semi_aperture_mm,
-            sensor_half_mm: [0.5 * system.sensor_size_mm[0], 0.5 * system.sensor_size_mm[1]],
+            sensor_half_mm: [
+                0.5 * system.sensor_size_mm[0],
+                0.5 * system.sensor_size_mm[1],
+            ],
         }
     }
 }
@@ -39,21 +45,41 @@ impl GhostTracer {
 /// The entrance-plane position (mm) of grid sample (column, row) of an n × n grid that spans
 /// `domain` edge to edge.
 pub fn grid_position_mm(domain: &SamplingDomain, n: usize, column: usize, row: usize) -> [f64; 2] {
-    let fraction = |i: usize| if n <= 1 { 0.5 } else { i as f64 / (n - 1) as f64 };
-    let x = domain.x_min_mm as f64 + (domain.x_max_mm as f64 - domain.x_min_mm as f64) * fraction(column);
-    let y = domain.y_min_mm as f64 + (domain.y_max_mm as f64 - domain.y_min_mm as f64) * fraction(row);
+    let fraction = |i: usize| {
+        if n <= 1 {
+            0.5
+        } else {
+            i as f64 / (n - 1) as f64
+        }
+    };
+    let x = domain.x_min_mm as f64
+        + (domain.x_max_mm as f64 - domain.x_min_mm as f64) * fraction(column);
+    let y =
+        domain.y_min_mm as f64 + (domain.y_max_mm as f64 - domain.y_min_mm as f64) * fraction(row);
     [x, y]
 }
 
 /// Traces the n × n block of zone `zone` (beam at `theta_rad`) at wavelength `wavelength`.
 /// Samples are row-major (row along y). Outputs of rays without outputs are NaN.
-pub fn trace_zone_block(tracer: &GhostTracer, zone: usize, theta_rad: f64, wavelength: usize, domain: SamplingDomain, n: usize) -> DatasetBlock {
+pub fn trace_zone_block(
+    tracer: &GhostTracer,
+    zone: usize,
+    theta_rad: f64,
+    wavelength: usize,
+    domain: SamplingDomain,
+    n: usize,
+) -> DatasetBlock {
     let path = &tracer.paths[wavelength];
     let mut samples = Vec::with_capacity(n * n);
     for row in 0..n {
         for column in 0..n {
             let entrance_mm = grid_position_mm(&domain, n, column, row);
-            let trace = path.trace(beam_ray(theta_rad, tracer.entrance_z_mm, entrance_mm[0], entrance_mm[1]));
+            let trace = path.trace(beam_ray(
+                theta_rad,
+                tracer.entrance_z_mm,
+                entrance_mm[0],
+                entrance_mm[1],
+            ));
             let class = classify_trace(&trace, tracer.sensor_half_mm);
             let outputs = match trace.outputs {
                 Some(o) if class.has_outputs() => [

@@ -34,6 +34,28 @@ pub struct GpuRendererConfig {
     pub target_format: wgpu::TextureFormat,
     /// Zone blend of the coefficients.
     pub interpolation: InterpolationMode,
+    /// Largest ray buffer to allocate, bytes (`None`: the device's storage binding limit);
+    /// grids that do not fit are evaluated and drawn in batches by
+    /// [`GpuFlareRenderer::record_frame`].
+    pub max_ray_buffer_bytes: Option<u64>,
+}
+
+impl GpuRendererConfig {
+    /// `grid_size` rays per side, `max_lights` lights, drawing into `target_format`, linear
+    /// zone blend, ray buffer up to the device limit.
+    pub fn new(
+        grid_size: usize,
+        max_lights: usize,
+        target_format: wgpu::TextureFormat,
+    ) -> GpuRendererConfig {
+        GpuRendererConfig {
+            grid_size,
+            max_lights,
+            target_format,
+            interpolation: InterpolationMode::Linear,
+            max_ray_buffer_bytes: None,
+        }
+    }
 }
 
 /// The table on the GPU and the pipelines of the four stages.
@@ -59,10 +81,20 @@ pub struct GpuFlareRenderer {
     quad_pipeline: wgpu::ComputePipeline,
     raster_pipeline: wgpu::RenderPipeline,
     interpolation_group: wgpu::BindGroup,
+    batches: Vec<SlotBatch>,
+    batch_slots: u32,
+    frame_stride: u64,
+    active_lights: u32,
+}
+
+/// The grids (ghost × wavelength slots) evaluated and drawn together: as many as the ray
+/// buffer holds under the device's storage binding limit.
+struct SlotBatch {
+    slot_base: u32,
+    slot_count: u32,
     evaluation_group: wgpu::BindGroup,
     quad_group: wgpu::BindGroup,
     raster_group: wgpu::BindGroup,
-    active_lights: u32,
 }
 
 impl GpuFlareRenderer {
@@ -102,18 +134,25 @@ impl GpuFlareRenderer {
                 });
             }
         }
-        let sizes = [
-            ("ray buffer bytes", lights * slots * n * n * RAY_BYTES),
-            (
-                "quad gain buffer bytes",
-                lights * slots * (n - 1) * (n - 1) * 4,
-            ),
-            (
-                "blended coefficient bytes",
-                lights * uploaded.blended_stride as u64 * 4,
-            ),
-        ];
-        let limit = (limits.max_storage_buffer_binding_size as u64).min(limits.max_buffer_size);
+        let limit = limits
+            .max_storage_buffer_binding_size
+            .min(limits.max_buffer_size);
+        let bytes_per_slot = lights * n * n * RAY_BYTES;
+        let ray_limit = config
+            .max_ray_buffer_bytes
+            .map_or(limit, |cap| cap.min(limit));
+        let batch_slots = (ray_limit / bytes_per_slot).min(slots);
+        if batch_slots == 0 {
+            return Err(RuntimeError::GpuCapacity {
+                what: "ray buffer bytes of one grid for every light".to_string(),
+                value: bytes_per_slot,
+                limit: ray_limit,
+            });
+        }
+        let sizes = [(
+            "blended coefficient bytes",
+            lights * uploaded.blended_stride as u64 * 4,
+        )];
         for (what, value) in sizes {
             if value > limit {
                 return Err(RuntimeError::GpuCapacity {
@@ -132,9 +171,12 @@ impl GpuFlareRenderer {
             })
         };
         let copy = wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST;
+        let batch_count = slots.div_ceil(batch_slots);
+        let frame_stride = (std::mem::size_of::<FrameUniform>() as u64)
+            .next_multiple_of(limits.min_uniform_buffer_offset_alignment as u64);
         let frame = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("flarefit frame"),
-            size: std::mem::size_of::<FrameUniform>() as u64,
+            size: frame_stride * batch_count,
             usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
@@ -170,10 +212,14 @@ impl GpuFlareRenderer {
             lights * ghost_count as u64 * 16,
             copy,
         );
-        let rays = storage("flarefit rays", lights * slots * n * n * RAY_BYTES, copy);
+        let rays = storage(
+            "flarefit rays",
+            lights * batch_slots * n * n * RAY_BYTES,
+            copy,
+        );
         let gains = storage(
             "flarefit quad gains",
-            lights * slots * (n - 1) * (n - 1) * 4,
+            lights * batch_slots * (n - 1) * (n - 1) * 4,
             copy,
         );
         let counters = storage("flarefit quad counters", 5 * 4, copy);
@@ -240,27 +286,40 @@ impl GpuFlareRenderer {
             multiview_mask: None,
             cache: None,
         });
-        let group = |label: &str, layout: wgpu::BindGroupLayout, buffers: &[&wgpu::Buffer]| {
-            let entries: Vec<wgpu::BindGroupEntry> = buffers
-                .iter()
-                .enumerate()
-                .map(|(binding, buffer)| wgpu::BindGroupEntry {
-                    binding: binding as u32,
-                    resource: buffer.as_entire_binding(),
-                })
-                .collect();
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some(label),
-                layout: &layout,
-                entries: &entries,
+        let frame_size = wgpu::BufferSize::new(std::mem::size_of::<FrameUniform>() as u64);
+        let frame_of = |batch: u64| {
+            wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer: &frame,
+                offset: batch * frame_stride,
+                size: frame_size,
             })
         };
+        let group =
+            |label: &str, layout: wgpu::BindGroupLayout, batch: u64, buffers: &[&wgpu::Buffer]| {
+                let entries: Vec<wgpu::BindGroupEntry> =
+                    std::iter::once(wgpu::BindGroupEntry {
+                        binding: 0,
+                        resource: frame_of(batch),
+                    })
+                    .chain(buffers.iter().enumerate().map(|(binding, buffer)| {
+                        wgpu::BindGroupEntry {
+                            binding: binding as u32 + 1,
+                            resource: buffer.as_entire_binding(),
+                        }
+                    }))
+                    .collect();
+                device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some(label),
+                    layout: &layout,
+                    entries: &entries,
+                })
+            };
         let t = &uploaded;
         let interpolation_group = group(
             "flarefit interpolation",
             interpolation_pipeline.get_bind_group_layout(0),
+            0,
             &[
-                &frame,
                 &light_buffer,
                 &t.ghost_words,
                 &t.coefficients,
@@ -269,37 +328,44 @@ impl GpuFlareRenderer {
                 &blended_domains,
             ],
         );
-        let evaluation_group = group(
-            "flarefit evaluation",
-            evaluation_pipeline.get_bind_group_layout(0),
-            &[
-                &frame,
-                &light_buffer,
-                &t.ghost_words,
-                &t.monomials,
-                &t.term_monomials,
-                &blended,
-                &rays,
-            ],
-        );
-        let quad_group = group(
-            "flarefit quad setup",
-            quad_pipeline.get_bind_group_layout(0),
-            &[&frame, &rays, &gains, &counters],
-        );
-        let raster_group = group(
-            "flarefit raster",
-            raster_pipeline.get_bind_group_layout(0),
-            &[
-                &frame,
-                &raster,
-                &light_buffer,
-                &rays,
-                &gains,
-                &blended_domains,
-                &spectral_rgb,
-            ],
-        );
+        let batches = (0..batch_count)
+            .map(|batch| SlotBatch {
+                slot_base: (batch * batch_slots) as u32,
+                slot_count: (slots - batch * batch_slots).min(batch_slots) as u32,
+                evaluation_group: group(
+                    "flarefit evaluation",
+                    evaluation_pipeline.get_bind_group_layout(0),
+                    batch,
+                    &[
+                        &light_buffer,
+                        &t.ghost_words,
+                        &t.monomials,
+                        &t.term_monomials,
+                        &blended,
+                        &rays,
+                    ],
+                ),
+                quad_group: group(
+                    "flarefit quad setup",
+                    quad_pipeline.get_bind_group_layout(0),
+                    batch,
+                    &[&rays, &gains, &counters],
+                ),
+                raster_group: group(
+                    "flarefit raster",
+                    raster_pipeline.get_bind_group_layout(0),
+                    batch,
+                    &[
+                        &raster,
+                        &light_buffer,
+                        &rays,
+                        &gains,
+                        &blended_domains,
+                        &spectral_rgb,
+                    ],
+                ),
+            })
+            .collect();
         Ok(GpuFlareRenderer {
             table: uploaded,
             config,
@@ -322,9 +388,9 @@ impl GpuFlareRenderer {
             quad_pipeline,
             raster_pipeline,
             interpolation_group,
-            evaluation_group,
-            quad_group,
-            raster_group,
+            batches,
+            batch_slots: batch_slots as u32,
+            frame_stride,
             active_lights: 0,
         })
     }
@@ -367,17 +433,26 @@ impl GpuFlareRenderer {
         if !parameters.is_empty() {
             queue.write_buffer(&self.lights, 0, bytemuck::cast_slice(&parameters));
         }
-        let frame = FrameUniform {
-            light_count: prepared.len() as u32,
-            ghost_count: self.ghost_count,
-            wavelength_count: self.wavelength_count,
-            grid_size: self.config.grid_size as u32,
-            zone_count: self.zone_count,
-            blended_stride: self.table.blended_stride as u32,
-            slot_count: self.ghost_count * self.wavelength_count,
-            min_quad_area_mm2: settings.min_quad_area_mm2(),
-        };
-        queue.write_buffer(&self.frame, 0, bytemuck::bytes_of(&frame));
+        for (index, batch) in self.batches.iter().enumerate() {
+            let frame = FrameUniform {
+                light_count: prepared.len() as u32,
+                ghost_count: self.ghost_count,
+                wavelength_count: self.wavelength_count,
+                grid_size: self.config.grid_size as u32,
+                zone_count: self.zone_count,
+                blended_stride: self.table.blended_stride as u32,
+                slot_count: self.ghost_count * self.wavelength_count,
+                min_quad_area_mm2: settings.min_quad_area_mm2(),
+                slot_base: batch.slot_base,
+                batch_slot_count: batch.slot_count,
+                padding: [0; 2],
+            };
+            queue.write_buffer(
+                &self.frame,
+                index as u64 * self.frame_stride,
+                bytemuck::bytes_of(&frame),
+            );
+        }
         let masks = settings.masks();
         let raster = RasterUniform {
             size_px: [settings.width as f32, settings.height as f32],
@@ -396,40 +471,124 @@ impl GpuFlareRenderer {
         Ok(prepared)
     }
 
-    /// Records stages 1–3 (interpolation, grid evaluation, quad setup) into `encoder`.
-    pub fn record_evaluation(&self, encoder: &mut wgpu::CommandEncoder) {
+    /// Records the whole frame into `encoder`: stage 1, then for each batch of grids
+    /// stages 2–3 and stage 4 drawing additively into `target` (of the configured format
+    /// and the size given to [`GpuFlareRenderer::prepare`]), cleared to black first when
+    /// `clear` is set.
+    pub fn record_frame(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        clear: bool,
+    ) {
+        self.record_interpolation(encoder);
+        for (index, batch) in self.batches.iter().enumerate() {
+            self.record_batch_evaluation(encoder, batch);
+            self.record_batch_rasterization(encoder, batch, target, clear && index == 0);
+        }
+    }
+
+    /// Records stages 1–3 (interpolation, grid evaluation, quad setup) into `encoder`,
+    /// leaving every ray grid in [`GpuFlareRenderer::ray_buffer`]; needs a single batch
+    /// ([`GpuFlareRenderer::batch_count`] = 1), else use [`GpuFlareRenderer::record_frame`].
+    pub fn record_evaluation(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+    ) -> Result<(), RuntimeError> {
+        let batch = self.single_batch()?;
+        self.record_interpolation(encoder);
+        self.record_batch_evaluation(encoder, batch);
+        Ok(())
+    }
+
+    /// Records stage 4 after [`GpuFlareRenderer::record_evaluation`] (single batch only).
+    pub fn record_rasterization(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &wgpu::TextureView,
+        clear: bool,
+    ) -> Result<(), RuntimeError> {
+        let batch = self.single_batch()?;
+        self.record_batch_rasterization(encoder, batch, target, clear);
+        Ok(())
+    }
+
+    /// Records stages 1–3 of every batch, without drawing: what evaluation costs per frame
+    /// (benchmarks); the ray buffer then holds the last batch only.
+    pub fn record_evaluation_of_every_batch(&self, encoder: &mut wgpu::CommandEncoder) {
+        self.record_interpolation(encoder);
+        for batch in &self.batches {
+            self.record_batch_evaluation(encoder, batch);
+        }
+    }
+
+    /// Number of batches the grids are evaluated and drawn in (1 when every grid of every
+    /// light fits one storage binding).
+    pub fn batch_count(&self) -> usize {
+        self.batches.len()
+    }
+
+    fn single_batch(&self) -> Result<&SlotBatch, RuntimeError> {
+        match self.batches.as_slice() {
+            [batch] => Ok(batch),
+            _ => Err(RuntimeError::GpuCapacity {
+                what: "grids per storage binding (use record_frame, which draws in batches)"
+                    .to_string(),
+                value: (self.ghost_count * self.wavelength_count) as u64,
+                limit: self.batch_slots as u64,
+            }),
+        }
+    }
+
+    fn record_interpolation(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.clear_buffer(&self.counters, 0, None);
         if self.active_lights == 0 {
             return;
         }
-        encoder.clear_buffer(&self.counters, 0, None);
-        let n = self.config.grid_size as u32;
-        let slots = self.ghost_count * self.wavelength_count;
-        let groups = |count: u32| count.div_ceil(WORKGROUP);
         let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-            label: Some("flarefit evaluation"),
+            label: Some("flarefit coefficient interpolation"),
             timestamp_writes: None,
         });
         pass.set_pipeline(&self.interpolation_pipeline);
         pass.set_bind_group(0, &self.interpolation_group, &[]);
         pass.dispatch_workgroups(
-            groups(self.table.largest_ghost_block as u32).max(1),
+            (self.table.largest_ghost_block as u32)
+                .div_ceil(WORKGROUP)
+                .max(1),
             self.ghost_count,
             self.active_lights,
         );
-        pass.set_pipeline(&self.evaluation_pipeline);
-        pass.set_bind_group(0, &self.evaluation_group, &[]);
-        pass.dispatch_workgroups(groups(n * n), slots, self.active_lights);
-        pass.set_pipeline(&self.quad_pipeline);
-        pass.set_bind_group(0, &self.quad_group, &[]);
-        pass.dispatch_workgroups(groups((n - 1) * (n - 1)), slots, self.active_lights);
     }
 
-    /// Records stage 4 into `encoder`: every quad drawn additively into `target` (of the
-    /// configured format and the size given to [`GpuFlareRenderer::prepare`]), cleared to
-    /// black first when `clear` is set.
-    pub fn record_rasterization(
+    fn record_batch_evaluation(&self, encoder: &mut wgpu::CommandEncoder, batch: &SlotBatch) {
+        if self.active_lights == 0 {
+            return;
+        }
+        let n = self.config.grid_size as u32;
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some("flarefit grid evaluation"),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(&self.evaluation_pipeline);
+        pass.set_bind_group(0, &batch.evaluation_group, &[]);
+        pass.dispatch_workgroups(
+            (n * n).div_ceil(WORKGROUP),
+            batch.slot_count,
+            self.active_lights,
+        );
+        pass.set_pipeline(&self.quad_pipeline);
+        pass.set_bind_group(0, &batch.quad_group, &[]);
+        pass.dispatch_workgroups(
+            ((n - 1) * (n - 1)).div_ceil(WORKGROUP),
+            batch.slot_count,
+            self.active_lights,
+        );
+    }
+
+    fn record_batch_rasterization(
         &self,
         encoder: &mut wgpu::CommandEncoder,
+        batch: &SlotBatch,
         target: &wgpu::TextureView,
         clear: bool,
     ) {
@@ -458,10 +617,9 @@ impl GpuFlareRenderer {
             return;
         }
         let cells = self.config.grid_size as u32 - 1;
-        let instances =
-            self.active_lights * self.ghost_count * self.wavelength_count * cells * cells;
+        let instances = self.active_lights * batch.slot_count * cells * cells;
         pass.set_pipeline(&self.raster_pipeline);
-        pass.set_bind_group(0, &self.raster_group, &[]);
+        pass.set_bind_group(0, &batch.raster_group, &[]);
         pass.draw(0..6, 0..instances);
     }
 
@@ -481,15 +639,12 @@ impl GpuFlareRenderer {
         &self.counters
     }
 
-    /// Bytes of the rays of the lights of the last [`GpuFlareRenderer::prepare`].
+    /// Bytes of the rays of the lights of the last [`GpuFlareRenderer::prepare`] in the
+    /// ray buffer (every grid when there is one batch, else the last batch's).
     pub fn active_ray_bytes(&self) -> u64 {
         let n = self.config.grid_size as u64;
-        self.active_lights as u64
-            * self.ghost_count as u64
-            * self.wavelength_count as u64
-            * n
-            * n
-            * RAY_BYTES
+        let slots = self.batches.last().map_or(0, |batch| batch.slot_count) as u64;
+        self.active_lights as u64 * slots * n * n * RAY_BYTES
     }
 
     /// The configuration.

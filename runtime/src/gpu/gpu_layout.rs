@@ -2,7 +2,7 @@
 
 use bytemuck::{Pod, Zeroable};
 
-/// `Frame` of every shader (32 bytes).
+/// `Frame` of every shader (48 bytes); one per batch of grids.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 pub(crate) struct FrameUniform {
@@ -14,6 +14,9 @@ pub(crate) struct FrameUniform {
     pub blended_stride: u32,
     pub slot_count: u32,
     pub min_quad_area_mm2: f32,
+    pub slot_base: u32,
+    pub batch_slot_count: u32,
+    pub padding: [u32; 2],
 }
 
 /// `LightParameters` (80 bytes).
@@ -55,7 +58,7 @@ mod tests {
 
     #[test]
     fn sizes_match_the_wgsl_layouts() {
-        assert_eq!(std::mem::size_of::<FrameUniform>(), 32);
+        assert_eq!(std::mem::size_of::<FrameUniform>(), 48);
         assert_eq!(std::mem::size_of::<LightParameters>(), 80);
         assert_eq!(std::mem::size_of::<RasterUniform>(), 48);
     }

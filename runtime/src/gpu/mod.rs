@@ -9,7 +9,11 @@
 //! 4. `ghost_raster.wgsl`: draw every quad additively into the engine's HDR texture.
 //!
 //! Same semantics as [`crate::cpu_evaluator`] and [`crate::cpu_rasterizer`]. No window, no
-//! event loop: the engine owns the device, the queue, the encoder and the texture.
+//! event loop: the engine owns the device, the queue, the encoder and the texture. Grids
+//! that do not fit one storage binding (the device limit, or
+//! [`GpuRendererConfig::max_ray_buffer_bytes`]) are evaluated and drawn batch by batch by
+//! [`GpuFlareRenderer::record_frame`]; a dispatch never exceeds 65,535 workgroups per
+//! dimension (checked when the renderer is built).
 
 mod flare_renderer;
 mod gpu_layout;

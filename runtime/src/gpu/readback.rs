@@ -55,7 +55,8 @@ fn map_and_copy(device: &wgpu::Device, staging: &wgpu::Buffer) -> Result<Vec<u8>
 
 /// What a frame left on the GPU, read back.
 pub trait GpuFrameReadback {
-    /// The rays of the last prepared lights, in [`crate::RayGrid`] order.
+    /// The rays of the last prepared lights, in [`crate::RayGrid`] order (with several
+    /// batches, the last batch's grids only).
     fn read_rays(
         &self,
         device: &wgpu::Device,

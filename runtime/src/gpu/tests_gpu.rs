@@ -60,13 +60,14 @@ fn gpu_evaluation_matches_the_cpu_f32_evaluator() {
             max_lights: 4,
             target_format: wgpu::TextureFormat::Rgba16Float,
             interpolation: mode,
+            max_ray_buffer_bytes: None,
         };
         let mut renderer = GpuFlareRenderer::new(&gpu.device, &table, config).unwrap();
         let settings = RenderSettings::new(64, 48, [36.0, 24.0]);
         let prepared = renderer.prepare(&gpu.queue, &lights, &settings).unwrap();
         assert!(prepared[1].clamp.is_some(), "55° is outside 0–40°");
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        renderer.record_evaluation(&mut encoder);
+        renderer.record_evaluation(&mut encoder).unwrap();
         gpu.queue.submit([encoder.finish()]);
         let gpu_rays = renderer.read_rays(&gpu.device, &gpu.queue).unwrap();
         let cpu = evaluate_ray_grids::<f32>(&table, &prepared, 17).unwrap();
@@ -119,6 +120,7 @@ fn render_both(
         max_lights: lights.len(),
         target_format: super::best_hdr_format(&gpu.device),
         interpolation: InterpolationMode::Linear,
+        max_ray_buffer_bytes: None,
     };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config).unwrap();
     let prepared = renderer.prepare(&gpu.queue, lights, settings).unwrap();
@@ -130,8 +132,10 @@ fn render_both(
     );
     let view = target.create_view(&Default::default());
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
-    renderer.record_evaluation(&mut encoder);
-    renderer.record_rasterization(&mut encoder, &view, true);
+    renderer.record_evaluation(&mut encoder).unwrap();
+    renderer
+        .record_rasterization(&mut encoder, &view, true)
+        .unwrap();
     gpu.queue.submit([encoder.finish()]);
     let gpu_image = super::read_texture(&gpu.device, &gpu.queue, &target).unwrap();
     let gpu_stats = renderer.read_stats(&gpu.device, &gpu.queue).unwrap();
@@ -214,4 +218,41 @@ fn the_gpu_image_of_a_random_table_matches_the_cpu_mirror() {
     );
     assert_eq!(gpu_stats.quads, cpu_stats.quads);
     assert!(mismatched < 0.01, "{mismatched}");
+}
+
+#[test]
+fn drawing_in_batches_gives_the_image_of_one_batch() {
+    let Some(gpu) = gpu_or_skip() else { return };
+    let table = random_table();
+    let settings = RenderSettings::new(128, 72, [36.0, 24.0]);
+    let lights = [Light::white(18.0, -35.0, 1.0)];
+    let grid = 20;
+    let render = |max_ray_buffer_bytes: Option<u64>| {
+        let format = super::best_hdr_format(&gpu.device);
+        let config = GpuRendererConfig {
+            max_ray_buffer_bytes,
+            ..GpuRendererConfig::new(grid, 1, format)
+        };
+        let mut renderer = GpuFlareRenderer::new(&gpu.device, &table, config).unwrap();
+        renderer.prepare(&gpu.queue, &lights, &settings).unwrap();
+        let target = super::create_hdr_target(&gpu.device, 128, 72, format);
+        let view = target.create_view(&Default::default());
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        renderer.record_frame(&mut encoder, &view, true);
+        gpu.queue.submit([encoder.finish()]);
+        let image = super::read_texture(&gpu.device, &gpu.queue, &target).unwrap();
+        let stats = renderer.read_stats(&gpu.device, &gpu.queue).unwrap();
+        (image, stats, renderer)
+    };
+    let (whole, whole_stats, single) = render(None);
+    let two_grids = 2 * (grid * grid) as u64 * 24;
+    let (batched, batched_stats, several) = render(Some(two_grids));
+    assert_eq!(single.batch_count(), 1);
+    assert_eq!(several.batch_count(), 5, "9 grids, 2 per batch");
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    assert!(several.record_evaluation(&mut encoder).is_err());
+    assert_eq!(batched_stats, whole_stats);
+    assert!(whole.total_flux(1.0)[0] > 0.0);
+    let difference = batched.relative_l1_difference(&whole);
+    assert!(difference < 1e-6, "{difference}");
 }

@@ -49,7 +49,11 @@ pub struct RuleViolation {
 
 impl RuleViolation {
     /// A violation of `field` holding `value`.
-    pub fn new(field: impl Into<String>, value: impl fmt::Display, problem: impl Into<String>) -> Self {
+    pub fn new(
+        field: impl Into<String>,
+        value: impl fmt::Display,
+        problem: impl Into<String>,
+    ) -> Self {
         RuleViolation {
             field: field.into(),
             value: value.to_string(),

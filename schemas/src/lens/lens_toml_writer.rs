@@ -36,7 +36,11 @@ fn per_position(value: &PerPosition) -> String {
 }
 
 fn bare_or_quoted_key(key: &str) -> String {
-    if !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_') {
+    if !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_')
+    {
         key.to_string()
     } else {
         quoted(key)
@@ -44,10 +48,26 @@ fn bare_or_quoted_key(key: &str) -> String {
 }
 
 fn write_interface(out: &mut String, index: usize, interface: &InterfaceSpec) {
-    let _ = writeln!(out, "\n[[interface]] # {index}{}", if interface.stop { ": aperture stop" } else { "" });
+    let _ = writeln!(
+        out,
+        "\n[[interface]] # {index}{}",
+        if interface.stop {
+            ": aperture stop"
+        } else {
+            ""
+        }
+    );
     let _ = writeln!(out, "radius_mm = {}", number(interface.radius_mm));
-    let _ = writeln!(out, "thickness_mm = {}", per_position(&interface.thickness_mm));
-    let _ = writeln!(out, "semi_aperture_mm = {}", number(interface.semi_aperture_mm));
+    let _ = writeln!(
+        out,
+        "thickness_mm = {}",
+        per_position(&interface.thickness_mm)
+    );
+    let _ = writeln!(
+        out,
+        "semi_aperture_mm = {}",
+        number(interface.semi_aperture_mm)
+    );
     if let Some(n_d) = interface.n_d {
         let _ = writeln!(out, "n_d = {}", number(n_d));
     }
@@ -59,7 +79,12 @@ fn write_interface(out: &mut String, index: usize, interface: &InterfaceSpec) {
     }
     if let Some(terms) = &interface.sellmeier {
         let list = |values: &[f64; 3]| values.map(number).join(", ");
-        let _ = writeln!(out, "sellmeier = {{ b = [{}], c_um2 = [{}] }}", list(&terms.b), list(&terms.c_um2));
+        let _ = writeln!(
+            out,
+            "sellmeier = {{ b = [{}], c_um2 = [{}] }}",
+            list(&terms.b),
+            list(&terms.c_um2)
+        );
     }
     if interface.stop {
         let _ = writeln!(out, "stop = true");
@@ -107,7 +132,10 @@ pub fn lens_file_to_toml(lens: &LensFile, header_comment: &[&str]) -> String {
         }
     }
     let stated = &lens.stated;
-    if stated.focal_length_mm.is_some() || stated.f_number.is_some() || stated.field_of_view_deg.is_some() {
+    if stated.focal_length_mm.is_some()
+        || stated.f_number.is_some()
+        || stated.field_of_view_deg.is_some()
+    {
         let _ = writeln!(out, "\n[stated]");
         if let Some(efl) = &stated.focal_length_mm {
             let _ = writeln!(out, "focal_length_mm = {}", per_position(efl));
@@ -129,7 +157,11 @@ pub fn lens_file_to_toml(lens: &LensFile, header_comment: &[&str]) -> String {
         let _ = writeln!(out, "default = {}", quoted(&zoom.default));
     }
     let _ = writeln!(out, "\n[default_coating]");
-    let _ = writeln!(out, "wavelength_nm = {}", number(lens.default_coating.wavelength_nm));
+    let _ = writeln!(
+        out,
+        "wavelength_nm = {}",
+        number(lens.default_coating.wavelength_nm)
+    );
     let _ = writeln!(out, "index = {}", number(lens.default_coating.index));
     for (index, interface) in lens.interfaces.iter().enumerate() {
         write_interface(&mut out, index, interface);

@@ -63,7 +63,10 @@ fn validate_header(lens: &LensFile) -> Result<(), RuleViolation> {
     }
     require_positive("sensor.width_mm", lens.sensor.width_mm)?;
     require_positive("sensor.height_mm", lens.sensor.height_mm)?;
-    require_positive("default_coating.wavelength_nm", lens.default_coating.wavelength_nm)?;
+    require_positive(
+        "default_coating.wavelength_nm",
+        lens.default_coating.wavelength_nm,
+    )?;
     require_positive("default_coating.index", lens.default_coating.index)?;
     if let Some(f_number) = lens.stated.f_number {
         require_positive("stated.f_number", f_number)?;
@@ -75,7 +78,11 @@ fn validate_header(lens: &LensFile) -> Result<(), RuleViolation> {
         validate_per_position(lens, "stated.focal_length_mm", efl)?;
     }
     if lens.interfaces.is_empty() {
-        return Err(RuleViolation::new("interface", "[]", "a lens needs at least one interface"));
+        return Err(RuleViolation::new(
+            "interface",
+            "[]",
+            "a lens needs at least one interface",
+        ));
     }
     Ok(())
 }
@@ -85,15 +92,27 @@ fn validate_zoom(lens: &LensFile) -> Result<(), RuleViolation> {
         return Ok(());
     };
     if zoom.positions.is_empty() {
-        return Err(RuleViolation::new("zoom.positions", "[]", "a zoom lens needs at least one position"));
+        return Err(RuleViolation::new(
+            "zoom.positions",
+            "[]",
+            "a zoom lens needs at least one position",
+        ));
     }
     for (i, name) in zoom.positions.iter().enumerate() {
         let field = format!("zoom.positions[{i}]");
         if name.trim().is_empty() || name.contains('@') || name.contains(char::is_whitespace) {
-            return Err(RuleViolation::new(field, format!("{name:?}"), "position names are single words without '@'"));
+            return Err(RuleViolation::new(
+                field,
+                format!("{name:?}"),
+                "position names are single words without '@'",
+            ));
         }
         if zoom.positions[..i].contains(name) {
-            return Err(RuleViolation::new(field, format!("{name:?}"), "duplicate position name"));
+            return Err(RuleViolation::new(
+                field,
+                format!("{name:?}"),
+                "duplicate position name",
+            ));
         }
     }
     if !zoom.positions.contains(&zoom.default) {
@@ -116,7 +135,11 @@ fn validate_stop_count(lens: &LensFile) -> Result<(), RuleViolation> {
         .collect();
     match stops.as_slice() {
         [_] => Ok(()),
-        [] => Err(RuleViolation::new("interface", "(no stop)", "exactly one interface must have `stop = true`; none has")),
+        [] => Err(RuleViolation::new(
+            "interface",
+            "(no stop)",
+            "exactly one interface must have `stop = true`; none has",
+        )),
         [_, second, ..] => Err(RuleViolation::new(
             format!("interface[{second}].stop"),
             true,
@@ -126,24 +149,40 @@ fn validate_stop_count(lens: &LensFile) -> Result<(), RuleViolation> {
 }
 
 /// Checks a per-position number: finite, and given for exactly the lens's positions.
-fn validate_per_position(lens: &LensFile, field: &str, value: &PerPosition) -> Result<(), RuleViolation> {
+fn validate_per_position(
+    lens: &LensFile,
+    field: &str,
+    value: &PerPosition,
+) -> Result<(), RuleViolation> {
     match value {
         PerPosition::Fixed(v) => require_finite(field, *v),
         PerPosition::ByPosition(values) => {
             let positions = lens.position_names();
             if positions.is_empty() {
-                return Err(RuleViolation::new(field, "{...}", "per-position values need a [zoom] table with positions"));
+                return Err(RuleViolation::new(
+                    field,
+                    "{...}",
+                    "per-position values need a [zoom] table with positions",
+                ));
             }
             for (name, v) in values {
                 let sub = format!("{field}.{name}");
                 if !positions.contains(&name.as_str()) {
-                    return Err(RuleViolation::new(sub, v, format!("`{name}` is not a zoom position (positions: {positions:?})")));
+                    return Err(RuleViolation::new(
+                        sub,
+                        v,
+                        format!("`{name}` is not a zoom position (positions: {positions:?})"),
+                    ));
                 }
                 require_finite(&sub, *v)?;
             }
             for name in positions {
                 if !values.contains_key(name) {
-                    return Err(RuleViolation::new(field, "{...}", format!("missing a value for zoom position `{name}`")));
+                    return Err(RuleViolation::new(
+                        field,
+                        "{...}",
+                        format!("missing a value for zoom position `{name}`"),
+                    ));
                 }
             }
             Ok(())
@@ -151,7 +190,11 @@ fn validate_per_position(lens: &LensFile, field: &str, value: &PerPosition) -> R
     }
 }
 
-fn validate_interface(lens: &LensFile, index: usize, interface: &InterfaceSpec) -> Result<(), RuleViolation> {
+fn validate_interface(
+    lens: &LensFile,
+    index: usize,
+    interface: &InterfaceSpec,
+) -> Result<(), RuleViolation> {
     let field = |name: &str| format!("interface[{index}].{name}");
     require_finite(&field("radius_mm"), interface.radius_mm)?;
     validate_per_position(lens, &field("thickness_mm"), &interface.thickness_mm)?;
@@ -160,7 +203,10 @@ fn validate_interface(lens: &LensFile, index: usize, interface: &InterfaceSpec) 
         return Err(RuleViolation::new(
             field("semi_aperture_mm"),
             interface.semi_aperture_mm,
-            format!("is larger than |radius_mm| = {}: the surface cannot be that wide", interface.radius_mm.abs()),
+            format!(
+                "is larger than |radius_mm| = {}: the surface cannot be that wide",
+                interface.radius_mm.abs()
+            ),
         ));
     }
     validate_medium(index, interface)?;
@@ -173,22 +219,42 @@ fn validate_interface(lens: &LensFile, index: usize, interface: &InterfaceSpec) 
 
 fn validate_medium(index: usize, interface: &InterfaceSpec) -> Result<(), RuleViolation> {
     let field = |name: &str| format!("interface[{index}].{name}");
-    let given = [interface.n_d.is_some(), interface.glass.is_some(), interface.sellmeier.is_some()];
+    let given = [
+        interface.n_d.is_some(),
+        interface.glass.is_some(),
+        interface.sellmeier.is_some(),
+    ];
     if given.iter().filter(|g| **g).count() > 1 {
-        return Err(RuleViolation::new(field("glass"), "", "give the medium once: n_d/v_d, glass or sellmeier"));
+        return Err(RuleViolation::new(
+            field("glass"),
+            "",
+            "give the medium once: n_d/v_d, glass or sellmeier",
+        ));
     }
     if interface.v_d.is_some() && interface.n_d.is_none() {
-        return Err(RuleViolation::new(field("v_d"), interface.v_d.unwrap_or_default(), "v_d needs n_d"));
+        return Err(RuleViolation::new(
+            field("v_d"),
+            interface.v_d.unwrap_or_default(),
+            "v_d needs n_d",
+        ));
     }
     if let Some(n_d) = interface.n_d {
         require_finite(&field("n_d"), n_d)?;
         let v_d = interface.v_d.unwrap_or(0.0);
         require_finite(&field("v_d"), v_d)?;
         if v_d < 0.0 {
-            return Err(RuleViolation::new(field("v_d"), v_d, "must be ≥ 0 (0 = no dispersion)"));
+            return Err(RuleViolation::new(
+                field("v_d"),
+                v_d,
+                "must be ≥ 0 (0 = no dispersion)",
+            ));
         }
         if n_d < 1.0 {
-            return Err(RuleViolation::new(field("n_d"), n_d, "refractive index must be ≥ 1"));
+            return Err(RuleViolation::new(
+                field("n_d"),
+                n_d,
+                "refractive index must be ≥ 1",
+            ));
         }
         require_index_at_least_one(&field("n_d"), n_d, |l| cauchy_index(n_d, v_d, l))?;
     }
@@ -200,23 +266,31 @@ fn validate_medium(index: usize, interface: &InterfaceSpec) -> Result<(), RuleVi
                 format!("unknown glass; the catalogue has {:?}", glass_names()),
             ));
         };
-        require_index_at_least_one(&field("glass"), sellmeier_index(&glass.sellmeier, WAVELENGTH_D_NM), |l| {
-            sellmeier_index(&glass.sellmeier, l)
-        })?;
+        require_index_at_least_one(
+            &field("glass"),
+            sellmeier_index(&glass.sellmeier, WAVELENGTH_D_NM),
+            |l| sellmeier_index(&glass.sellmeier, l),
+        )?;
     }
     if let Some(terms) = &interface.sellmeier {
         for (i, v) in terms.b.iter().chain(terms.c_um2.iter()).enumerate() {
             require_finite(&format!("interface[{index}].sellmeier[{i}]"), *v)?;
         }
-        require_index_at_least_one(&field("sellmeier"), sellmeier_index(terms, WAVELENGTH_D_NM), |l| {
-            sellmeier_index(terms, l)
-        })?;
+        require_index_at_least_one(
+            &field("sellmeier"),
+            sellmeier_index(terms, WAVELENGTH_D_NM),
+            |l| sellmeier_index(terms, l),
+        )?;
     }
     Ok(())
 }
 
 /// A medium's index must be ≥ 1 across the visible range.
-fn require_index_at_least_one(field: &str, n_d: f64, index_at: impl Fn(f64) -> f64) -> Result<(), RuleViolation> {
+fn require_index_at_least_one(
+    field: &str,
+    n_d: f64,
+    index_at: impl Fn(f64) -> f64,
+) -> Result<(), RuleViolation> {
     for wavelength in [VISIBLE_RANGE_NM[0], WAVELENGTH_D_NM, VISIBLE_RANGE_NM[1]] {
         let n = index_at(wavelength);
         if !(n.is_finite() && n >= 1.0) {

@@ -63,7 +63,10 @@ fn check_error(from: &str, occurrence: usize, to: &str, field: &str, line: usize
     let text = error.to_string();
     assert_eq!(error.field, field, "field of: {text}");
     assert_eq!(error.line, Some(line), "line of: {text}");
-    assert!(text.contains(problem), "`{text}` should mention `{problem}`");
+    assert!(
+        text.contains(problem),
+        "`{text}` should mention `{problem}`"
+    );
     assert!(text.starts_with("lens file `test.toml`"), "{text}");
 }
 
@@ -74,52 +77,139 @@ fn valid_file_parses() {
     assert_eq!(lens.stop_index(), Some(2));
     assert_eq!(lens.interfaces[1].thickness_mm.at(Some("long")), Some(6.0));
     assert_eq!(lens.default_coating, CoatingFilm::default());
-    assert_eq!(lens.interfaces[4].coating, CoatingChoice::Keyword(CoatingKeyword::None));
+    assert_eq!(
+        lens.interfaces[4].coating,
+        CoatingChoice::Keyword(CoatingKeyword::None)
+    );
 }
 
 #[test]
 fn index_below_one() {
-    check_error("n_d = 1.5", 0, "n_d = 0.9", "interface[0].n_d", 20, "must be ≥ 1");
+    check_error(
+        "n_d = 1.5",
+        0,
+        "n_d = 0.9",
+        "interface[0].n_d",
+        20,
+        "must be ≥ 1",
+    );
 }
 
 #[test]
 fn semi_aperture_not_positive() {
-    check_error("semi_aperture_mm = 10.0", 0, "semi_aperture_mm = 0.0", "interface[0].semi_aperture_mm", 19, "greater than 0");
-    check_error("semi_aperture_mm = 6.0", 0, "semi_aperture_mm = -1.0", "interface[2].semi_aperture_mm", 31, "greater than 0");
+    check_error(
+        "semi_aperture_mm = 10.0",
+        0,
+        "semi_aperture_mm = 0.0",
+        "interface[0].semi_aperture_mm",
+        19,
+        "greater than 0",
+    );
+    check_error(
+        "semi_aperture_mm = 6.0",
+        0,
+        "semi_aperture_mm = -1.0",
+        "interface[2].semi_aperture_mm",
+        31,
+        "greater than 0",
+    );
 }
 
 #[test]
 fn semi_aperture_wider_than_radius() {
-    check_error("semi_aperture_mm = 9.0", 0, "semi_aperture_mm = 41.0", "interface[3].semi_aperture_mm", 37, "larger than |radius_mm|");
+    check_error(
+        "semi_aperture_mm = 9.0",
+        0,
+        "semi_aperture_mm = 41.0",
+        "interface[3].semi_aperture_mm",
+        37,
+        "larger than |radius_mm|",
+    );
 }
 
 #[test]
 fn stop_count() {
     check_error("stop = true\n", 0, "", "interface", 16, "none has");
-    check_error("coating = \"none\"", 0, "stop = true", "interface[4].stop", 45, "interfaces [2, 4] do");
+    check_error(
+        "coating = \"none\"",
+        0,
+        "stop = true",
+        "interface[4].stop",
+        45,
+        "interfaces [2, 4] do",
+    );
 }
 
 #[test]
 fn non_finite_numbers() {
-    check_error("radius_mm = 40.0", 0, "radius_mm = nan", "interface[3].radius_mm", 35, "finite");
-    check_error("thickness_mm = 4.0", 1, "thickness_mm = inf", "interface[3].thickness_mm", 36, "finite");
-    check_error("width_mm = 36.0", 0, "width_mm = -inf", "sensor.width_mm", 9, "finite");
+    check_error(
+        "radius_mm = 40.0",
+        0,
+        "radius_mm = nan",
+        "interface[3].radius_mm",
+        35,
+        "finite",
+    );
+    check_error(
+        "thickness_mm = 4.0",
+        1,
+        "thickness_mm = inf",
+        "interface[3].thickness_mm",
+        36,
+        "finite",
+    );
+    check_error(
+        "width_mm = 36.0",
+        0,
+        "width_mm = -inf",
+        "sensor.width_mm",
+        9,
+        "finite",
+    );
 }
 
 #[test]
 fn negative_axial_gap() {
-    check_error("long = 6.0", 0, "long = -6.0", "interface[1].thickness_mm.long", 25, "cross");
+    check_error(
+        "long = 6.0",
+        0,
+        "long = -6.0",
+        "interface[1].thickness_mm.long",
+        25,
+        "cross",
+    );
 }
 
 #[test]
 fn unknown_glass() {
-    check_error("\"N-BK7\"", 0, "\"N-BK99\"", "interface[3].glass", 38, "unknown glass");
+    check_error(
+        "\"N-BK7\"",
+        0,
+        "\"N-BK99\"",
+        "interface[3].glass",
+        38,
+        "unknown glass",
+    );
 }
 
 #[test]
 fn zoom_positions_must_match() {
-    check_error("long = 6.0", 0, "tele = 6.0", "interface[1].thickness_mm.tele", 25, "not a zoom position");
-    check_error("default = \"short\"", 0, "default = \"wide\"", "zoom.default", 14, "not one of the positions");
+    check_error(
+        "long = 6.0",
+        0,
+        "tele = 6.0",
+        "interface[1].thickness_mm.tele",
+        25,
+        "not a zoom position",
+    );
+    check_error(
+        "default = \"short\"",
+        0,
+        "default = \"wide\"",
+        "zoom.default",
+        14,
+        "not one of the positions",
+    );
 }
 
 #[test]
