@@ -27,23 +27,32 @@ pub struct BatchArguments {
     pub options: FitOptions,
 }
 
-/// Every lens the arguments name, zooms expanded to their positions.
-fn expand_lenses(names: &[String]) -> Result<Vec<String>> {
+/// Every lens the arguments name, zooms expanded to their positions. A name that does not
+/// resolve is kept as it is, so that the batch reports it in turn and goes on.
+fn expand_lenses(names: &[String]) -> Vec<String> {
     let mut out = Vec::new();
     for name in names {
-        if name.contains('@') {
-            out.push(name.clone());
-            continue;
-        }
-        let resolved = resolve_lens_argument(name)?;
-        let positions = resolved.file.position_names();
+        let positions = if name.contains('@') {
+            Vec::new()
+        } else {
+            resolve_lens_argument(name)
+                .map(|resolved| {
+                    resolved
+                        .file
+                        .position_names()
+                        .iter()
+                        .map(|p| format!("{name}@{p}"))
+                        .collect()
+                })
+                .unwrap_or_default()
+        };
         if positions.is_empty() {
             out.push(name.clone());
         } else {
-            out.extend(positions.iter().map(|p| format!("{name}@{p}")));
+            out.extend(positions);
         }
     }
-    Ok(out)
+    out
 }
 
 /// Runs the batch.
@@ -54,7 +63,7 @@ pub fn run(arguments: &BatchArguments) -> Result<()> {
         .with_context(|| format!("creating {}", arguments.out_dir.display()))?;
     let mut failures = Vec::new();
     let (mut fitted, mut skipped) = (0, 0);
-    for lens in expand_lenses(&arguments.lenses)? {
+    for lens in expand_lenses(&arguments.lenses) {
         let outcome = (|| -> Result<bool> {
             let resolved = resolve_lens_argument(&lens)?;
             let out = arguments
