@@ -3,37 +3,6 @@
 // blended[k] = ((w0·c[z0][k] + w1·c[z1][k]) + w2·c[z2][k]) + w3·c[z3][k],
 // k over the ghost's wavelengths × terms. One invocation per (k, ghost, light).
 
-struct Frame {
-    light_count: u32,
-    ghost_count: u32,
-    wavelength_count: u32,
-    grid_size: u32,
-    zone_count: u32,
-    blended_stride: u32,
-    slot_count: u32,
-    min_quad_area_mm2: f32,
-    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
-    // gain buffers hold [light][slot − slot_base].
-    slot_base: u32,
-    batch_slot_count: u32,
-    padding: vec2<u32>,
-}
-
-struct LightParameters {
-    zones: vec4<u32>,
-    weights: vec4<f32>,
-    domain_zones: vec2<u32>,
-    domain_weights: vec2<f32>,
-    rotation: vec2<f32>,
-    entrance_irradiance: f32,
-    padding: f32,
-    colour: vec4<f32>,
-}
-
-// Per ghost, 16 words: 0 coefficient offset, 1 total terms, 2 blended offset,
-// 3 monomial offset, 4 monomial count, 5 term offset, 6..12 output term starts,
-// 13 packed max exponents, 14 domain offset.
-const GHOST_STRIDE: u32 = 16u;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<storage, read> lights: array<LightParameters>;

@@ -3,39 +3,6 @@
 // flux_rgb × gain × max(τ, 0) × ρ weight × iris weight, with τ, ρ and the stop position
 // interpolated linearly in screen space. One instance per quad of the batch, six vertices.
 
-struct Frame {
-    light_count: u32,
-    ghost_count: u32,
-    wavelength_count: u32,
-    grid_size: u32,
-    zone_count: u32,
-    blended_stride: u32,
-    slot_count: u32,
-    min_quad_area_mm2: f32,
-    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
-    // gain buffers hold [light][slot − slot_base].
-    slot_base: u32,
-    batch_slot_count: u32,
-    padding: vec2<u32>,
-}
-
-struct LightParameters {
-    zones: vec4<u32>,
-    weights: vec4<f32>,
-    domain_zones: vec2<u32>,
-    domain_weights: vec2<f32>,
-    rotation: vec2<f32>,
-    entrance_irradiance: f32,
-    padding: f32,
-    colour: vec4<f32>,
-}
-
-struct Ray {
-    sensor_mm: vec2<f32>,
-    stop: vec2<f32>,
-    tau: f32,
-    rho: f32,
-}
 
 struct Raster {
     size_px: vec2<f32>,

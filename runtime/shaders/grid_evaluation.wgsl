@@ -3,41 +3,6 @@
 // once, each distinct monomial once from them, every output's terms reuse them; positions
 // are rotated by the light's azimuth. One invocation per (ray, slot, light).
 
-struct Frame {
-    light_count: u32,
-    ghost_count: u32,
-    wavelength_count: u32,
-    grid_size: u32,
-    zone_count: u32,
-    blended_stride: u32,
-    slot_count: u32,
-    min_quad_area_mm2: f32,
-    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
-    // gain buffers hold [light][slot − slot_base].
-    slot_base: u32,
-    batch_slot_count: u32,
-    padding: vec2<u32>,
-}
-
-struct LightParameters {
-    zones: vec4<u32>,
-    weights: vec4<f32>,
-    domain_zones: vec2<u32>,
-    domain_weights: vec2<f32>,
-    rotation: vec2<f32>,
-    entrance_irradiance: f32,
-    padding: f32,
-    colour: vec4<f32>,
-}
-
-struct Ray {
-    sensor_mm: vec2<f32>,
-    stop: vec2<f32>,
-    tau: f32,
-    rho: f32,
-}
-
-const GHOST_STRIDE: u32 = 16u;
 // Largest exponent + 1 (the table format's bound is 15).
 const POWER_SLOTS: u32 = 16u;
 // Most distinct monomials per ghost on the GPU (checked when the table is uploaded).

@@ -2,29 +2,6 @@
 // and the counts of degenerate, folded and culled quads. Mirrors `quad_intensity.rs`.
 // One invocation per (quad, slot of the batch, light).
 
-struct Frame {
-    light_count: u32,
-    ghost_count: u32,
-    wavelength_count: u32,
-    grid_size: u32,
-    zone_count: u32,
-    blended_stride: u32,
-    slot_count: u32,
-    min_quad_area_mm2: f32,
-    // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
-    // gain buffers hold [light][slot − slot_base].
-    slot_base: u32,
-    batch_slot_count: u32,
-    padding: vec2<u32>,
-}
-
-struct Ray {
-    sensor_mm: vec2<f32>,
-    stop: vec2<f32>,
-    tau: f32,
-    rho: f32,
-}
-
 // counters: 0 quads, 1 drawn, 2 degenerate, 3 folded, 4 culled.
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<storage, read> rays: array<Ray>;

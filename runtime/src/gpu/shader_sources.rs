@@ -1,14 +1,25 @@
-//! The WGSL source of each GPU stage, compiled into the crate.
+//! The WGSL source of each GPU stage, compiled into the crate. WGSL has no include, so the
+//! layouts every stage shares (`shaders/shared_layouts.wgsl`) are prepended to each stage.
+
+/// Prepends the shared layouts to a stage file.
+macro_rules! stage_source {
+    ($file:literal) => {
+        concat!(
+            include_str!("../../shaders/shared_layouts.wgsl"),
+            "\n",
+            include_str!(concat!("../../shaders/", $file))
+        )
+    };
+}
 
 /// Stage 1: coefficient and domain interpolation between zones.
-pub const COEFFICIENT_INTERPOLATION: &str =
-    include_str!("../../shaders/coefficient_interpolation.wgsl");
+pub const COEFFICIENT_INTERPOLATION: &str = stage_source!("coefficient_interpolation.wgsl");
 /// Stage 2: ray grid evaluation.
-pub const GRID_EVALUATION: &str = include_str!("../../shaders/grid_evaluation.wgsl");
+pub const GRID_EVALUATION: &str = stage_source!("grid_evaluation.wgsl");
 /// Stage 3: quad gains and counts.
-pub const QUAD_SETUP: &str = include_str!("../../shaders/quad_setup.wgsl");
+pub const QUAD_SETUP: &str = stage_source!("quad_setup.wgsl");
 /// Stage 4: the per-ghost additive rasterizer (vertex and fragment).
-pub const GHOST_RASTER: &str = include_str!("../../shaders/ghost_raster.wgsl");
+pub const GHOST_RASTER: &str = stage_source!("ghost_raster.wgsl");
 
 /// Every stage: (file name, source).
 pub const ALL: [(&str, &str); 4] = [
