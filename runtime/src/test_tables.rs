@@ -125,6 +125,7 @@ pub(crate) fn ghost(
         monomials,
         output_terms,
         coefficients,
+        coefficient_steps: [0.0; 6],
         rmse: vec![[1e-4; 6]; zones],
         zone_flags: vec![ZoneFlag::Ok; zones],
         zone_condition: vec![10.0; zones],

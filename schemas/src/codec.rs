@@ -120,7 +120,10 @@ pub fn decode<T: DeserializeOwned>(bytes: &[u8]) -> Result<T, CodecError> {
     let decoded = decode_with_limit_tier::<T>(bytes, limit);
     let (value, used) = decoded.map_err(|error| CodecError::Decode {
         bytes: bytes.len(),
-        message: error.to_string(),
+        message: match error {
+            bincode::error::DecodeError::OtherString(message) => message,
+            other => other.to_string(),
+        },
     })?;
     if used != bytes.len() {
         return Err(CodecError::TrailingBytes {

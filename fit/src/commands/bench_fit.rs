@@ -3,6 +3,7 @@
 
 use anyhow::Result;
 use clap::Args;
+use flarefit_schemas::coefficient_table::GhostTable;
 
 use super::fit_command::FitOptions;
 use crate::fitting::fit_lens;
@@ -40,8 +41,8 @@ pub fn run(arguments: &BenchFitArguments) -> Result<()> {
         config.zones.count, config.zones.min_deg, config.zones.max_deg, config.wavelengths_nm.len(), config.grid, config.search.max_terms
     );
     println!(
-        "{:<24} {:>7} {:>10} {:>11} {:>12} {:>16} {:>9}",
-        "lens", "ghosts", "fit s", "s / ghost", "KB / ghost", "median RMSE mm", "px@1920"
+        "{:<24} {:>7} {:>10} {:>11} {:>12} {:>16} {:>9} {:>18}",
+        "lens", "ghosts", "fit s", "s / ghost", "KB / ghost", "median RMSE mm", "px@1920", "90%-energy px@1920"
     );
     for lens in &lenses {
         let resolved = resolve_lens_argument(lens)?;
@@ -57,16 +58,57 @@ pub fn run(arguments: &BenchFitArguments) -> Result<()> {
         let bytes = table.to_bytes()?.len();
         let ghosts = table.ghosts.len().max(1);
         let median = report.median_sensor_rmse_mm();
+        let bright = brightest_ghosts_carrying(&table.ghosts, ENERGY_SHARE);
+        let bright_worst_median_mm = report
+            .ghosts
+            .iter()
+            .filter(|(interfaces, _)| bright.contains(interfaces))
+            .map(|(_, ghost)| ghost.median_sensor_rmse_mm)
+            .fold(0.0, f64::max);
         println!(
-            "{:<24} {:>7} {:>10.1} {:>11.2} {:>12.1} {:>16.3e} {:>9.3}",
+            "{:<24} {:>7} {:>10.1} {:>11.2} {:>12.1} {:>16.3e} {:>9.3} {:>18.3}",
             resolved.system.name,
             table.ghosts.len(),
             report.seconds,
             report.seconds / ghosts as f64,
             bytes as f64 / ghosts as f64 / 1000.0,
             median,
-            median / (resolved.system.sensor_size_mm[0] / 1920.0)
+            median / (resolved.system.sensor_size_mm[0] / 1920.0),
+            bright_worst_median_mm / (resolved.system.sensor_size_mm[0] / 1920.0)
         );
     }
+    println!(
+        "90%-energy px: the worst per-ghost median sensor RMSE among the brightest ghosts that \
+         together carry {:.0} % of the energy rank",
+        ENERGY_SHARE * 100.0
+    );
     Ok(())
+}
+
+/// Share of the summed energy rank that the accuracy target is stated on.
+pub const ENERGY_SHARE: f64 = 0.9;
+
+/// The interfaces of the fewest brightest ghosts whose energy ranks sum to at least
+/// `share` of the total (all ghosts when the total is 0).
+pub fn brightest_ghosts_carrying(ghosts: &[GhostTable], share: f64) -> Vec<[u16; 2]> {
+    let mut order: Vec<&GhostTable> = ghosts.iter().collect();
+    order.sort_by(|a, b| {
+        b.energy_rank
+            .total_cmp(&a.energy_rank)
+            .then(a.interfaces.cmp(&b.interfaces))
+    });
+    let total: f64 = order.iter().map(|g| g.energy_rank as f64).sum();
+    if total <= 0.0 {
+        return order.iter().map(|g| g.interfaces).collect();
+    }
+    let mut carried = 0.0;
+    let mut chosen = Vec::new();
+    for ghost in order {
+        if carried >= share * total {
+            break;
+        }
+        carried += ghost.energy_rank as f64;
+        chosen.push(ghost.interfaces);
+    }
+    chosen
 }

@@ -3,7 +3,9 @@
 
 use anyhow::{Context, Result};
 use flarefit_schemas::coefficient_table::ZoneFlag;
-use flarefit_schemas::coefficient_table::{GhostTableParts, OUTPUT_COUNT, OUTPUT_NAMES};
+use flarefit_schemas::coefficient_table::{
+    step_for_error_bound, GhostTableParts, OUTPUT_COUNT, OUTPUT_NAMES,
+};
 use flarefit_schemas::fit_config::FitConfig;
 use rayon::prelude::*;
 
@@ -15,6 +17,11 @@ use crate::solver::{greedy_fit, GreedyConfig, Monomial, Parity, SystemFlag};
 
 /// Below this share of valid rays a zone is flagged (the "at least half").
 const FEW_VALID_FRACTION: f64 = 0.5;
+
+/// Share of each output's stop error that storing its coefficients on a quantization grid
+/// may add, at worst, anywhere on the domain (see the schemas' `coefficient_quantization`):
+/// 1/20, so the 1e-3 mm sensor stop error allows 5e-5 mm (0.002 px at 1920 px).
+pub const QUANTIZATION_SHARE_OF_STOP_ERROR: f64 = 0.05;
 
 /// What fitting one ghost gave.
 #[derive(Debug, Clone)]
@@ -201,6 +208,16 @@ pub fn fit_ghost(
     }
     let flagged_zones = flags.iter().filter(|f| !matches!(f, ZoneFlag::Ok)).count();
     let (monomials, output_terms) = merge_monomial_sets(&sets);
+    let coefficient_steps: [f32; OUTPUT_COUNT] = std::array::from_fn(|output| {
+        let exponents: Vec<[u8; 4]> = output_terms[output]
+            .iter()
+            .map(|&index| monomials[index as usize])
+            .collect();
+        step_for_error_bound(
+            solver[output].stop_rmse * QUANTIZATION_SHARE_OF_STOP_ERROR,
+            &exponents,
+        )
+    });
     let mut sensor_rmse: Vec<f64> = fits
         .iter()
         .filter(|f| f.valid_fraction > 0.0)
@@ -232,6 +249,7 @@ pub fn fit_ghost(
                     .collect()
             })
             .collect(),
+        coefficient_steps,
         rmse: fits.iter().map(|f| f.rmse.map(|r| r as f32)).collect(),
         zone_flags: flags,
         zone_condition: fits

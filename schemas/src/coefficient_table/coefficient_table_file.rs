@@ -16,7 +16,7 @@ use crate::codec::{self, BoundedReadError, FrameKind, FRAME_OVERHEAD_BYTES};
 /// Magic bytes and format version of coefficient table files.
 pub const TABLE_FRAME: FrameKind = FrameKind {
     magic: *b"FLRFTBL\0",
-    version: 1,
+    version: 2,
 };
 
 /// Largest payload a table file may declare (1 GiB; a 312-ghost table at the reference

@@ -5,6 +5,8 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use super::coefficient_quantization::{is_on_grid, MAX_QUANTIZED_MAGNITUDE};
+use super::encoded_ghost_table::EncodedGhostTable;
 use super::outputs::{OUTPUT_COUNT, OUTPUT_NAMES};
 use super::sampling_domain::SamplingDomain;
 use super::table_header::TableHeader;
@@ -28,6 +30,7 @@ pub const MAX_MONOMIALS: usize = 1 << 16;
 /// `v([i, j, k, l]) = x_p^i · y_p^j · r_p^k · (1 − r_p)^l` and the inputs are normalized over
 /// `domains[z]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(into = "EncodedGhostTable", try_from = "EncodedGhostTable")]
 pub struct GhostTable {
     /// Reflecting interfaces `[a, b]`, `a > b`: 0-based indices into the lens file's
     /// interface list, the aperture stop counted. The ray reflects at `a`, then at `b`.
@@ -44,6 +47,10 @@ pub struct GhostTable {
     /// Coefficients, flattened in order `[zone][wavelength][output][term]`, where output
     /// `o` has `output_terms[o].len()` terms. Use [`GhostTable::coefficients_of`].
     pub coefficients: Vec<f32>,
+    /// Quantization step of each output's coefficients, in output units (see
+    /// `coefficient_quantization`): every coefficient of output `o` is an integer multiple
+    /// of `coefficient_steps[o]`; 0 stores that output's coefficients losslessly.
+    pub coefficient_steps: Vec<f32>,
     /// Weighted RMSE of the fit, `[zone][output]`, in output units: stop semi-apertures for
     /// `x_a, y_a`, mm for `x_s, y_s`, absolute for `tau` and `rho`; the largest over
     /// wavelengths.
@@ -307,11 +314,40 @@ impl GhostTable {
         wavelengths: usize,
         label: &str,
     ) -> Result<(), ValidationProblem> {
+        require_length(
+            self.coefficient_steps.len(),
+            OUTPUT_COUNT,
+            || format!("{label}.coefficient_steps"),
+            || "one step per output".into(),
+        )?;
+        for (output, step) in self.coefficient_steps.iter().enumerate() {
+            require_finite_in(
+                *step as f64,
+                |value| value >= 0.0,
+                ">= 0",
+                || format!("{label}.coefficient_steps[{output}] ({})", OUTPUT_NAMES[output]),
+            )?;
+        }
+        let ranges = self.output_term_ranges();
+        let total_terms = self.total_terms().max(1);
         for (index, coefficient) in self.coefficients.iter().enumerate() {
-            require_finite(*coefficient as f64, || {
+            let describe = || {
                 format!(
                     "{label}.coefficients[{index}] ({})",
                     self.describe_coefficient(index, wavelengths)
+                )
+            };
+            require_finite(*coefficient as f64, describe)?;
+            let position = index % total_terms;
+            let output = ranges
+                .iter()
+                .position(|range| range.contains(&position))
+                .unwrap_or(0);
+            let step = self.coefficient_steps[output];
+            require(is_on_grid(*coefficient, step), describe, || {
+                format!(
+                    "{coefficient} is not an integer multiple (at most {MAX_QUANTIZED_MAGNITUDE}) \
+                     of its output's quantization step {step}"
                 )
             })?;
         }

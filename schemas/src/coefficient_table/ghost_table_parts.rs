@@ -21,6 +21,9 @@ pub struct GhostTableParts {
     pub output_terms: Vec<Vec<u16>>,
     /// `coefficients[zone][wavelength][output][term]`.
     pub coefficients: Vec<Vec<Vec<Vec<f32>>>>,
+    /// Quantization step per output (output units, ≥ 0; 0 = lossless): `from_parts`
+    /// rounds the coefficients onto these grids.
+    pub coefficient_steps: [f32; OUTPUT_COUNT],
     /// `rmse[zone][output]`.
     pub rmse: Vec<[f32; OUTPUT_COUNT]>,
     /// One per zone.
@@ -37,7 +40,8 @@ pub struct GhostTableParts {
 
 impl GhostTable {
     /// Flattens `parts` after checking that every nested length agrees with `header` and
-    /// `parts.output_terms`, then validates the result like a loaded ghost.
+    /// `parts.output_terms`, rounds the coefficients onto `parts.coefficient_steps`, then
+    /// validates the result like a loaded ghost.
     pub fn from_parts(
         parts: GhostTableParts,
         header: &TableHeader,
@@ -45,12 +49,13 @@ impl GhostTable {
         let label = format!("ghost ({},{})", parts.interfaces[0], parts.interfaces[1]);
         let coefficients =
             flatten_coefficients(&parts.coefficients, &parts.output_terms, header, &label)?;
-        let ghost = GhostTable {
+        let mut ghost = GhostTable {
             interfaces: parts.interfaces,
             domains: parts.domains,
             monomials: parts.monomials,
             output_terms: parts.output_terms,
             coefficients,
+            coefficient_steps: vec![0.0; OUTPUT_COUNT],
             rmse: parts.rmse.iter().flatten().copied().collect(),
             zone_flags: parts.zone_flags,
             zone_condition: parts.zone_condition,
@@ -58,6 +63,7 @@ impl GhostTable {
             energy_rank: parts.energy_rank,
             valid_fraction: parts.valid_fraction,
         };
+        ghost.requantize(&parts.coefficient_steps)?;
         ghost.validate(header)?;
         Ok(ghost)
     }

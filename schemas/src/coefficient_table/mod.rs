@@ -2,7 +2,7 @@
 //! normalized entrance-plane position that predict the per-ray outputs, one coefficient
 //! set per angle zone and wavelength.
 //!
-//! File layout: `b"FLRFTBL\0" | format version u32 (1) | payload length u64 | payload |
+//! File layout: `b"FLRFTBL\0" | format version u32 (2) | payload length u64 | payload |
 //! CRC-32 u32` of everything before it, all little endian; the payload is the bincode
 //! encoding (see [`crate::codec`]) of [`CoefficientTable`].
 //!
@@ -13,11 +13,17 @@
 //! evenly spaced zone angles). Every failure is a [`TableError`] naming the file and the
 //! field; no input bytes make it panic.
 //!
-//! Size: the only array sized zones × wavelengths × terms is `coefficients` (4-byte f32);
-//! per zone a ghost stores a domain, 6 RMSE values, a flag, a condition number and a valid
+//! Size: the only array sized zones × wavelengths × terms is the coefficients. They are
+//! stored as integers times a per-output quantization step chosen from an error bound
+//! (`coefficient_quantization`), predicted linearly across zones and written as
+//! variable-length residuals (`coefficient_stream`): 1 to 3 bytes each for smooth series
+//! instead of 4. Per zone a ghost stores a domain, 6 RMSE values, a flag, a condition number and a valid
 //! fraction (52 to 56 bytes).
 
+mod coefficient_quantization;
+mod coefficient_stream;
 mod coefficient_table_file;
+mod encoded_ghost_table;
 mod ghost_table;
 mod ghost_table_parts;
 mod outputs;
@@ -37,6 +43,9 @@ mod tests_round_trip;
 #[cfg(test)]
 mod tests_size;
 
+pub use coefficient_quantization::{
+    monomial_bound, quantization_error_bound, step_for_error_bound, MAX_QUANTIZED_MAGNITUDE,
+};
 pub use coefficient_table_file::{
     CoefficientTable, IN_MEMORY_TABLE_NAME, MAX_TABLE_PAYLOAD_BYTES, TABLE_FILE_EXTENSION,
     TABLE_FRAME,

@@ -109,6 +109,7 @@ pub(crate) fn ghost_parts(
         monomials: monomial_pool(monomial_count),
         output_terms,
         coefficients,
+        coefficient_steps: [0.0; 6],
         rmse: (0..zones)
             .map(|zone| std::array::from_fn(|output| 1e-4 * (1 + zone + output) as f32))
             .collect(),

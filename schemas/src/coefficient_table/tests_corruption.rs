@@ -28,12 +28,17 @@ fn check(label: &str, bytes: &[u8], expected: Expected) {
         Ok(_) => panic!("{label}: loaded, expected {expected:?}"),
         Err(error) => error,
     };
+    check_error(label, &error, expected);
+}
+
+/// Asserts that `error` is `expected` and that its message names `case.fft`.
+fn check_error(label: &str, error: &TableError, expected: Expected) {
     let message = error.to_string();
     assert!(
         message.starts_with("table `case.fft`: "),
         "{label}: {message}"
     );
-    let matched = match (&error, expected) {
+    let matched = match (error, expected) {
         (TableError::Frame { frame, .. }, _) => matches!(
             (frame, expected),
             (FrameError::TooShort { .. }, Expected::TooShort)
@@ -181,8 +186,13 @@ fn container_problems_have_their_own_errors() {
             Expected::BadMagic,
         ),
         (
-            "version 2",
-            changed(|bytes| bytes[8] = 2),
+            "version 3",
+            changed(|bytes| bytes[8] = 3),
+            Expected::UnsupportedVersion,
+        ),
+        (
+            "version 1 (f32 coefficients, before quantization)",
+            changed(|bytes| bytes[8] = 1),
             Expected::UnsupportedVersion,
         ),
         (
@@ -260,6 +270,14 @@ fn semantic_problems_name_the_field() {
             Expected::LengthMismatch("coefficients"),
         ),
         (
+            "one wavelength of coefficients missing",
+            |t| {
+                let systems = 3 * 13;
+                t.ghosts[0].coefficients.truncate(systems);
+            },
+            Expected::LengthMismatch("coefficients"),
+        ),
+        (
             "wavelength added",
             |t| t.header.wavelengths_nm.push(550.0),
             Expected::LengthMismatch("coefficients"),
@@ -303,6 +321,18 @@ fn semantic_problems_name_the_field() {
                 t.ghosts[0].output_terms.pop();
             },
             Expected::LengthMismatch("output_terms"),
+        ),
+        (
+            "five coefficient steps",
+            |t| {
+                t.ghosts[0].coefficient_steps.pop();
+            },
+            Expected::LengthMismatch("coefficient_steps"),
+        ),
+        (
+            "negative coefficient step",
+            |t| t.ghosts[1].coefficient_steps[2] = -1e-3,
+            Expected::OutOfRange("ghost (7,5).coefficient_steps[2]"),
         ),
         (
             "seven term lists",
@@ -569,7 +599,25 @@ fn semantic_problems_name_the_field() {
         ),
     ];
     for (label, edit, expected) in cases {
-        check(label, &edited_table(edit), expected);
+        // In memory, validation finds the broken rule itself.
+        let mut table = small_table();
+        edit(&mut table);
+        match table.validate("case.fft") {
+            Ok(()) => panic!("{label}: validated, expected {expected:?}"),
+            Err(error) => check_error(label, &error, expected),
+        }
+        // On disk, the same edit is refused too: by the same rule, or already while
+        // decoding where the coefficient stream cannot be laid out without it (term lists,
+        // steps and the coefficient count fix the stream's layout).
+        let bytes = edited_table(edit);
+        match CoefficientTable::from_bytes(&bytes, "case.fft") {
+            Ok(_) => panic!("{label}: loaded, expected {expected:?}"),
+            Err(TableError::Decode { message, .. }) => assert!(
+                message.contains("coefficient"),
+                "{label}: decode error without the coefficient layout: {message}"
+            ),
+            Err(error) => check_error(label, &error, expected),
+        }
     }
 }
 
@@ -605,7 +653,14 @@ fn error_message_reads_as_a_sentence() {
     .unwrap_err();
     assert_eq!(
         error.to_string(),
-        "table `x.fft`: ghost (4,1).coefficients has 77 entries, expected 78 (zones 3 × wavelengths 2 × terms of all outputs 13)"
+        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1446 bytes: \
+         ghost (4,1).coefficient_count 77 is not a multiple of zones 3 × terms 13"
+    );
+    let mut short = small_table();
+    short.ghosts[0].coefficients.pop();
+    assert_eq!(
+        short.to_bytes().unwrap_err().to_string(),
+        "table `in-memory table`: ghost (4,1).coefficients has 77 entries, expected 78 (zones 3 × wavelengths 2 × terms of all outputs 13)"
     );
 }
 

@@ -44,7 +44,7 @@ fn byte_size_is_the_length_of_the_bytes() {
 fn file_starts_with_magic_version_and_payload_length() {
     let bytes = small_table().to_bytes().unwrap();
     assert_eq!(&bytes[..8], b"FLRFTBL\0");
-    assert_eq!(bytes[8..12], 1u32.to_le_bytes());
+    assert_eq!(bytes[8..12], 2u32.to_le_bytes());
     let payload = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
     assert_eq!(payload as usize, bytes.len() - FRAME_OVERHEAD_BYTES);
     let crc = u32::from_le_bytes(bytes[bytes.len() - 4..].try_into().unwrap());
@@ -241,4 +241,47 @@ fn single_zone_table_has_zero_spacing() {
         ghosts: vec![ghost],
     };
     assert!(table.to_bytes().is_ok());
+}
+
+#[test]
+fn quantized_tables_round_trip_bit_for_bit_and_stay_within_half_a_step() {
+    let exact = small_table();
+    let mut quantized = exact.clone();
+    let steps = [1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0];
+    for ghost in &mut quantized.ghosts {
+        ghost.requantize(&steps).unwrap();
+        assert_eq!(ghost.coefficient_steps, steps.to_vec());
+    }
+    let bytes = quantized.to_bytes().unwrap();
+    let loaded = CoefficientTable::from_bytes(&bytes, "q.fft").unwrap();
+    assert_eq!(loaded, quantized);
+    for (before, after) in exact.ghosts.iter().zip(&quantized.ghosts) {
+        let ranges = before.output_term_ranges();
+        let total_terms = before.total_terms();
+        for (index, (c0, c1)) in before.coefficients.iter().zip(&after.coefficients).enumerate() {
+            let position = index % total_terms;
+            let output = ranges.iter().position(|r| r.contains(&position)).unwrap();
+            let step = steps[output];
+            assert!(
+                ((c0 - c1).abs() as f64) <= step as f64 * 0.5 * (1.0 + 1e-6) + (c0.abs() as f64) * 1e-7,
+                "coefficient {index}: {c0} -> {c1} with step {step}"
+            );
+            if step == 0.0 {
+                assert_eq!(c0.to_bits(), c1.to_bits());
+            }
+        }
+    }
+    assert!(bytes.len() < exact.to_bytes().unwrap().len());
+}
+
+#[test]
+fn a_coefficient_off_its_grid_is_refused_naming_it() {
+    let mut table = small_table();
+    table.ghosts[0].requantize(&[1e-3; 6]).unwrap();
+    table.ghosts[0].coefficients[0] += 1e-4;
+    let message = table.to_bytes().unwrap_err().to_string();
+    assert!(
+        message.contains("ghost (4,1).coefficients[0]") && message.contains("quantization step"),
+        "{message}"
+    );
 }
