@@ -8,6 +8,7 @@ use std::process::ExitCode;
 use clap::Parser;
 
 fn main() -> ExitCode {
+    restore_default_broken_pipe_action();
     let cli = flarefit::cli::Cli::parse();
     match flarefit::cli::run(cli) {
         Ok(()) => ExitCode::SUCCESS,
@@ -15,5 +16,15 @@ fn main() -> ExitCode {
             eprintln!("flarefit: {error:#}");
             ExitCode::from(1)
         }
+    }
+}
+
+/// Rust ignores SIGPIPE, so printing into a closed pipe (`flarefit table info T | head`)
+/// would panic; with the default action the process ends quietly, like other Unix tools.
+fn restore_default_broken_pipe_action() {
+    #[cfg(unix)]
+    // SAFETY: called first in `main`, before any thread exists; SIG_DFL is a valid action.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }

@@ -85,14 +85,22 @@ impl<'a> BlockSource<'a> {
         }
     }
 
-    /// False when the probe of a traced zone found no valid ray at all: the zone has nothing
-    /// to fit and need not be traced densely. Stored zones always report true.
+    /// False when a zone has nothing to fit: for a traced zone, its probe found no valid
+    /// ray (so it need not be traced densely); for a stored zone, none of its blocks holds
+    /// a valid sample.
     pub fn zone_may_have_data(&self, zone: usize) -> bool {
         match self {
             BlockSource::Traced { probed_valid, .. } => {
                 probed_valid.get(zone).copied().unwrap_or(false)
             }
-            BlockSource::Stored(_) => true,
+            BlockSource::Stored(dataset) => (0..dataset.wavelengths_nm.len()).any(|w| {
+                dataset.block(zone, w).is_some_and(|block| {
+                    block
+                        .samples
+                        .iter()
+                        .any(|s| crate::training::sample_classification::is_valid_class(s.class))
+                })
+            }),
         }
     }
 

@@ -82,7 +82,19 @@ fn choose_monomials(
     ghost_key: u64,
     config: &FitConfig,
 ) -> Result<(Vec<Vec<Monomial>>, Vec<GreedyConfig>)> {
-    let zones = selection_zones(source.zone_count(), config.search.selection_zones);
+    let with_data: Vec<usize> = (0..source.zone_count())
+        .filter(|&zone| source.zone_may_have_data(zone))
+        .collect();
+    let zones = if with_data.is_empty() {
+        selection_zones(source.zone_count(), config.search.selection_zones)
+    } else {
+        // A long lens sees a ghost only over a few degrees: spread the selection over the
+        // zones that have data, not over the whole angle range.
+        selection_zones(with_data.len(), config.search.selection_zones)
+            .into_iter()
+            .map(|index| with_data[index])
+            .collect()
+    };
     let wavelengths = config.wavelengths_nm.len();
     let pairs: Vec<(usize, usize)> = zones
         .iter()

@@ -61,6 +61,12 @@ pub fn grid_position_mm(domain: &SamplingDomain, n: usize, column: usize, row: u
 
 /// Traces the n × n block of zone `zone` (beam at `theta_rad`) at wavelength `wavelength`.
 /// Samples are row-major (row along y). Outputs of rays without outputs are NaN.
+///
+/// The lens is rotationally symmetric and the beam lies in the y–z plane, so the ray
+/// entering at (−x, y) is the mirror image of the ray at (x, y): its x outputs (x_a, x_s)
+/// change sign and the others are equal. When the domain is symmetric in x (the probe
+/// always makes it so), only the columns with x ≤ 0 (and the middle one) are traced and the
+/// others are their mirror images, which halves the tracing.
 pub fn trace_zone_block(
     tracer: &GhostTracer,
     zone: usize,
@@ -69,35 +75,22 @@ pub fn trace_zone_block(
     domain: SamplingDomain,
     n: usize,
 ) -> DatasetBlock {
-    let path = &tracer.paths[wavelength];
+    let symmetric = domain.x_min_mm == -domain.x_max_mm;
+    let traced_columns = if symmetric { n.div_ceil(2) } else { n };
     let mut samples = Vec::with_capacity(n * n);
+    let mut traced_row = Vec::with_capacity(traced_columns);
     for row in 0..n {
-        for column in 0..n {
+        traced_row.clear();
+        for column in 0..traced_columns {
             let entrance_mm = grid_position_mm(&domain, n, column, row);
-            let trace = path.trace(beam_ray(
-                theta_rad,
-                tracer.entrance_z_mm,
-                entrance_mm[0],
-                entrance_mm[1],
-            ));
-            let class = classify_trace(&trace, tracer.sensor_half_mm);
-            let outputs = match trace.outputs {
-                Some(o) if class.has_outputs() => [
-                    o.stop_normalized[0],
-                    o.stop_normalized[1],
-                    o.sensor_mm[0],
-                    o.sensor_mm[1],
-                    o.transmittance,
-                    o.relative_radius,
-                ],
-                _ => [f64::NAN; 6],
-            };
-            samples.push(DatasetSample {
-                entrance_mm,
-                inputs: domain.normalized_inputs(entrance_mm[0], entrance_mm[1]),
-                outputs,
-                class,
-            });
+            traced_row.push(traced_sample(tracer, theta_rad, wavelength, &domain, entrance_mm));
+        }
+        for column in 0..n {
+            if column < traced_columns {
+                samples.push(traced_row[column]);
+            } else {
+                samples.push(mirrored_sample(&traced_row[n - 1 - column], &domain));
+            }
         }
     }
     DatasetBlock {
@@ -106,5 +99,90 @@ pub fn trace_zone_block(
         domain,
         grid: n as u16,
         samples,
+    }
+}
+
+/// One traced training sample entering at `entrance_mm`.
+fn traced_sample(
+    tracer: &GhostTracer,
+    theta_rad: f64,
+    wavelength: usize,
+    domain: &SamplingDomain,
+    entrance_mm: [f64; 2],
+) -> DatasetSample {
+    let trace = tracer.paths[wavelength].trace(beam_ray(
+        theta_rad,
+        tracer.entrance_z_mm,
+        entrance_mm[0],
+        entrance_mm[1],
+    ));
+    let class = classify_trace(&trace, tracer.sensor_half_mm);
+    let outputs = match trace.outputs {
+        Some(o) if class.has_outputs() => [
+            o.stop_normalized[0],
+            o.stop_normalized[1],
+            o.sensor_mm[0],
+            o.sensor_mm[1],
+            o.transmittance,
+            o.relative_radius,
+        ],
+        _ => [f64::NAN; 6],
+    };
+    DatasetSample {
+        entrance_mm,
+        inputs: domain.normalized_inputs(entrance_mm[0], entrance_mm[1]),
+        outputs,
+        class,
+    }
+}
+
+/// The sample of the ray mirrored in x: x inputs and x outputs negated, class unchanged.
+fn mirrored_sample(sample: &DatasetSample, domain: &SamplingDomain) -> DatasetSample {
+    let entrance_mm = [-sample.entrance_mm[0], sample.entrance_mm[1]];
+    let o = sample.outputs;
+    DatasetSample {
+        entrance_mm,
+        inputs: domain.normalized_inputs(entrance_mm[0], entrance_mm[1]),
+        outputs: [-o[0], o[1], -o[2], o[3], o[4], o[5]],
+        class: sample.class,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use flarefit_lenses::library::load_library_lens;
+
+    /// The mirrored half of a symmetric block equals tracing those rays directly.
+    #[test]
+    fn mirrored_columns_match_direct_tracing() {
+        let file = load_library_lens("heliar-tronnier").unwrap();
+        let system = OpticalSystem::from_lens_file(&file, None).unwrap();
+        let ghost = Ghost { a: 3, b: 2 };
+        let tracer = GhostTracer::new(&system, ghost, &[550.0]);
+        let domain = SamplingDomain {
+            x_min_mm: -14.0,
+            x_max_mm: 14.0,
+            y_min_mm: -16.0,
+            y_max_mm: 12.0,
+        };
+        let theta = 12f64.to_radians();
+        let n = 9;
+        let block = trace_zone_block(&tracer, 0, theta, 0, domain, n);
+        let mut compared = 0;
+        for (index, sample) in block.samples.iter().enumerate() {
+            let direct = traced_sample(&tracer, theta, 0, &domain, sample.entrance_mm);
+            assert_eq!(direct.class, sample.class, "sample {index}");
+            for (a, b) in direct.outputs.iter().zip(&sample.outputs) {
+                assert!(
+                    (a.is_nan() && b.is_nan()) || (a - b).abs() <= 1e-9,
+                    "sample {index}: {a} vs {b}"
+                );
+            }
+            compared += usize::from(direct.class.has_outputs());
+        }
+        assert!(compared > n * n / 4, "only {compared} samples with outputs");
+        let expected_x = grid_position_mm(&domain, n, n - 1, 0)[0];
+        assert!((block.samples[n - 1].entrance_mm[0] - expected_x).abs() < 1e-12);
     }
 }
