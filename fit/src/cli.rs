@@ -31,6 +31,8 @@ pub enum Command {
     Batch(commands::batch_command::BatchArguments),
     /// Write a lens's training data (one file per ghost and a manifest).
     Dataset(commands::dataset_command::DatasetArguments),
+    /// Cut a table down to what one scene can show (ghosts, zones, wavelengths, terms, precision), validated against the scene's budget.
+    Export(commands::export_command::ExportArguments),
     /// Coefficient tables.
     Table {
         /// What to do with the table.
@@ -41,12 +43,18 @@ pub enum Command {
     Trace(commands::trace_one_ray::TraceArguments),
     /// Render one frame (or a contact sheet) of a table's ghosts, or the exact tracer's, to PNG or EXR.
     Render(commands::render_command::RenderArguments),
-    /// Benchmarks that print ratios measured side by side in one run.
+    /// Benchmarks that print ratios measured side by side in one run (no subcommand: all of them).
+    #[command(args_conflicts_with_subcommands = true)]
     Bench {
-        /// Which benchmark.
+        /// Which benchmark (none: trace, fit, eval and render for each lens).
         #[command(subcommand)]
-        command: BenchCommand,
+        command: Option<BenchCommand>,
+        /// Options of the whole benchmark.
+        #[command(flatten)]
+        all: commands::bench_all::BenchAllArguments,
     },
+    /// Hold a table against the exact tracer (held-out errors, images, error against run time); `--stress` for the stress suite.
+    Validate(commands::validate_command::ValidateArguments),
 }
 
 /// `flarefit lens ...`
@@ -97,6 +105,10 @@ pub enum BenchCommand {
     },
     /// Whole-lens fit time, table size per ghost and median sensor RMSE.
     Fit(commands::bench_fit::BenchFitArguments),
+    /// Trace, fit, eval and render for each lens, each figure as a ratio to a baseline (same as no subcommand).
+    All(commands::bench_all::BenchAllArguments),
+    /// Per-frame time of the tiled rasterizer against the per-ghost baseline (1920×1080, 64² and 128² grids), per stage, with pixel writes, quad–pixel tests and the image error.
+    Raster(commands::bench_raster::BenchRasterArguments),
     /// Per-frame GPU evaluation and rasterization time at 1920×1080 (64² and 128² grids), and CPU evaluation ns/ray against the exact tracer.
     Render {
         /// Tables to use (a lens without one is fitted with a small timing config).
@@ -120,16 +132,23 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Fit(arguments) => commands::fit_command::run(&arguments),
         Command::Batch(arguments) => commands::batch_command::run(&arguments),
         Command::Dataset(arguments) => commands::dataset_command::run(&arguments),
+        Command::Export(arguments) => commands::export_command::run(&arguments),
         Command::Table { command } => match command {
             TableCommand::Info { table, json } => commands::table_info::run(&table, json),
         },
         Command::Trace(arguments) => commands::trace_one_ray::run(&arguments),
         Command::Render(arguments) => commands::render_command::run(&arguments),
-        Command::Bench { command } => match command {
-            BenchCommand::Trace { lens, rays } => commands::bench_trace::run(&lens, rays),
-            BenchCommand::Render { tables, frames } => commands::bench_render::run(&tables, frames),
-            BenchCommand::Fit(arguments) => commands::bench_fit::run(&arguments),
+        Command::Bench { command, all } => match command {
+            None => commands::bench_all::run(&all),
+            Some(BenchCommand::All(arguments)) => commands::bench_all::run(&arguments),
+            Some(BenchCommand::Trace { lens, rays }) => commands::bench_trace::run(&lens, rays),
+            Some(BenchCommand::Render { tables, frames }) => {
+                commands::bench_render::run(&tables, frames)
+            }
+            Some(BenchCommand::Fit(arguments)) => commands::bench_fit::run(&arguments),
+            Some(BenchCommand::Raster(arguments)) => commands::bench_raster::run(&arguments),
         },
+        Command::Validate(arguments) => commands::validate_command::run(&arguments),
     }
 }
 

@@ -3,7 +3,9 @@
 
 pub mod cli;
 pub mod commands;
+pub mod export;
 pub mod fitting;
 pub mod lens_argument;
 pub mod solver;
 pub mod training;
+pub mod validation;

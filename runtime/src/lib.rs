@@ -9,16 +9,22 @@
 //! - [`rasterize_ray_grids`] is the CPU rasterizer: every 2 × 2 neighbourhood of a grid is
 //!   a quad drawn additively with flux-conserving irradiance, faded by ρ and the iris, in
 //!   colour through CIE matching.
+//! - [`ghost_culling`] predicts each ghost's energy per zone from the table
+//!   ([`GhostEnergyTable`]) and culls a frame to the top N ghosts at the lights' angles or
+//!   to those above a threshold ([`cull_ghosts`], [`culled_table`]).
 //! - [`gpu`] holds the same stages as WGSL passes: [`gpu::GpuFlareRenderer`] is created
 //!   with the engine's `wgpu::Device`, takes the frame's lights through the engine's
 //!   `Queue`, records into the engine's `CommandEncoder` and draws additively into the
 //!   engine's HDR texture view (no window, no event loop).
+//! - [`tiled`] is the tiled rasterizer (every ghost in one pass over screen tiles);
+//!   [`rasterize_with`] switches between it and the per-ghost baseline ([`RasterMethod`]).
 
 pub mod cie_colour;
 pub mod coefficient_interpolation;
 pub mod cpu_evaluator;
 pub mod cpu_rasterizer;
 pub mod flare_table;
+pub mod ghost_culling;
 pub mod gpu;
 pub mod hdr_image;
 pub mod iris;
@@ -32,6 +38,7 @@ pub mod render_settings;
 pub mod runtime_error;
 pub mod scalar;
 pub mod spectral_weights;
+pub mod tiled;
 pub mod zone_interpolation;
 
 #[cfg(test)]
@@ -47,6 +54,7 @@ pub use wgpu;
 pub use cpu_evaluator::{evaluate_ray_grids, GRID_SIZE_RANGE};
 pub use cpu_rasterizer::{rasterize_ray_grids, RasterStats};
 pub use flare_table::{FlareTable, GhostStructure};
+pub use ghost_culling::{cull_ghosts, culled_table, CullRule, GhostEnergyTable};
 pub use hdr_image::HdrImage;
 pub use iris::Iris;
 pub use light::{Light, LightAngles, LightDirection};
@@ -56,4 +64,5 @@ pub use render_settings::{RenderSettings, SensorMapping};
 pub use runtime_error::RuntimeError;
 pub use scalar::EvalScalar;
 pub use spectral_weights::SpectralWeights;
+pub use tiled::{rasterize_tiled, rasterize_with, RasterMethod, RasterOutcome, TiledSettings};
 pub use zone_interpolation::{AngleClamp, InterpolationMode, ZoneWeights};

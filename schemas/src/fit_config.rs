@@ -189,7 +189,7 @@ impl FitConfig {
             zones: ZoneConfig {
                 min_deg: 0.0,
                 max_deg: 40.0,
-                count: 21,
+                count: 81,
             },
             grid: 48,
             probe_grid: 32,

@@ -8,4 +8,5 @@ pub mod coefficient_table;
 pub mod dataset;
 pub mod fit_config;
 pub mod lens;
+pub mod scene;
 pub mod source_location;

@@ -193,3 +193,49 @@ fn fitting_from_a_written_dataset_equals_fitting_by_tracing() {
     .0;
     assert!(traced.to_bytes().unwrap() == stored.to_bytes().unwrap());
 }
+
+#[test]
+fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy() {
+    use flarefit_schemas::coefficient_table::ZoneFlag;
+    let table = fit_heliar(&small_config());
+    let wavelengths = table.header.wavelength_count();
+    let mut empty_zones = 0;
+    for ghost in &table.ghosts {
+        for (zone, flag) in ghost.zone_flags.iter().enumerate() {
+            let ZoneFlag::UsedNeighbour { zone: neighbour } = *flag else {
+                continue;
+            };
+            empty_zones += 1;
+            assert!(
+                (ghost.valid_fraction[zone] as f64)
+                    < flarefit::fitting::ghost_fit::MIN_FITTED_VALID_FRACTION,
+                "{} zone {zone}",
+                ghost.label()
+            );
+            assert_eq!(
+                ghost.domains[zone],
+                ghost.domains[neighbour as usize],
+                "{} zone {zone}: the copied polynomials need their domain",
+                ghost.label()
+            );
+            for wavelength in 0..wavelengths {
+                let tau = ghost.coefficients_of(zone, wavelength, 4).unwrap();
+                assert!(
+                    tau.iter().all(|&c| c == 0.0),
+                    "{} zone {zone}: τ {tau:?}",
+                    ghost.label()
+                );
+                for output in [0, 1, 2, 3, 5] {
+                    assert_eq!(
+                        ghost.coefficients_of(zone, wavelength, output),
+                        ghost.coefficients_of(neighbour as usize, wavelength, output),
+                        "{} zone {zone} output {output}",
+                        ghost.label()
+                    );
+                }
+            }
+        }
+    }
+    // Heliar's (3,1) ghost, among others, leaves the sensor below 12°.
+    assert!(empty_zones > 0, "no ghost has a zone without valid rays");
+}

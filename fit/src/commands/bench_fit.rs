@@ -42,7 +42,14 @@ pub fn run(arguments: &BenchFitArguments) -> Result<()> {
     );
     println!(
         "{:<24} {:>7} {:>10} {:>11} {:>12} {:>16} {:>9} {:>18}",
-        "lens", "ghosts", "fit s", "s / ghost", "KB / ghost", "median RMSE mm", "px@1920", "90%-energy px@1920"
+        "lens",
+        "ghosts",
+        "fit s",
+        "s / ghost",
+        "KB / ghost",
+        "median RMSE mm",
+        "px@1920",
+        "90%-energy px@1920"
     );
     for lens in &lenses {
         let resolved = resolve_lens_argument(lens)?;

@@ -18,7 +18,7 @@ pub const DEFAULT_LENS: &str = "heliar-tronnier";
 /// Named starting points for the fit config.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Preset {
-    /// 21 zones over 0–40°, 48² grid: a demonstration in well under two minutes.
+    /// 81 zones over 0–40° (every 0.5°), 48² grid: a demonstration in well under two minutes.
     Quick,
     /// The reference defaults: 241 zones over 0–60°, 3 wavelengths, 80² grid.
     Reference,

@@ -28,6 +28,7 @@ use flarefit_runtime::{
     evaluate_ray_grids, FlareTable, HdrImage, InterpolationMode, Iris, Light, PreparedLight,
     RayGrid, RayGridSlot, RaySample, RenderSettings, SpectralWeights,
 };
+use flarefit_runtime::{rasterize_with, RasterMethod, TiledSettings};
 use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::coefficient_table::SamplingDomain;
 use flarefit_schemas::fit_config::FitConfig;
@@ -83,6 +84,33 @@ pub struct RenderArguments {
     /// Light intensity (irradiance normal to the beam, per mm²).
     #[arg(long, default_value_t = 1.0)]
     pub intensity: f32,
+    /// Rasterizer: `per-ghost` (each quad of each ghost drawn on its own) or `tiled` (every
+    /// ghost in one pass over screen tiles; CPU mirror).
+    #[arg(long, default_value = "per-ghost", value_parser = ["per-ghost", "tiled"])]
+    pub raster: String,
+    /// Merge levels of the tiled rasterizer (0: no merging).
+    #[arg(long, default_value_t = TiledSettings::default().merge_levels)]
+    pub merge_levels: u32,
+    /// γ of the tiled rasterizer's merging, degrees.
+    #[arg(long, default_value_t = TiledSettings::default().merge_angle_deg)]
+    pub merge_angle: f32,
+}
+
+impl RenderArguments {
+    /// The rasterizer the arguments choose.
+    pub fn raster_method(&self) -> Result<RasterMethod> {
+        Ok(match RasterMethod::parse(&self.raster)? {
+            RasterMethod::Tiled(defaults) => {
+                let tiled = TiledSettings {
+                    merge_levels: self.merge_levels,
+                    merge_angle_deg: self.merge_angle,
+                    ..defaults
+                };
+                RasterMethod::Tiled(tiled)
+            }
+            method => method,
+        })
+    }
 }
 
 /// Parses `1920x1080`.
@@ -364,7 +392,7 @@ pub struct RenderedFrame {
     pub light: PreparedLight,
 }
 
-/// Renders one light of `source` on the CPU.
+/// Renders one light of `source` on the CPU with the per-ghost rasterizer.
 pub fn render_on_cpu(
     source: &GhostSource,
     light: &Light,
@@ -383,6 +411,51 @@ pub fn render_on_cpu(
         settings,
         &mut image,
     )?;
+    Ok(RenderedFrame {
+        image,
+        stats,
+        light: prepared,
+    })
+}
+
+/// Renders one light of `source` on the CPU with `method`.
+pub fn render_on_cpu_with(
+    source: &GhostSource,
+    light: &Light,
+    mode: InterpolationMode,
+    grid: usize,
+    settings: &RenderSettings,
+    method: &RasterMethod,
+) -> Result<RenderedFrame> {
+    let prepared = source.prepare(light, mode)?;
+    let rays = source.ray_grid(&prepared, grid)?;
+    let spectral = SpectralWeights::new(&source.wavelengths_nm());
+    let mut image = HdrImage::black(settings.width, settings.height);
+    let outcome = rasterize_with(
+        method,
+        &rays,
+        std::slice::from_ref(&prepared),
+        &spectral,
+        settings,
+        &mut image,
+    )?;
+    if let flarefit_runtime::RasterOutcome::Tiled(report) = &outcome {
+        let levels: Vec<String> = report
+            .merge_levels
+            .iter()
+            .map(|l| format!("level {}: {} → {}", l.level, l.quads_before, l.quads_after))
+            .collect();
+        eprintln!(
+            "flarefit render: tiled: {} quads binned ({}), {} coarse and {} fine entries, {} batch(es){}",
+            report.quads,
+            if levels.is_empty() { "no merging".to_string() } else { levels.join(", ") },
+            report.coarse_entries,
+            report.fine_entries,
+            report.batches,
+            if report.overflows.is_empty() { String::new() } else { format!(", {} bin overflow(s) split", report.overflows.len()) }
+        );
+    }
+    let stats = outcome.stats();
     Ok(RenderedFrame {
         image,
         stats,
@@ -490,6 +563,10 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
     settings.iris = parse_iris(&arguments.iris)?;
     settings.validate()?;
     let mut sheet = HdrImage::black(width, height);
+    let method = arguments.raster_method()?;
+    if arguments.gpu && method != RasterMethod::PerGhost {
+        bail!("--raster tiled runs on the CPU mirror (use --cpu); the GPU path draws per ghost");
+    }
     let mut gpu = if arguments.gpu {
         Some(GpuFrameRenderer::new(&source, arguments.grid, mode)?)
     } else {
@@ -499,7 +576,7 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
         let light = Light::white(*angle, arguments.azimuth, arguments.intensity);
         let frame = match gpu.as_mut() {
             Some(gpu) => gpu.render(&light, &settings)?,
-            None => render_on_cpu(&source, &light, mode, arguments.grid, &settings)?,
+            None => render_on_cpu_with(&source, &light, mode, arguments.grid, &settings, &method)?,
         };
         if let Some(clamp) = frame.light.clamp {
             eprintln!("flarefit render: angle {:.3}° is outside the table's zones {:.3}–{:.3}°; clamped to {:.3}°", clamp.requested_deg, clamp.range_deg[0], clamp.range_deg[1], clamp.used_deg);

@@ -18,6 +18,17 @@ use crate::solver::{greedy_fit, GreedyConfig, Monomial, Parity, SystemFlag};
 /// Below this share of valid rays a zone is flagged (the "at least half").
 const FEW_VALID_FRACTION: f64 = 0.5;
 
+/// Below this share of valid rays a zone's own fit is not kept: a sliver of a ghost (a few
+/// dozen rays in one corner of the domain) gives a polynomial that is right on those rays
+/// and arbitrary elsewhere in the domain, where neighbouring angles light the sensor. Such a
+/// zone is treated like one without data (nearest fitted zone's geometry, τ = 0,
+/// `UsedNeighbour`). Measured on itoh-zoom@mid: a 2 %-valid zone of ghost (18,11)
+/// (condition 1.1e5) put rays 10⁵ px away at the neighbouring held-out angle.
+pub const MIN_FITTED_VALID_FRACTION: f64 = 0.05;
+
+/// Storage index of τ among the outputs.
+const TAU_OUTPUT: usize = 4;
+
 /// Share of each output's stop error that storing its coefficients on a quantization grid
 /// may add, at worst, anywhere on the domain (see the schemas' `coefficient_quantization`):
 /// 1/20, so the 1e-3 mm sensor stop error allows 5e-5 mm (0.002 px at 1920 px).
@@ -199,13 +210,15 @@ pub fn fit_ghost(
         .iter()
         .map(|f| zone_flag(f, solver[0].ridge_lambda))
         .collect();
-    // Zones without a single valid ray take the coefficients of the nearest zone with some.
+    // Zones without enough valid rays take the geometry (coefficients and domain) of the
+    // nearest zone with some, and τ = 0: the ghost does not reach the sensor there, so a runtime blending towards
+    // such a zone fades the ghost out instead of drawing the neighbour's ghost.
     let with_data: Vec<usize> = (0..zone_count)
-        .filter(|&z| fits[z].valid_fraction > 0.0)
+        .filter(|&z| fits[z].valid_fraction >= MIN_FITTED_VALID_FRACTION)
         .collect();
     if !with_data.is_empty() {
         for zone in 0..zone_count {
-            if fits[zone].valid_fraction > 0.0 {
+            if fits[zone].valid_fraction >= MIN_FITTED_VALID_FRACTION {
                 continue;
             }
             let nearest = *with_data
@@ -213,6 +226,9 @@ pub fn fit_ghost(
                 .min_by_key(|&&z| (z as i64 - zone as i64).abs())
                 .unwrap_or(&zone);
             fits[zone].coefficients = fits[nearest].coefficients.clone();
+            for per_output in &mut fits[zone].coefficients {
+                per_output[TAU_OUTPUT].iter_mut().for_each(|c| *c = 0.0);
+            }
             flags[zone] = ZoneFlag::UsedNeighbour {
                 zone: nearest as u16,
             };
@@ -232,7 +248,7 @@ pub fn fit_ghost(
     });
     let mut sensor_rmse: Vec<f64> = fits
         .iter()
-        .filter(|f| f.valid_fraction > 0.0)
+        .filter(|f| f.valid_fraction >= MIN_FITTED_VALID_FRACTION)
         .map(|f| f.rmse[2].max(f.rmse[3]))
         .collect();
     sensor_rmse.sort_by(f64::total_cmp);
@@ -241,11 +257,19 @@ pub fn fit_ghost(
         .copied()
         .unwrap_or(0.0);
     let worst = sensor_rmse.last().copied().unwrap_or(0.0);
+    let mut domains = (0..zone_count)
+        .map(|z| source.domain(z))
+        .collect::<Result<Vec<_>>>()?;
+    // The copied coefficients are polynomials over the neighbour's normalized domain: the
+    // zone takes that domain too, or blending towards it would evaluate them elsewhere.
+    for zone in 0..zone_count {
+        if let ZoneFlag::UsedNeighbour { zone: neighbour } = flags[zone] {
+            domains[zone] = domains[neighbour as usize];
+        }
+    }
     let parts = GhostTableParts {
         interfaces,
-        domains: (0..zone_count)
-            .map(|z| source.domain(z))
-            .collect::<Result<_>>()?,
+        domains,
         monomials,
         output_terms,
         coefficients: fits

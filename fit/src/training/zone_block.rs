@@ -83,7 +83,13 @@ pub fn trace_zone_block(
         traced_row.clear();
         for column in 0..traced_columns {
             let entrance_mm = grid_position_mm(&domain, n, column, row);
-            traced_row.push(traced_sample(tracer, theta_rad, wavelength, &domain, entrance_mm));
+            traced_row.push(traced_sample(
+                tracer,
+                theta_rad,
+                wavelength,
+                &domain,
+                entrance_mm,
+            ));
         }
         for column in 0..n {
             if column < traced_columns {

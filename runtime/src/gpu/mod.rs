@@ -8,6 +8,12 @@
 //!    folded and culled quads;
 //! 4. `ghost_raster.wgsl`: draw every quad additively into the engine's HDR texture.
 //!
+//! The tiled rasterizer's shading stage runs here too ([`GpuTiledShading`],
+//! `tiled_shading.wgsl`) over quads and bins from the CPU stages of [`crate::tiled`], and so
+//! do its stages 1, 3 and 4 ([`GpuTiledPrimitives`], [`GpuTiledCoarseBinning`],
+//! [`GpuTiledFineBinning`]), each tested against its CPU mirror, chained into one GPU
+//! frame by [`GpuTiledRasterizer`]; merging has no GPU pass.
+//!
 //! Same semantics as [`crate::cpu_evaluator`] and [`crate::cpu_rasterizer`]. No window, no
 //! event loop: the engine owns the device, the queue, the encoder and the texture. Grids
 //! that do not fit one storage binding (the device limit, or
@@ -22,12 +28,28 @@ mod hdr_target;
 mod headless;
 mod readback;
 pub mod shader_sources;
+mod tiled_binning_passes;
+mod tiled_coarse_binning;
+mod tiled_dispatch;
+mod tiled_fine_binning;
+mod tiled_gpu_rasterizer;
+mod tiled_merge;
+mod tiled_primitives;
+mod tiled_shading;
 
 #[cfg(test)]
 mod tests_gpu;
+#[cfg(test)]
+mod tests_gpu_tiled;
 
 pub use flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
 pub use gpu_table::MAX_GPU_MONOMIALS;
 pub use hdr_target::{best_hdr_format, create_hdr_target};
 pub use headless::{request_headless_gpu, HeadlessGpu};
 pub use readback::{read_buffer, read_texture, GpuFrameReadback};
+pub use tiled_coarse_binning::GpuTiledCoarseBinning;
+pub use tiled_fine_binning::GpuTiledFineBinning;
+pub use tiled_gpu_rasterizer::GpuTiledRasterizer;
+pub use tiled_merge::{GpuMergedQuads, GpuTiledMerge};
+pub use tiled_primitives::{primitive_capacity, GpuPrimitives, GpuTiledPrimitives};
+pub use tiled_shading::GpuTiledShading;

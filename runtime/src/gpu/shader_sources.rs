@@ -12,6 +12,20 @@ macro_rules! stage_source {
     };
 }
 
+/// Prepends the shared layouts and the tiled rasterizer's common part (the quad record and
+/// the exact quad–tile overlap test) to a tiled stage file.
+macro_rules! tiled_stage_source {
+    ($file:literal) => {
+        concat!(
+            include_str!("../../shaders/shared_layouts.wgsl"),
+            "\n",
+            include_str!("../../shaders/tiled_common.wgsl"),
+            "\n",
+            include_str!(concat!("../../shaders/", $file))
+        )
+    };
+}
+
 /// Stage 1: coefficient and domain interpolation between zones.
 pub const COEFFICIENT_INTERPOLATION: &str = stage_source!("coefficient_interpolation.wgsl");
 /// Stage 2: ray grid evaluation.
@@ -21,12 +35,29 @@ pub const QUAD_SETUP: &str = stage_source!("quad_setup.wgsl");
 /// Stage 4: the per-ghost additive rasterizer (vertex and fragment).
 pub const GHOST_RASTER: &str = stage_source!("ghost_raster.wgsl");
 
+/// Tiled stage 5: shading every fine tile's quads, each pixel written once.
+pub const TILED_SHADING: &str = stage_source!("tiled_shading.wgsl");
+
+/// Tiled stage 1: the kept level-0 quads of every ray grid, compacted.
+pub const TILED_PRIMITIVES: &str = tiled_stage_source!("tiled_primitives.wgsl");
+/// Tiled stages 1 and 2 fused: the merged quads of every ray grid, compacted.
+pub const TILED_MERGE: &str = tiled_stage_source!("tiled_merge.wgsl");
+/// Tiled stage 3: quads into coarse tiles (count, scan, fill, sort).
+pub const TILED_COARSE_BINNING: &str = tiled_stage_source!("tiled_coarse_binning.wgsl");
+/// Tiled stage 4: coarse tiles' quads into fine tiles (count, scan, fill, sort).
+pub const TILED_FINE_BINNING: &str = tiled_stage_source!("tiled_fine_binning.wgsl");
+
 /// Every stage: (file name, source).
-pub const ALL: [(&str, &str); 4] = [
+pub const ALL: [(&str, &str); 9] = [
     ("coefficient_interpolation.wgsl", COEFFICIENT_INTERPOLATION),
     ("grid_evaluation.wgsl", GRID_EVALUATION),
     ("quad_setup.wgsl", QUAD_SETUP),
     ("ghost_raster.wgsl", GHOST_RASTER),
+    ("tiled_shading.wgsl", TILED_SHADING),
+    ("tiled_primitives.wgsl", TILED_PRIMITIVES),
+    ("tiled_coarse_binning.wgsl", TILED_COARSE_BINNING),
+    ("tiled_fine_binning.wgsl", TILED_FINE_BINNING),
+    ("tiled_merge.wgsl", TILED_MERGE),
 ];
 
 #[cfg(test)]

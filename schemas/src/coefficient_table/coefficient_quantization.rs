@@ -124,7 +124,10 @@ impl GhostTable {
     /// Largest change of output `output` anywhere on the domain that quantization with the
     /// stored step may have caused (output units; 0 for a lossless output).
     pub fn quantization_error_bound(&self, output: usize) -> f64 {
-        match (self.coefficient_steps.get(output), self.monomials_of(output)) {
+        match (
+            self.coefficient_steps.get(output),
+            self.monomials_of(output),
+        ) {
             (Some(&step), Some(monomials)) => quantization_error_bound(step, &monomials),
             _ => 0.0,
         }
@@ -164,7 +167,15 @@ mod tests {
     #[test]
     fn quantized_values_survive_the_f32_round_trip() {
         let step = 3.7e-6f32;
-        for q in [-MAX_QUANTIZED_MAGNITUDE, -12345, -1, 0, 1, 777, MAX_QUANTIZED_MAGNITUDE] {
+        for q in [
+            -MAX_QUANTIZED_MAGNITUDE,
+            -12345,
+            -1,
+            0,
+            1,
+            777,
+            MAX_QUANTIZED_MAGNITUDE,
+        ] {
             let c = dequantized(q, step);
             assert_eq!(quantized_integer(c, step), q);
             assert!(is_on_grid(c, step));

@@ -184,7 +184,8 @@ mod tests {
         for zone in 0..layout.zones {
             for wavelength in 0..layout.wavelengths {
                 for (position, &step) in steps.iter().enumerate() {
-                    let exact = 3.0 * (zone as f32 * 0.01 + position as f32).sin() - wavelength as f32;
+                    let exact =
+                        3.0 * (zone as f32 * 0.01 + position as f32).sin() - wavelength as f32;
                     values[layout.index(zone, wavelength, position)] = if step == 0.0 {
                         exact
                     } else {
@@ -210,7 +211,11 @@ mod tests {
     fn smooth_series_take_fewer_bytes_than_f32() {
         let steps = [1e-5, 1e-5, 1e-5];
         let bytes = encode_coefficient_stream(&smooth_coefficients(&steps), layout(), &steps);
-        assert!(bytes.len() * 2 <= layout().count() * 4, "{} bytes", bytes.len());
+        assert!(
+            bytes.len() * 2 <= layout().count() * 4,
+            "{} bytes",
+            bytes.len()
+        );
     }
 
     #[test]

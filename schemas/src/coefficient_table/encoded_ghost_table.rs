@@ -118,15 +118,19 @@ impl TryFrom<EncodedGhostTable> for GhostTable {
                     encoded.coefficient_steps.len()
                 )
             })?;
-        let layout = layout_of(encoded.domains.len(), steps.len(), encoded.coefficient_count)
-            .ok_or_else(|| {
-                format!(
-                    "{label}.coefficient_count {} is not a multiple of zones {} × terms {}",
-                    encoded.coefficient_count,
-                    encoded.domains.len(),
-                    steps.len()
-                )
-            })?;
+        let layout = layout_of(
+            encoded.domains.len(),
+            steps.len(),
+            encoded.coefficient_count,
+        )
+        .ok_or_else(|| {
+            format!(
+                "{label}.coefficient_count {} is not a multiple of zones {} × terms {}",
+                encoded.coefficient_count,
+                encoded.domains.len(),
+                steps.len()
+            )
+        })?;
         let coefficients = decode_coefficient_stream(&encoded.coefficient_stream, layout, &steps)
             .map_err(|problem| format!("{label}.coefficient_stream: {problem}"))?;
         Ok(GhostTable {

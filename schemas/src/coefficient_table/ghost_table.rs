@@ -325,7 +325,12 @@ impl GhostTable {
                 *step as f64,
                 |value| value >= 0.0,
                 ">= 0",
-                || format!("{label}.coefficient_steps[{output}] ({})", OUTPUT_NAMES[output]),
+                || {
+                    format!(
+                        "{label}.coefficient_steps[{output}] ({})",
+                        OUTPUT_NAMES[output]
+                    )
+                },
             )?;
         }
         let ranges = self.output_term_ranges();

@@ -258,12 +258,18 @@ fn quantized_tables_round_trip_bit_for_bit_and_stay_within_half_a_step() {
     for (before, after) in exact.ghosts.iter().zip(&quantized.ghosts) {
         let ranges = before.output_term_ranges();
         let total_terms = before.total_terms();
-        for (index, (c0, c1)) in before.coefficients.iter().zip(&after.coefficients).enumerate() {
+        for (index, (c0, c1)) in before
+            .coefficients
+            .iter()
+            .zip(&after.coefficients)
+            .enumerate()
+        {
             let position = index % total_terms;
             let output = ranges.iter().position(|r| r.contains(&position)).unwrap();
             let step = steps[output];
             assert!(
-                ((c0 - c1).abs() as f64) <= step as f64 * 0.5 * (1.0 + 1e-6) + (c0.abs() as f64) * 1e-7,
+                ((c0 - c1).abs() as f64)
+                    <= step as f64 * 0.5 * (1.0 + 1e-6) + (c0.abs() as f64) * 1e-7,
                 "coefficient {index}: {c0} -> {c1} with step {step}"
             );
             if step == 0.0 {

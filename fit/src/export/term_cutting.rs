@@ -1,0 +1,317 @@
+//! Cutting a ghost's terms to the fewest that meet a tolerance per output, by backward
+//! elimination: drop the term whose removal raises the held-out error least, refit the
+//! remaining terms by weighted least squares on the reference fit grid (the exact tracer
+//! with `--lens`: a refit; the full table's predictions without: a validated truncation),
+//! and stop before the held-out error would exceed the tolerance. Outputs whose terms all
+//! stay keep the table's coefficients untouched.
+
+use anyhow::Result;
+use flarefit_schemas::coefficient_table::{GhostTable, OUTPUT_COUNT};
+use flarefit_schemas::dataset::DatasetBlock;
+use flarefit_schemas::fit_config::ClassWeights;
+
+use crate::fitting::output_systems::output_system;
+use crate::solver::{
+    evaluate_polynomial, fit_coefficients, GreedyConfig, Monomial, MAX_SUPPORTED_EXPONENT,
+};
+use crate::training::sample_classification::is_valid_class;
+
+/// One output after cutting.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CutOutput {
+    /// The kept monomials, in the table's term order.
+    pub monomials: Vec<[u8; 4]>,
+    /// Coefficients per reference block (zone-major, then wavelength), one per monomial.
+    pub coefficients: Vec<Vec<f64>>,
+    /// Held-out RMSE against the reference over every block's valid rays, output units.
+    pub held_out_rmse: f64,
+    /// The same with every term of the table.
+    pub full_rmse: f64,
+}
+
+/// Pooled RMSE over the valid rays of `blocks` of `output` predicted by `monomials` with
+/// `coefficients[block]`.
+pub fn pooled_rmse(
+    blocks: &[DatasetBlock],
+    output: usize,
+    monomials: &[Monomial],
+    coefficients: &[Vec<f64>],
+) -> f64 {
+    let (mut sum, mut count) = (0.0, 0usize);
+    for (block, coefficients) in blocks.iter().zip(coefficients) {
+        for sample in block.samples.iter().filter(|s| is_valid_class(s.class)) {
+            let error = evaluate_polynomial(monomials, coefficients, &sample.inputs)
+                - sample.outputs[output];
+            sum += error * error;
+            count += 1;
+        }
+    }
+    if count == 0 {
+        0.0
+    } else {
+        (sum / count as f64).sqrt()
+    }
+}
+
+/// The table's coefficients of `output` of `ghost` for `kept` term positions, per block.
+fn table_coefficients(ghost: &GhostTable, output: usize, kept: &[usize]) -> Vec<Vec<f64>> {
+    let zones = ghost.zone_count();
+    let wavelengths = ghost.wavelength_count();
+    (0..zones * wavelengths)
+        .map(|system| {
+            let (zone, wavelength) = (system / wavelengths, system % wavelengths);
+            let all = ghost
+                .coefficients_of(zone, wavelength, output)
+                .unwrap_or_default();
+            kept.iter()
+                .map(|&t| all.get(t).copied().unwrap_or(0.0) as f64)
+                .collect()
+        })
+        .collect()
+}
+
+/// Least-squares coefficients of `monomials` per fit block; blocks with fewer weighted
+/// samples than terms keep the table's coefficients of those terms (`fallback`).
+fn refit(
+    fit_blocks: &[DatasetBlock],
+    output: usize,
+    monomials: &[Monomial],
+    fallback: &[Vec<f64>],
+) -> Result<Vec<Vec<f64>>> {
+    let config = GreedyConfig {
+        max_exponent: MAX_SUPPORTED_EXPONENT,
+        ..GreedyConfig::default()
+    };
+    let weights = ClassWeights::default();
+    fit_blocks
+        .iter()
+        .zip(fallback)
+        .map(|(block, fallback)| {
+            let system = output_system(block, output, &weights, None);
+            if system.effective_sample_count() < monomials.len() {
+                return Ok(fallback.clone());
+            }
+            let fit = fit_coefficients(std::slice::from_ref(&system), monomials, &config)?;
+            Ok(fit
+                .coefficients
+                .into_iter()
+                .next()
+                .unwrap_or_else(|| fallback.clone()))
+        })
+        .collect()
+}
+
+/// Cuts output `output` of `ghost` (whose zones and wavelengths match the blocks) to the
+/// fewest terms whose held-out RMSE is at most `tolerance` (output units).
+pub fn cut_output(
+    ghost: &GhostTable,
+    output: usize,
+    fit_blocks: &[DatasetBlock],
+    held_out_blocks: &[DatasetBlock],
+    tolerance: f64,
+) -> Result<CutOutput> {
+    let all_monomials = ghost.monomials_of(output).unwrap_or_default();
+    let mut kept: Vec<usize> = (0..all_monomials.len()).collect();
+    let as_monomials = |kept: &[usize]| -> Vec<Monomial> {
+        kept.iter()
+            .map(|&t| Monomial::new(all_monomials[t]))
+            .collect()
+    };
+    let mut coefficients = table_coefficients(ghost, output, &kept);
+    let full_rmse = pooled_rmse(held_out_blocks, output, &as_monomials(&kept), &coefficients);
+    let mut held_out_rmse = full_rmse;
+    while kept.len() > 1 {
+        let mut best: Option<(f64, Vec<usize>, Vec<Vec<f64>>)> = None;
+        for removed in 0..kept.len() {
+            let candidate: Vec<usize> = kept
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| i != removed)
+                .map(|(_, &t)| t)
+                .collect();
+            let monomials = as_monomials(&candidate);
+            let fallback = table_coefficients(ghost, output, &candidate);
+            let refitted = refit(fit_blocks, output, &monomials, &fallback)?;
+            let error = pooled_rmse(held_out_blocks, output, &monomials, &refitted);
+            if best
+                .as_ref()
+                .is_none_or(|(best_error, _, _)| error < *best_error)
+            {
+                best = Some((error, candidate, refitted));
+            }
+        }
+        match best {
+            Some((error, candidate, refitted)) if error <= tolerance => {
+                kept = candidate;
+                coefficients = refitted;
+                held_out_rmse = error;
+            }
+            _ => break,
+        }
+    }
+    Ok(CutOutput {
+        monomials: kept.iter().map(|&t| all_monomials[t]).collect(),
+        coefficients,
+        held_out_rmse,
+        full_rmse,
+    })
+}
+
+/// `ghost` with every output replaced by its cut: distinct monomials sorted, term lists
+/// rebuilt, coefficients stored exactly (steps 0), `rmse[zone][output]` the largest
+/// held-out RMSE over the zone's wavelengths.
+pub fn rebuild_ghost(
+    ghost: &GhostTable,
+    cuts: &[CutOutput],
+    held_out_blocks: &[DatasetBlock],
+) -> GhostTable {
+    let mut monomials: Vec<[u8; 4]> = cuts
+        .iter()
+        .flat_map(|c| c.monomials.iter().copied())
+        .collect();
+    monomials.sort_unstable();
+    monomials.dedup();
+    let output_terms: Vec<Vec<u16>> = cuts
+        .iter()
+        .map(|cut| {
+            cut.monomials
+                .iter()
+                .map(|m| monomials.binary_search(m).unwrap_or(0) as u16)
+                .collect()
+        })
+        .collect();
+    let systems = ghost.zone_count() * ghost.wavelength_count();
+    let mut coefficients = Vec::new();
+    for system in 0..systems {
+        for cut in cuts {
+            coefficients.extend(cut.coefficients[system].iter().map(|&c| c as f32));
+        }
+    }
+    let wavelengths = ghost.wavelength_count().max(1);
+    let mut rmse = vec![0.0f32; ghost.zone_count() * OUTPUT_COUNT];
+    for (output, cut) in cuts.iter().enumerate() {
+        let set: Vec<Monomial> = cut.monomials.iter().map(|&m| Monomial::new(m)).collect();
+        for (system, block) in held_out_blocks.iter().enumerate() {
+            let zone = system / wavelengths;
+            let error = pooled_rmse(
+                std::slice::from_ref(block),
+                output,
+                &set,
+                std::slice::from_ref(&cut.coefficients[system]),
+            ) as f32;
+            let slot = &mut rmse[zone * OUTPUT_COUNT + output];
+            *slot = slot.max(error);
+        }
+    }
+    GhostTable {
+        monomials,
+        output_terms,
+        coefficients,
+        coefficient_steps: vec![0.0; OUTPUT_COUNT],
+        rmse,
+        ..ghost.clone()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::export::reference_samples::{reference_blocks, GridKind, Reference};
+    use flarefit_schemas::codec::content_hash;
+    use flarefit_schemas::coefficient_table::{
+        uniform_zone_angles_deg, GhostTableParts, SamplingDomain, TableHeader, ZoneFlag,
+    };
+
+    const X: [u8; 4] = [1, 0, 0, 0];
+    const Y: [u8; 4] = [0, 1, 0, 0];
+    const X3: [u8; 4] = [3, 0, 0, 0];
+    const Y2: [u8; 4] = [0, 2, 0, 0];
+    const ONE: [u8; 4] = [0, 0, 0, 0];
+
+    fn header() -> TableHeader {
+        let (zone_angles_deg, zone_spacing_deg) = uniform_zone_angles_deg(0.0, 10.0, 3);
+        TableHeader {
+            lens_name: "synthetic".into(),
+            lens_position: None,
+            lens_hash: content_hash(b"lens"),
+            fit_config_hash: content_hash(b"config"),
+            fit_config_toml: "config".into(),
+            wavelengths_nm: vec![550.0],
+            zone_range_deg: [0.0, 10.0],
+            zone_angles_deg,
+            zone_spacing_deg,
+            sensor_width_mm: 36.0,
+            sensor_height_mm: 24.0,
+            entrance_plane_z_mm: 0.0,
+            stop_semi_aperture_mm: 5.0,
+            efl_mm: 50.0,
+            output_count: 6,
+            generator: "test".into(),
+        }
+    }
+
+    /// x_s = 10 x_p + 1e-6 x_p³ (a negligible term), y_s = 8 y_p + 0.3 y_p² (a needed one).
+    fn ghost(header: &TableHeader) -> GhostTable {
+        let monomials = vec![ONE, Y, Y2, X, X3];
+        let output_terms = vec![vec![3], vec![1], vec![3, 4], vec![1, 2], vec![0], vec![0]];
+        let per_output = vec![
+            vec![0.5],
+            vec![0.5],
+            vec![10.0, 1e-6],
+            vec![8.0, 0.3],
+            vec![0.01],
+            vec![0.5],
+        ];
+        let domain = SamplingDomain {
+            x_min_mm: -4.0,
+            x_max_mm: 4.0,
+            y_min_mm: -3.0,
+            y_max_mm: 3.0,
+        };
+        let parts = GhostTableParts {
+            interfaces: [3, 1],
+            domains: vec![domain; 3],
+            monomials,
+            output_terms,
+            coefficients: vec![vec![per_output]; 3],
+            coefficient_steps: [0.0; OUTPUT_COUNT],
+            rmse: vec![[0.0; OUTPUT_COUNT]; 3],
+            zone_flags: vec![ZoneFlag::Ok; 3],
+            zone_condition: vec![1.0; 3],
+            peak_tau: 0.01,
+            energy_rank: 1.0,
+            valid_fraction: vec![1.0; 3],
+        };
+        GhostTable::from_parts(parts, header).unwrap()
+    }
+
+    #[test]
+    fn negligible_terms_go_and_needed_ones_stay() {
+        let header = header();
+        let ghost = ghost(&header);
+        let fit = reference_blocks(Reference::FullTable, &ghost, &header, 10, GridKind::Fit);
+        let held = reference_blocks(Reference::FullTable, &ghost, &header, 10, GridKind::HeldOut);
+        let x_s = cut_output(&ghost, 2, &fit, &held, 1e-4).unwrap();
+        assert_eq!(x_s.monomials, vec![X]);
+        // Dropping 1e-6 x_p³ and refitting x_p leaves at most ~1e-6 mm.
+        assert!(
+            x_s.held_out_rmse > 0.0 && x_s.held_out_rmse < 1e-6,
+            "{x_s:?}"
+        );
+        assert!(x_s.full_rmse < 1e-9);
+        let strict = cut_output(&ghost, 2, &fit, &held, 1e-12).unwrap();
+        assert_eq!(strict.monomials, vec![X, X3]);
+        let y_s = cut_output(&ghost, 3, &fit, &held, 1e-4).unwrap();
+        assert_eq!(y_s.monomials, vec![Y, Y2]);
+
+        let cuts: Vec<CutOutput> = (0..OUTPUT_COUNT)
+            .map(|o| cut_output(&ghost, o, &fit, &held, 1e-4).unwrap())
+            .collect();
+        let rebuilt = rebuild_ghost(&ghost, &cuts, &held);
+        rebuilt.validate(&header).unwrap();
+        assert_eq!(rebuilt.monomials, vec![ONE, Y, Y2, X]);
+        assert_eq!(rebuilt.total_terms(), ghost.total_terms() - 1);
+        let x_coefficient = rebuilt.coefficients_of(1, 0, 2).unwrap()[0];
+        assert!((x_coefficient - 10.0).abs() < 1e-5, "{x_coefficient}");
+    }
+}

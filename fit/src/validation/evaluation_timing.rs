@@ -1,0 +1,184 @@
+//! ns/ray of polynomial evaluation (CPU f64, CPU f32, GPU when an adapter exists) and of
+//! the exact tracer for the same rays, measured side by side in one call so that their
+//! ratios are meaningful. CPU figures are single thread; the GPU figure is the evaluation
+//! stages of one frame (wall clock around a submit and a blocking poll) over the rays of
+//! that frame. Software adapters (lavapipe) give ratios only.
+
+use std::time::Instant;
+
+use anyhow::{anyhow, Result};
+use flarefit_runtime::gpu::{best_hdr_format, GpuFlareRenderer, GpuRendererConfig, HeadlessGpu};
+use flarefit_runtime::wgpu;
+use flarefit_runtime::{
+    evaluate_ray_grids, FlareTable, InterpolationMode, Light, PreparedLight, RenderSettings,
+};
+use serde::Serialize;
+
+use crate::commands::render_command::GhostSource;
+use crate::lens_argument::ResolvedLens;
+
+/// ns per ray of each evaluator.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EvaluationTiming {
+    /// CPU evaluator in f64, one thread.
+    pub cpu_f64_ns: f64,
+    /// CPU evaluator in f32, one thread.
+    pub cpu_f32_ns: f64,
+    /// GPU evaluation stages, when an adapter was found and the table fits it.
+    pub gpu_ns: Option<f64>,
+    /// The exact tracer over the same domains and grid, one thread.
+    pub tracer_ns: f64,
+    /// Why the GPU figure is missing when an adapter was given but failed.
+    pub gpu_skipped: Option<String>,
+}
+
+impl EvaluationTiming {
+    /// Exact tracer time over CPU f32 polynomial time.
+    pub fn tracer_over_f32(&self) -> f64 {
+        self.tracer_ns / self.cpu_f32_ns
+    }
+}
+
+/// Times every evaluator on `grid`² rays per ghost and wavelength of `table` for `light`,
+/// `repeats` times each after one warm-up.
+pub fn time_evaluation(
+    lens: &ResolvedLens,
+    table: &FlareTable,
+    light: &Light,
+    grid: usize,
+    repeats: usize,
+    gpu: Option<&HeadlessGpu>,
+) -> Result<EvaluationTiming> {
+    let repeats = repeats.max(1);
+    let prepared = PreparedLight::new(
+        light,
+        &table.header().zone_angles_deg,
+        InterpolationMode::Linear,
+    )?;
+    let rays = (table.ghosts().len() * table.wavelength_count() * grid * grid).max(1) as f64;
+    let single = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
+    let time = |f: &(dyn Fn() -> Result<()> + Sync)| -> Result<f64> {
+        single.install(|| {
+            f()?;
+            let start = Instant::now();
+            for _ in 0..repeats {
+                f()?;
+            }
+            Ok(start.elapsed().as_secs_f64() * 1e9 / (repeats as f64 * rays))
+        })
+    };
+    let lights = std::slice::from_ref(&prepared);
+    let cpu_f64_ns = time(&|| Ok(drop(evaluate_ray_grids::<f64>(table, lights, grid)?)))?;
+    let cpu_f32_ns = time(&|| Ok(drop(evaluate_ray_grids::<f32>(table, lights, grid)?)))?;
+    let source = GhostSource::traced(
+        ResolvedLens {
+            file: lens.file.clone(),
+            position: lens.position.clone(),
+            system: lens.system.clone(),
+        },
+        Some(table.clone()),
+    )?;
+    let tracer_ns = time(&|| Ok(drop(source.ray_grid(&prepared, grid)?)))?;
+    let (gpu_ns, gpu_skipped) =
+        match gpu.map(|g| time_gpu_evaluation(g, table, light, grid, repeats)) {
+            Some(Ok(ns)) => (Some(ns / rays), None),
+            Some(Err(error)) => (None, Some(format!("{error:#}"))),
+            None => (None, None),
+        };
+    Ok(EvaluationTiming {
+        cpu_f64_ns,
+        cpu_f32_ns,
+        gpu_ns,
+        tracer_ns,
+        gpu_skipped,
+    })
+}
+
+/// Mean ns of the GPU evaluation stages of one frame (every batch).
+pub fn time_gpu_evaluation(
+    gpu: &HeadlessGpu,
+    table: &FlareTable,
+    light: &Light,
+    grid: usize,
+    repeats: usize,
+) -> Result<f64> {
+    let format = best_hdr_format(&gpu.device);
+    let config = GpuRendererConfig {
+        grid_size: grid,
+        max_lights: 1,
+        target_format: format,
+        interpolation: InterpolationMode::Linear,
+        max_ray_buffer_bytes: None,
+    };
+    let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
+    let sensor = [
+        table.header().sensor_width_mm,
+        table.header().sensor_height_mm,
+    ];
+    renderer.prepare(
+        &gpu.queue,
+        std::slice::from_ref(light),
+        &RenderSettings::new(640, 360, sensor),
+    )?;
+    let run = || -> Result<f64> {
+        let start = Instant::now();
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        renderer.record_evaluation_of_every_batch(&mut encoder);
+        gpu.queue.submit([encoder.finish()]);
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| anyhow!("GPU poll: {e}"))?;
+        Ok(start.elapsed().as_secs_f64() * 1e9)
+    };
+    run()?;
+    let mut total = 0.0;
+    for _ in 0..repeats.max(1) {
+        total += run()?;
+    }
+    Ok(total / repeats.max(1) as f64)
+}
+
+/// Mean ms of one whole GPU frame (evaluation and rasterization, no read-back) at
+/// `settings`' size.
+pub fn time_gpu_frame(
+    gpu: &HeadlessGpu,
+    table: &FlareTable,
+    light: &Light,
+    grid: usize,
+    settings: &RenderSettings,
+    repeats: usize,
+) -> Result<f64> {
+    let format = best_hdr_format(&gpu.device);
+    let config = GpuRendererConfig {
+        grid_size: grid,
+        max_lights: 1,
+        target_format: format,
+        interpolation: InterpolationMode::Linear,
+        max_ray_buffer_bytes: None,
+    };
+    let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
+    renderer.prepare(&gpu.queue, std::slice::from_ref(light), settings)?;
+    let target = flarefit_runtime::gpu::create_hdr_target(
+        &gpu.device,
+        settings.width,
+        settings.height,
+        format,
+    );
+    let view = target.create_view(&Default::default());
+    let run = || -> Result<f64> {
+        let start = Instant::now();
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        renderer.record_frame(&mut encoder, &view, true);
+        gpu.queue.submit([encoder.finish()]);
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| anyhow!("GPU poll: {e}"))?;
+        Ok(start.elapsed().as_secs_f64() * 1e3)
+    };
+    run()?;
+    let mut total = 0.0;
+    for _ in 0..repeats.max(1) {
+        total += run()?;
+    }
+    Ok(total / repeats.max(1) as f64)
+}

@@ -1,0 +1,37 @@
+//! Errors of reading and validating a scene file: the file, the line where the TOML
+//! parser or the locator found the field, the field path and the offending value.
+
+use std::fmt;
+
+/// What went wrong with a scene file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SceneError {
+    /// The file as the user named it.
+    pub file: String,
+    /// 1-based line of the field, when it could be located.
+    pub line: Option<usize>,
+    /// The field path, e.g. `budget.sensor_px` (empty for whole-file errors).
+    pub field: String,
+    /// The offending value as written (empty when there is none).
+    pub value: String,
+    /// What rule the value breaks.
+    pub problem: String,
+}
+
+impl fmt::Display for SceneError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "scene file `{}`", self.file)?;
+        if let Some(line) = self.line {
+            write!(f, ", line {line}")?;
+        }
+        if !self.field.is_empty() {
+            write!(f, ": {}", self.field)?;
+            if !self.value.is_empty() {
+                write!(f, " = {}", self.value)?;
+            }
+        }
+        write!(f, ": {}", self.problem)
+    }
+}
+
+impl std::error::Error for SceneError {}
