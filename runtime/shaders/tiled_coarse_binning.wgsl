@@ -1,10 +1,10 @@
 // Tiled stage 3 (coarse binning): every quad of [quad_start, quad_start + quad_count) into
-// each coarse tile it overlaps by the exact quad–tile test (tiled_common.wgsl), in four
+// each coarse tile it overlaps by the exact quad–tile test (tiled_common.wgsl), in three
 // entry points dispatched in order: `count` (per quad: atomic per-tile counts), `scan`
 // (one invocation: exclusive prefix sum into offsets; offsets[tiles] is the entries
 // needed; the counts are reset to serve as fill cursors), `fill` (per quad: its index at
-// its tiles' cursors, written only below `capacity`), `sort` (per tile: insertion sort, so
-// that each list is ascending as in the CPU mirror coarse_binning.rs). Entries needed
+// its tiles' cursors, written only below `capacity`, in the order the atomics give; the
+// host sorts each list ascending, as in the CPU mirror coarse_binning.rs). Entries needed
 // beyond `capacity` are never written: the host reads offsets[tiles] back and reports the
 // overflow.
 
@@ -77,27 +77,5 @@ fn fill(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) g
     let k = flat_index(id, groups);
     if (k < binning.quad_count) {
         visit_tiles(binning.quad_start + k, true);
-    }
-}
-
-@compute @workgroup_size(64)
-fn sort(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>) {
-    let tile = flat_index(id, groups);
-    if (tile >= binning.tile_count) {
-        return;
-    }
-    let first = tile_offsets[tile];
-    let end = tile_offsets[tile + 1u];
-    if (end > binning.capacity) {
-        return;
-    }
-    for (var i = first + 1u; i < end; i++) {
-        let value = tile_quads[i];
-        var j = i;
-        while (j > first && tile_quads[j - 1u] > value) {
-            tile_quads[j] = tile_quads[j - 1u];
-            j--;
-        }
-        tile_quads[j] = value;
     }
 }

@@ -1,9 +1,9 @@
 // Tiled stage 4 (fine binning): every (coarse tile, quad) entry of the coarse bins into the
 // fine tiles of that coarse tile the quad overlaps (the exact test of tiled_common.wgsl),
-// in the four entry points of the coarse stage: `count` (per coarse entry: atomic per-fine-
-// tile counts), `scan` (one invocation: exclusive prefix sum; offsets[tiles] is the entries
-// needed; counts reset as cursors), `fill` (per coarse entry, written only below
-// `capacity`), `sort` (per fine tile: ascending, as in the CPU mirror fine_binning.rs).
+// in the three entry points of the coarse stage: `count` (per coarse entry: atomic per-
+// fine-tile counts), `scan` (one invocation: exclusive prefix sum; offsets[tiles] is the
+// entries needed; counts reset as cursors), `fill` (per coarse entry, written only below
+// `capacity`; the host sorts each list ascending, as in the CPU mirror fine_binning.rs).
 // Entries beyond `capacity` are never written: the host reads offsets[tiles] back and
 // reports the overflow.
 
@@ -105,27 +105,5 @@ fn fill(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) g
     let k = flat_index(id, groups);
     if (k < binning.entry_count) {
         visit_tiles(k, true);
-    }
-}
-
-@compute @workgroup_size(64)
-fn sort(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>) {
-    let tile = flat_index(id, groups);
-    if (tile >= binning.tile_count) {
-        return;
-    }
-    let first = tile_offsets[tile];
-    let end = tile_offsets[tile + 1u];
-    if (end > binning.capacity) {
-        return;
-    }
-    for (var i = first + 1u; i < end; i++) {
-        let value = tile_quads[i];
-        var j = i;
-        while (j > first && tile_quads[j - 1u] > value) {
-            tile_quads[j] = tile_quads[j - 1u];
-            j--;
-        }
-        tile_quads[j] = value;
     }
 }

@@ -6,7 +6,6 @@
 //! `x_p = −1 + 2i/(n − 1)`), and the held-out grid takes the (n − 1) × (n − 1) cell
 //! centres between them, so that no held-out ray is a fitted one.
 
-use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::{Ghost, OpticalSystem};
 use flarefit_runtime::monomial_evaluation::{
     evaluate_outputs, polynomial_inputs, EvaluationScratch,
@@ -15,7 +14,8 @@ use flarefit_runtime::GhostStructure;
 use flarefit_schemas::coefficient_table::{GhostTable, TableHeader, OUTPUT_COUNT};
 use flarefit_schemas::dataset::{DatasetBlock, DatasetSample, SampleClass};
 
-use crate::training::{classify_trace, GhostTracer};
+use crate::training::zone_block::traced_sample;
+use crate::training::GhostTracer;
 
 /// Where reference outputs come from.
 #[derive(Clone, Copy)]
@@ -81,35 +81,19 @@ pub fn reference_blocks(
             for zone in 0..header.zone_count() {
                 let theta = (header.zone_angles_deg[zone] as f64).to_radians();
                 let domain = ghost.domains[zone];
-                for (wavelength, path) in tracer.paths.iter().enumerate() {
+                for wavelength in 0..tracer.paths.len() {
                     let samples = positions
                         .iter()
                         .map(|&[x_p, y_p]| {
-                            let entrance_mm = domain.denormalize(x_p, y_p);
-                            let trace = path.trace(beam_ray(
+                            let mut sample = traced_sample(
+                                &tracer,
                                 theta,
-                                tracer.entrance_z_mm,
-                                entrance_mm[0],
-                                entrance_mm[1],
-                            ));
-                            let class = classify_trace(&trace, tracer.sensor_half_mm);
-                            let outputs = match trace.outputs {
-                                Some(o) if class.has_outputs() => [
-                                    o.stop_normalized[0],
-                                    o.stop_normalized[1],
-                                    o.sensor_mm[0],
-                                    o.sensor_mm[1],
-                                    o.transmittance,
-                                    o.relative_radius,
-                                ],
-                                _ => [f64::NAN; OUTPUT_COUNT],
-                            };
-                            DatasetSample {
-                                entrance_mm,
-                                inputs: polynomial_inputs(x_p, y_p),
-                                outputs,
-                                class,
-                            }
+                                wavelength,
+                                &domain,
+                                domain.denormalize(x_p, y_p),
+                            );
+                            sample.inputs = polynomial_inputs(x_p, y_p);
+                            sample
                         })
                         .collect();
                     blocks.push(block(zone, wavelength, domain, &positions, samples));

@@ -108,8 +108,9 @@ pub fn trace_zone_block(
     }
 }
 
-/// One traced training sample entering at `entrance_mm`.
-fn traced_sample(
+/// One traced training sample entering at `entrance_mm` (mm on the entrance plane), at
+/// beam angle `theta_rad` and wavelength index `wavelength`.
+pub fn traced_sample(
     tracer: &GhostTracer,
     theta_rad: f64,
     wavelength: usize,

@@ -10,9 +10,9 @@
 //!
 //! The tiled rasterizer's shading stage runs here too ([`GpuTiledShading`],
 //! `tiled_shading.wgsl`) over quads and bins from the CPU stages of [`crate::tiled`], and so
-//! do its stages 1, 3 and 4 ([`GpuTiledPrimitives`], [`GpuTiledCoarseBinning`],
-//! [`GpuTiledFineBinning`]), each tested against its CPU mirror, chained into one GPU
-//! frame by [`GpuTiledRasterizer`]; merging has no GPU pass.
+//! do its stages 1 to 4 ([`GpuTiledPrimitives`], [`GpuTiledMerge`] (stages 1 and 2 fused),
+//! [`GpuTiledCoarseBinning`], [`GpuTiledFineBinning`]), each tested against its CPU mirror,
+//! chained into one GPU frame by [`GpuTiledRasterizer`].
 //!
 //! Same semantics as [`crate::cpu_evaluator`] and [`crate::cpu_rasterizer`]. No window, no
 //! event loop: the engine owns the device, the queue, the encoder and the texture. Grids

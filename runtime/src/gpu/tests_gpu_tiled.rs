@@ -1,8 +1,10 @@
 //! The GPU passes of the tiled rasterizer against their CPU mirrors, stage by stage:
-//! primitives (the same records as sets), coarse and fine binning (the same bins, lists
-//! ascending, and overflows reported), shading over the same quads and fine bins, and the
-//! GPU stages 1 → 3 → 4 → 5 chained against the CPU image. Skipped with a message when no wgpu adapter
-//! exists, unless `FLAREFIT_REQUIRE_GPU=1`.
+//! primitives and merging (the same records and counts as sets), coarse and fine binning
+//! (the same bins, lists ascending, and overflows reported), shading over the same quads and
+//! fine bins, and the GPU stages chained into frames (unmerged, split, merged) against the
+//! CPU tiled rasterizer. Skipped with a message when no wgpu adapter exists, unless
+//! `FLAREFIT_REQUIRE_GPU=1`. Quad records compare exactly except corners (relative 1e-6)
+//! and colours (1e-5): the GPU's division need not round as the CPU's does.
 //!
 //! Stated tolerance: the GPU computes coverage and weights in f32 and the mirror in f64,
 //! so pixel centres within rounding of a quad edge may flip; relative L1 ≤ 1e-3 and under

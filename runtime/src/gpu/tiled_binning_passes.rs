@@ -1,11 +1,12 @@
-//! The four passes both GPU binning stages of the tiled rasterizer run
-//! (`shaders/tiled_coarse_binning.wgsl`, `shaders/tiled_fine_binning.wgsl`), in one
-//! two submissions: `count` (atomic per-tile counts) and `scan` (prefix sum into the offset
-//! table; its last entry is the entries needed), then, after that one word is read back,
-//! `fill` (into an index buffer of exactly the entries needed) and `sort` (each tile's list
-//! ascending, as the CPU mirror's). More entries than the capacity (the caller's, capped
-//! by what one storage binding holds) is a [`BinOverflow`], reported, never a silently
-//! truncated list.
+//! The three GPU passes both binning stages of the tiled rasterizer run
+//! (`shaders/tiled_coarse_binning.wgsl`, `shaders/tiled_fine_binning.wgsl`): `count`
+//! (atomic per-tile counts) and `scan` (prefix sum into the offset table; its last entry is
+//! the entries needed), then, after that one word is read back, `fill` (into an index
+//! buffer of exactly the entries needed, at atomic cursors). The host sorts each tile's
+//! list ascending after the readback, so the bins equal the CPU mirror's: an insertion sort
+//! per tile on the GPU left long lists unsorted now and then on llvmpipe, cause not found.
+//! More entries than the capacity (the caller's, capped by what one storage binding holds)
+//! is a [`BinOverflow`], reported, never a silently truncated list.
 
 use std::borrow::Cow;
 use std::time::Instant;
@@ -25,7 +26,6 @@ pub struct BinningPasses {
     count: wgpu::ComputePipeline,
     scan: wgpu::ComputePipeline,
     fill: wgpu::ComputePipeline,
-    sort: wgpu::ComputePipeline,
     extra_inputs: u32,
 }
 
@@ -61,7 +61,7 @@ pub fn storage_entry(binding: u32, read_only: bool) -> wgpu::BindGroupLayoutEntr
 }
 
 impl BinningPasses {
-    /// Compiles the four entry points of `source` on `device`.
+    /// Compiles the three entry points of `source` on `device`.
     pub fn new(
         device: &wgpu::Device,
         label: &str,
@@ -112,13 +112,12 @@ impl BinningPasses {
             count: pipeline("count"),
             scan: pipeline("scan"),
             fill: pipeline("fill"),
-            sort: pipeline("sort"),
             layout,
             extra_inputs,
         }
     }
 
-    /// Runs the four passes over `input`: the bins, or the overflow of the bin buffer,
+    /// Runs the three passes over `input`: the bins, or the overflow of the bin buffer,
     /// with the wall time of the submitted passes (submit to idle), milliseconds.
     pub fn run(
         &self,
@@ -145,7 +144,6 @@ impl BinningPasses {
             check_binding(device, bytes.len() as u64, &what)?;
         }
         let per_item = dispatch_size(device, input.invocations, &what)?;
-        let per_tile = dispatch_size(device, input.tile_count as u64, &what)?;
         let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(&what),
             contents: input.uniform,
@@ -205,13 +203,7 @@ impl BinningPasses {
             [&uniform, &quads, &counts, &offsets, &indices],
             &extra,
         );
-        self.submit(
-            device,
-            queue,
-            &what,
-            &filling,
-            &[(&self.fill, per_item), (&self.sort, per_tile)],
-        )?;
+        self.submit(device, queue, &what, &filling, &[(&self.fill, per_item)])?;
         let milliseconds = start.elapsed().as_secs_f64() * 1e3;
         let offsets: Vec<u32> = bytemuck::pod_collect_to_vec(&read_buffer(
             device,
@@ -231,7 +223,14 @@ impl BinningPasses {
                 needed as u64 * 4,
             )?)
         };
-        Ok(Ok((TileBins { offsets, quads }, milliseconds)))
+        let mut bins = TileBins { offsets, quads };
+        let sorting = Instant::now();
+        for tile in 0..input.tile_count {
+            let range = bins.offsets[tile] as usize..bins.offsets[tile + 1] as usize;
+            bins.quads[range].sort_unstable();
+        }
+        let milliseconds = milliseconds + sorting.elapsed().as_secs_f64() * 1e3;
+        Ok(Ok((bins, milliseconds)))
     }
 
     /// The bind group of `buffers` (bindings 0..=4) and `extra` (5 on).
@@ -258,7 +257,8 @@ impl BinningPasses {
         })
     }
 
-    /// Records `passes` (pipeline, workgroups) over `bind_group`, submits them and waits.
+    /// Submits each of `passes` (pipeline, workgroups) over `bind_group`, one submission
+    /// each, and waits for the last.
     fn submit(
         &self,
         device: &wgpu::Device,
@@ -267,18 +267,20 @@ impl BinningPasses {
         bind_group: &wgpu::BindGroup,
         passes: &[(&wgpu::ComputePipeline, (u32, u32))],
     ) -> Result<(), RuntimeError> {
-        let mut encoder =
-            device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
         for (pipeline, groups) in passes {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some(label),
-                timestamp_writes: None,
-            });
-            pass.set_pipeline(pipeline);
-            pass.set_bind_group(0, bind_group, &[]);
-            pass.dispatch_workgroups(groups.0, groups.1, 1);
+            let mut encoder = device
+                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+            {
+                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some(label),
+                    timestamp_writes: None,
+                });
+                pass.set_pipeline(pipeline);
+                pass.set_bind_group(0, bind_group, &[]);
+                pass.dispatch_workgroups(groups.0, groups.1, 1);
+            }
+            queue.submit([encoder.finish()]);
         }
-        queue.submit([encoder.finish()]);
         wait_idle(device)
     }
 }

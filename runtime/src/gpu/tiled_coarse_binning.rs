@@ -1,5 +1,6 @@
 //! The GPU pass of the tiled rasterizer's stage 3 (`shaders/tiled_coarse_binning.wgsl`):
-//! quads into coarse tiles by the exact quad–tile test, through the four binning passes
+//! quads into coarse tiles by the exact quad–tile test, through the three binning passes
+//! and a host sort per tile
 //! ([`super::tiled_binning_passes`]), into a bin buffer of explicit capacity. Mirrors
 //! [`crate::tiled::coarse_binning::bin_coarse`]: the same bins, lists ascending.
 

@@ -1,6 +1,7 @@
 //! The GPU pass of the tiled rasterizer's stage 4 (`shaders/tiled_fine_binning.wgsl`):
 //! every (coarse tile, quad) entry into the fine tiles of that coarse tile by the exact
-//! quad–tile test, through the four binning passes ([`super::tiled_binning_passes`]), into
+//! quad–tile test, through the three binning passes and a host sort per tile
+//! ([`super::tiled_binning_passes`]), into
 //! a bin buffer of explicit capacity. Mirrors [`crate::tiled::fine_binning::bin_fine`]:
 //! the same bins, lists ascending.
 

@@ -171,8 +171,12 @@ impl GpuTiledMerge {
         let level_count = (1..=merge_levels).take_while(|&k| cells >> k > 0).count() as u32;
         let mut level_base = [0u32; 8];
         let mut flag_count = 0usize;
-        for k in 0..=level_count as usize {
-            level_base[k] = flag_count as u32;
+        for (k, base) in level_base
+            .iter_mut()
+            .enumerate()
+            .take(level_count as usize + 1)
+        {
+            *base = flag_count as u32;
             let side = cells >> k;
             flag_count += slots * side * side;
         }
