@@ -40,9 +40,8 @@ use flarefit_runtime::{
     SpectralWeights, TiledSettings,
 };
 
-use super::bench_render::timing_config;
+use super::bench_render::loaded_or_timing_table;
 use super::render_command::GhostSource;
-use crate::fitting::{fit_lens, FitProgress};
 use crate::lens_argument::resolve_lens_argument;
 
 /// The lenses of the benchmark.
@@ -137,28 +136,7 @@ pub fn run(arguments: &BenchRasterArguments) -> Result<()> {
         let source = if arguments.traced {
             GhostSource::traced(lens, None)?
         } else {
-            let table = match loaded.iter().find(|t| {
-                t.header().lens_name == lens.file.name && t.header().lens_position == lens.position
-            }) {
-                Some(table) => table.clone(),
-                None => {
-                    let start = Instant::now();
-                    let (table, _) = fit_lens(
-                        &lens.file,
-                        lens.position.as_deref(),
-                        &lens.system,
-                        &timing_config(),
-                        None,
-                        &FitProgress::hidden(),
-                    )?;
-                    eprintln!(
-                        "bench raster: fitted a timing table for {lens_name} in {:.1} s",
-                        start.elapsed().as_secs_f64()
-                    );
-                    FlareTable::new(table)?
-                }
-            };
-            GhostSource::Table(table)
+            GhostSource::Table(loaded_or_timing_table(&loaded, &lens, "bench raster")?)
         };
         let [first, last] = source.sweep_range_deg(Some(20.0));
         let light = Light::white(0.5 * (first + last), 30.0, 1.0);

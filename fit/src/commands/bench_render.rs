@@ -25,7 +25,7 @@ use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
 
 use super::render_command::GhostSource;
 use crate::fitting::{fit_lens, FitProgress};
-use crate::lens_argument::resolve_lens_argument;
+use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
 
 /// The lenses of the benchmark.
 pub const BENCH_LENSES: [&str; 3] = ["heliar-tronnier", "itoh-zoom@mid", "canon-zoom@long"];
@@ -43,6 +43,36 @@ pub fn timing_config() -> FitConfig {
     config.search.selection_zones = 3;
     config.search.selection_samples = 400;
     config
+}
+
+/// The table among `loaded` fitted from `lens` (same name and position), or else a table
+/// fitted now with [`timing_config`]; `bench` names the benchmark in the message that says
+/// how long that fit took.
+pub fn loaded_or_timing_table(
+    loaded: &[FlareTable],
+    lens: &ResolvedLens,
+    bench: &str,
+) -> Result<FlareTable> {
+    if let Some(table) = loaded.iter().find(|t| {
+        t.header().lens_name == lens.file.name && t.header().lens_position == lens.position
+    }) {
+        return Ok(table.clone());
+    }
+    let start = Instant::now();
+    let (table, _) = fit_lens(
+        &lens.file,
+        lens.position.as_deref(),
+        &lens.system,
+        &timing_config(),
+        None,
+        &FitProgress::hidden(),
+    )?;
+    eprintln!(
+        "{bench}: fitted a timing table for {} in {:.1} s",
+        lens.system.name,
+        start.elapsed().as_secs_f64()
+    );
+    Ok(FlareTable::new(table)?)
 }
 
 /// Runs the benchmark over `tables` (matched to the lenses by lens name and position) and
@@ -65,27 +95,7 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
     let mut cpu_rows = Vec::new();
     for lens_name in BENCH_LENSES {
         let lens = resolve_lens_argument(lens_name)?;
-        let table = match loaded.iter().find(|t| {
-            t.header().lens_name == lens.file.name && t.header().lens_position == lens.position
-        }) {
-            Some(table) => table.clone(),
-            None => {
-                let start = Instant::now();
-                let (table, _) = fit_lens(
-                    &lens.file,
-                    lens.position.as_deref(),
-                    &lens.system,
-                    &timing_config(),
-                    None,
-                    &FitProgress::hidden(),
-                )?;
-                eprintln!(
-                    "bench render: fitted a timing table for {lens_name} in {:.1} s",
-                    start.elapsed().as_secs_f64()
-                );
-                FlareTable::new(table)?
-            }
-        };
+        let table = loaded_or_timing_table(&loaded, &lens, "bench render")?;
         let range = table.header().zone_range_deg;
         let light = Light::white(0.5 * (range[0] + range[1]) as f64, 30.0, 1.0);
         for grid in [64usize, 128] {
