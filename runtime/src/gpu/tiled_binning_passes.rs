@@ -17,7 +17,10 @@ use crate::runtime_error::RuntimeError;
 use crate::tiled::tile_bins::{BinOverflow, TileBins};
 
 use super::readback::read_buffer;
-use super::tiled_dispatch::{check_binding, dispatch_size, storage_buffer, wait_idle};
+use super::tiled_dispatch::{
+    check_binding, dispatch_size, storage_buffer, storage_entry, submit_compute_pass,
+    uniform_entry, wait_idle,
+};
 
 /// Bindings 0..=4 (uniform, quads, counts, offsets, bin indices) and `extra_inputs`
 /// read-only storage bindings after them.
@@ -47,19 +50,6 @@ pub struct BinningInput<'a> {
     pub capacity: usize,
 }
 
-pub fn storage_entry(binding: u32, read_only: bool) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::COMPUTE,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
-}
-
 impl BinningPasses {
     /// Compiles the three entry points of `source` on `device`.
     pub fn new(
@@ -68,16 +58,7 @@ impl BinningPasses {
         source: &'static str,
         extra_inputs: u32,
     ) -> BinningPasses {
-        let mut entries = vec![wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        }];
+        let mut entries = vec![uniform_entry(0)];
         entries.push(storage_entry(1, true));
         for binding in 2..=4 {
             entries.push(storage_entry(binding, false));
@@ -268,18 +249,7 @@ impl BinningPasses {
         passes: &[(&wgpu::ComputePipeline, (u32, u32))],
     ) -> Result<(), RuntimeError> {
         for (pipeline, groups) in passes {
-            let mut encoder = device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
-            {
-                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some(label),
-                    timestamp_writes: None,
-                });
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, bind_group, &[]);
-                pass.dispatch_workgroups(groups.0, groups.1, 1);
-            }
-            queue.submit([encoder.finish()]);
+            submit_compute_pass(device, queue, label, pipeline, bind_group, *groups);
         }
         wait_idle(device)
     }

@@ -7,7 +7,12 @@ use std::borrow::Cow;
 
 use wgpu::util::DeviceExt;
 
+use crate::cpu_rasterizer::RasterStats;
 use crate::runtime_error::RuntimeError;
+use crate::tiled::tile_bins::BinOverflow;
+use crate::tiled::tiled_quad::TiledQuad;
+
+use super::readback::read_buffer;
 
 /// Invocations per workgroup of the 1D-indexed entry points (`WORKGROUP_SIZE`).
 pub const TILED_WORKGROUP_SIZE: u32 = 64;
@@ -90,6 +95,100 @@ pub fn wait_idle(device: &wgpu::Device) -> Result<(), RuntimeError> {
         .poll(wgpu::PollType::wait_indefinitely())
         .map(|_| ())
         .map_err(|error| RuntimeError::Gpu(format!("poll: {error}")))
+}
+
+/// Layout entry of a storage buffer at `binding`, visible to compute.
+pub fn storage_entry(binding: u32, read_only: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// Layout entry of a uniform buffer at `binding`, visible to compute.
+pub fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+/// Records one compute pass of `pipeline` over `groups` (x, y) workgroups, with
+/// `bind_group` at group 0, and submits it (without waiting).
+pub fn submit_compute_pass(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    pipeline: &wgpu::ComputePipeline,
+    bind_group: &wgpu::BindGroup,
+    groups: (u32, u32),
+) {
+    let mut encoder =
+        device.create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
+    {
+        let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+            label: Some(label),
+            timestamp_writes: None,
+        });
+        pass.set_pipeline(pipeline);
+        pass.set_bind_group(0, bind_group, &[]);
+        pass.dispatch_workgroups(groups.0, groups.1, 1);
+    }
+    queue.submit([encoder.finish()]);
+}
+
+/// The first `count` quads of `quad_buffer`, or the overflow of `stage` when the pass
+/// counted more than the buffer's `capacity`.
+pub fn read_counted_quads(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    quad_buffer: &wgpu::Buffer,
+    count: usize,
+    capacity: usize,
+    stage: &'static str,
+) -> Result<Result<Vec<TiledQuad>, BinOverflow>, RuntimeError> {
+    if count > capacity {
+        return Ok(Err(BinOverflow {
+            stage,
+            needed: count,
+            capacity,
+        }));
+    }
+    if count == 0 {
+        return Ok(Ok(Vec::new()));
+    }
+    let quad_bytes = std::mem::size_of::<TiledQuad>() as u64;
+    Ok(Ok(bytemuck::pod_collect_to_vec(&read_buffer(
+        device,
+        queue,
+        quad_buffer,
+        0,
+        count as u64 * quad_bytes,
+    )?)))
+}
+
+/// The primitive counts of one pass from its four counters `[quads, degenerate, folded,
+/// culled]`.
+pub fn raster_stats_from_counters(counters: &[u32]) -> RasterStats {
+    RasterStats {
+        quads: counters[0] as u64,
+        drawn: counters[0].saturating_sub(counters[3]) as u64,
+        degenerate: counters[1] as u64,
+        folded: counters[2] as u64,
+        culled: counters[3] as u64,
+    }
 }
 
 #[cfg(test)]

@@ -22,8 +22,11 @@ use crate::tiled::tiled_quad::TiledQuad;
 
 use super::readback::read_buffer;
 use super::shader_sources;
-use super::tiled_binning_passes::storage_entry;
-use super::tiled_dispatch::{check_binding, dispatch_size, storage_buffer, wait_idle};
+
+use super::tiled_dispatch::{
+    check_binding, dispatch_size, raster_stats_from_counters, read_counted_quads, storage_buffer,
+    storage_entry, submit_compute_pass, uniform_entry, wait_idle,
+};
 
 /// The uniform of the merge pass (mirrors `Merge` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -76,16 +79,7 @@ impl GpuTiledMerge {
     /// Compiles the passes on `device`.
     pub fn new(device: &wgpu::Device) -> GpuTiledMerge {
         let label = "flarefit tiled merge";
-        let mut entries = vec![wgpu::BindGroupLayoutEntry {
-            binding: 0,
-            visibility: wgpu::ShaderStages::COMPUTE,
-            ty: wgpu::BindingType::Buffer {
-                ty: wgpu::BufferBindingType::Uniform,
-                has_dynamic_offset: false,
-                min_binding_size: None,
-            },
-            count: None,
-        }];
+        let mut entries = vec![uniform_entry(0)];
         entries.push(storage_entry(1, true));
         entries.push(storage_entry(2, true));
         for binding in 3..=5 {
@@ -291,49 +285,24 @@ impl GpuTiledMerge {
         for (level, pipeline, groups) in passes {
             uniform.level = level;
             queue.write_buffer(&uniform_buffer, 0, bytemuck::bytes_of(&uniform));
-            let mut encoder = device
-                .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some(label) });
-            {
-                let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some(label),
-                    timestamp_writes: None,
-                });
-                pass.set_pipeline(pipeline);
-                pass.set_bind_group(0, &bind_group, &[]);
-                pass.dispatch_workgroups(groups.0, groups.1, 1);
-            }
-            queue.submit([encoder.finish()]);
+            submit_compute_pass(device, queue, label, pipeline, &bind_group, groups);
         }
         wait_idle(device)?;
         let milliseconds = start.elapsed().as_secs_f64() * 1e3;
         let counters: Vec<u32> =
             bytemuck::pod_collect_to_vec(&read_buffer(device, queue, &counter_buffer, 0, 64)?);
-        let emitted = counters[0] as usize;
-        if emitted > capacity {
-            return Ok(Err(BinOverflow {
-                stage: "merge",
-                needed: emitted,
-                capacity,
-            }));
-        }
-        let quads: Vec<TiledQuad> = if emitted == 0 {
-            Vec::new()
-        } else {
-            bytemuck::pod_collect_to_vec(&read_buffer(
-                device,
-                queue,
-                &quad_buffer,
-                0,
-                emitted as u64 * quad_bytes,
-            )?)
+        let quads = match read_counted_quads(
+            device,
+            queue,
+            &quad_buffer,
+            counters[0] as usize,
+            capacity,
+            "merge",
+        )? {
+            Ok(quads) => quads,
+            Err(overflow) => return Ok(Err(overflow)),
         };
-        let stats = RasterStats {
-            quads: counters[8] as u64,
-            drawn: (counters[8] - counters[11]) as u64,
-            degenerate: counters[9] as u64,
-            folded: counters[10] as u64,
-            culled: counters[11] as u64,
-        };
+        let stats = raster_stats_from_counters(&counters[8..12]);
         let mut before = stats.drawn;
         let mut merge_stats = Vec::new();
         for level in 1..=merge_levels {

@@ -19,7 +19,8 @@ use crate::tiled::tiled_quad::TiledQuad;
 use super::readback::read_buffer;
 use super::shader_sources;
 use super::tiled_dispatch::{
-    check_binding, dispatch_size, storage_buffer, uniform_buffer, wait_idle,
+    check_binding, dispatch_size, raster_stats_from_counters, read_counted_quads, storage_buffer,
+    submit_compute_pass, uniform_buffer, wait_idle,
 };
 
 /// The uniform of the primitives pass (mirrors `Primitives` in the shader).
@@ -196,49 +197,30 @@ impl GpuTiledPrimitives {
             }),
         });
         let start = Instant::now();
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("flarefit tiled primitives"),
-        });
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("flarefit tiled primitives"),
-                timestamp_writes: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.dispatch_workgroups(groups_x, groups_y, 1);
-        }
-        queue.submit([encoder.finish()]);
+        submit_compute_pass(
+            device,
+            queue,
+            "flarefit tiled primitives",
+            &self.pipeline,
+            &bind_group,
+            (groups_x, groups_y),
+        );
         wait_idle(device)?;
         let milliseconds = start.elapsed().as_secs_f64() * 1e3;
         let counters: Vec<u32> =
             bytemuck::pod_collect_to_vec(&read_buffer(device, queue, &counter_buffer, 0, 20)?);
-        let kept = counters[0] as usize;
-        if kept > capacity {
-            return Ok(Err(BinOverflow {
-                stage: "primitives",
-                needed: kept,
-                capacity,
-            }));
-        }
-        let quads: Vec<TiledQuad> = if kept == 0 {
-            Vec::new()
-        } else {
-            bytemuck::pod_collect_to_vec(&read_buffer(
-                device,
-                queue,
-                &quad_buffer,
-                0,
-                kept as u64 * quad_bytes,
-            )?)
+        let quads = match read_counted_quads(
+            device,
+            queue,
+            &quad_buffer,
+            counters[0] as usize,
+            capacity,
+            "primitives",
+        )? {
+            Ok(quads) => quads,
+            Err(overflow) => return Ok(Err(overflow)),
         };
-        let stats = RasterStats {
-            quads: counters[1] as u64,
-            drawn: (counters[1] - counters[4]) as u64,
-            degenerate: counters[2] as u64,
-            folded: counters[3] as u64,
-            culled: counters[4] as u64,
-        };
+        let stats = raster_stats_from_counters(&counters[1..5]);
         Ok(Ok(GpuPrimitives {
             quads,
             stats,

@@ -18,6 +18,7 @@ use crate::tiled::tiled_settings::QuadInterpolation;
 
 use super::readback::read_buffer;
 use super::shader_sources;
+use super::tiled_dispatch::submit_compute_pass;
 
 /// The uniform of the shading pass (mirrors `Shading` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
@@ -178,19 +179,14 @@ impl GpuTiledShading {
             }),
         });
         let start = std::time::Instant::now();
-        let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor {
-            label: Some("flarefit tiled shading"),
-        });
-        {
-            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: Some("flarefit tiled shading"),
-                timestamp_writes: None,
-            });
-            pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind_group, &[]);
-            pass.dispatch_workgroups(fine.columns, fine.rows, 1);
-        }
-        queue.submit([encoder.finish()]);
+        submit_compute_pass(
+            device,
+            queue,
+            "flarefit tiled shading",
+            &self.pipeline,
+            &bind_group,
+            (fine.columns, fine.rows),
+        );
         device
             .poll(wgpu::PollType::wait_indefinitely())
             .map_err(|error| RuntimeError::Gpu(format!("poll: {error}")))?;
