@@ -10,3 +10,4 @@ pub mod fit_config;
 pub mod lens;
 pub mod scene;
 pub mod source_location;
+pub mod validated_toml;

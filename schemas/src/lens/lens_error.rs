@@ -36,6 +36,19 @@ impl fmt::Display for LensError {
 
 impl std::error::Error for LensError {}
 
+impl LensError {
+    /// The error of `problem` in `file`.
+    pub fn located(file: &str, problem: crate::validated_toml::LocatedProblem) -> LensError {
+        LensError {
+            file: file.to_string(),
+            line: problem.line,
+            field: problem.field,
+            value: problem.value,
+            problem: problem.problem,
+        }
+    }
+}
+
 /// A rule broken by a parsed lens file, before it is located in the source.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RuleViolation {

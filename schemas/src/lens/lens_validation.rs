@@ -10,6 +10,7 @@ use super::lens_error::RuleViolation;
 use super::lens_file::{
     CoatingChoice, InterfaceSpec, LensFile, PerPosition, LENS_FORMAT_NAME, LENS_FORMAT_VERSION,
 };
+use crate::validated_toml::{require_finite, require_positive};
 
 /// The wavelengths over which indices must stay ≥ 1, nm (the visible range).
 const VISIBLE_RANGE_NM: [f64; 2] = [380.0, 780.0];
@@ -24,23 +25,6 @@ pub fn validate_lens_file(lens: &LensFile) -> Result<(), RuleViolation> {
     }
     validate_axial_order(lens)?;
     Ok(())
-}
-
-fn require_finite(field: &str, value: f64) -> Result<(), RuleViolation> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(RuleViolation::new(field, value, "must be a finite number"))
-    }
-}
-
-fn require_positive(field: &str, value: f64) -> Result<(), RuleViolation> {
-    require_finite(field, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(RuleViolation::new(field, value, "must be greater than 0"))
-    }
 }
 
 fn validate_header(lens: &LensFile) -> Result<(), RuleViolation> {

@@ -37,39 +37,18 @@ pub use lens_toml_writer::lens_file_to_toml;
 
 use std::path::Path;
 
-use crate::source_location::{line_column_of_offset, locate_field};
+use crate::validated_toml::{parse_validated_toml, read_toml_source};
 
 /// Parses and validates a lens file held in `source`; `file` names it in errors.
 pub fn parse_lens_file(source: &str, file: &str) -> Result<LensFile, LensError> {
-    let lens: LensFile = toml::from_str(source).map_err(|error| LensError {
-        file: file.to_string(),
-        line: error
-            .span()
-            .map(|span| line_column_of_offset(source, span.start).line),
-        field: String::new(),
-        value: String::new(),
-        problem: error.message().trim().to_string(),
-    })?;
-    lens_validation::validate_lens_file(&lens).map_err(|violation| LensError {
-        file: file.to_string(),
-        line: locate_field(source, &violation.field).map(|l| l.line),
-        field: violation.field,
-        value: violation.value,
-        problem: violation.problem,
-    })?;
-    Ok(lens)
+    parse_validated_toml(source, lens_validation::validate_lens_file)
+        .map_err(|problem| LensError::located(file, problem))
 }
 
 /// Reads, parses and validates the lens file at `path`.
 pub fn load_lens_file(path: &Path) -> Result<LensFile, LensError> {
     let display = path.display().to_string();
-    let source = std::fs::read_to_string(path).map_err(|error| LensError {
-        file: display.clone(),
-        line: None,
-        field: String::new(),
-        value: String::new(),
-        problem: format!("cannot read: {error}"),
-    })?;
+    let source = read_toml_source(path).map_err(|problem| LensError::located(&display, problem))?;
     parse_lens_file(&source, &display)
 }
 

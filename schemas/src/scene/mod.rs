@@ -46,39 +46,19 @@ pub use scene_file::*;
 
 use std::path::Path;
 
-use crate::source_location::{line_column_of_offset, locate_field};
+use crate::validated_toml::{parse_validated_toml, read_toml_source};
 
 /// Parses and validates a scene file held in `source`; `file` names it in errors.
 pub fn parse_scene_file(source: &str, file: &str) -> Result<SceneFile, SceneError> {
-    let scene: SceneFile = toml::from_str(source).map_err(|error| SceneError {
-        file: file.to_string(),
-        line: error
-            .span()
-            .map(|span| line_column_of_offset(source, span.start).line),
-        field: String::new(),
-        value: String::new(),
-        problem: error.message().trim().to_string(),
-    })?;
-    scene_validation::validate_scene_file(&scene).map_err(|violation| SceneError {
-        file: file.to_string(),
-        line: locate_field(source, &violation.field).map(|l| l.line),
-        field: violation.field,
-        value: violation.value,
-        problem: violation.problem,
-    })?;
-    Ok(scene)
+    parse_validated_toml(source, scene_validation::validate_scene_file)
+        .map_err(|problem| SceneError::located(file, problem))
 }
 
 /// Reads, parses and validates the scene file at `path`.
 pub fn load_scene_file(path: &Path) -> Result<SceneFile, SceneError> {
     let display = path.display().to_string();
-    let source = std::fs::read_to_string(path).map_err(|error| SceneError {
-        file: display.clone(),
-        line: None,
-        field: String::new(),
-        value: String::new(),
-        problem: format!("cannot read: {error}"),
-    })?;
+    let source =
+        read_toml_source(path).map_err(|problem| SceneError::located(&display, problem))?;
     parse_scene_file(&source, &display)
 }
 

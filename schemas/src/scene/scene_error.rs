@@ -35,3 +35,16 @@ impl fmt::Display for SceneError {
 }
 
 impl std::error::Error for SceneError {}
+
+impl SceneError {
+    /// The error of `problem` in `file`.
+    pub fn located(file: &str, problem: crate::validated_toml::LocatedProblem) -> SceneError {
+        SceneError {
+            file: file.to_string(),
+            line: problem.line,
+            field: problem.field,
+            value: problem.value,
+            problem: problem.problem,
+        }
+    }
+}

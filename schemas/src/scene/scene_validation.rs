@@ -5,6 +5,7 @@ use super::scene_file::{
     ColourMode, IrisShape, SceneFile, SCENE_FORMAT_NAME, SCENE_FORMAT_VERSION,
 };
 use crate::lens::lens_error::RuleViolation;
+use crate::validated_toml::{require_finite, require_positive};
 
 /// Largest output resolution per axis, pixels.
 pub const MAX_RESOLUTION: u32 = 65_536;
@@ -24,23 +25,6 @@ pub fn validate_scene_file(scene: &SceneFile) -> Result<(), RuleViolation> {
     validate_colour(scene)?;
     validate_budget(scene)?;
     validate_threshold(scene)
-}
-
-fn require_finite(field: &str, value: f64) -> Result<(), RuleViolation> {
-    if value.is_finite() {
-        Ok(())
-    } else {
-        Err(RuleViolation::new(field, value, "must be a finite number"))
-    }
-}
-
-fn require_positive(field: &str, value: f64) -> Result<(), RuleViolation> {
-    require_finite(field, value)?;
-    if value > 0.0 {
-        Ok(())
-    } else {
-        Err(RuleViolation::new(field, value, "must be greater than 0"))
-    }
 }
 
 fn validate_header(scene: &SceneFile) -> Result<(), RuleViolation> {

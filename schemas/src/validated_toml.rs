@@ -1,0 +1,74 @@
+//! Reading a TOML file into its serde types and validating it, with every problem located:
+//! the parser's line, or the line of the field a validation rule names. Lens files and
+//! scene files share this; each wraps the [`LocatedProblem`] in its own error with its file.
+
+use std::path::Path;
+
+use serde::de::DeserializeOwned;
+
+use crate::lens::lens_error::RuleViolation;
+use crate::source_location::{line_column_of_offset, locate_field};
+
+/// A problem of a TOML file, without the file's name.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocatedProblem {
+    /// 1-based line of the problem, when it could be located.
+    pub line: Option<usize>,
+    /// The field path (empty for whole-file problems).
+    pub field: String,
+    /// The offending value as written (empty when there is none).
+    pub value: String,
+    /// What is wrong.
+    pub problem: String,
+}
+
+/// Parses `source` into a `T`, then runs `validate` on it.
+pub fn parse_validated_toml<T: DeserializeOwned>(
+    source: &str,
+    validate: impl FnOnce(&T) -> Result<(), RuleViolation>,
+) -> Result<T, LocatedProblem> {
+    let value: T = toml::from_str(source).map_err(|error| LocatedProblem {
+        line: error
+            .span()
+            .map(|span| line_column_of_offset(source, span.start).line),
+        field: String::new(),
+        value: String::new(),
+        problem: error.message().trim().to_string(),
+    })?;
+    validate(&value).map_err(|violation| LocatedProblem {
+        line: locate_field(source, &violation.field).map(|l| l.line),
+        field: violation.field,
+        value: violation.value,
+        problem: violation.problem,
+    })?;
+    Ok(value)
+}
+
+/// The text of the file at `path`.
+pub fn read_toml_source(path: &Path) -> Result<String, LocatedProblem> {
+    std::fs::read_to_string(path).map_err(|error| LocatedProblem {
+        line: None,
+        field: String::new(),
+        value: String::new(),
+        problem: format!("cannot read: {error}"),
+    })
+}
+
+/// `Err` unless `value` is finite.
+pub(crate) fn require_finite(field: &str, value: f64) -> Result<(), RuleViolation> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(RuleViolation::new(field, value, "must be a finite number"))
+    }
+}
+
+/// `Err` unless `value` is finite and greater than 0.
+pub(crate) fn require_positive(field: &str, value: f64) -> Result<(), RuleViolation> {
+    require_finite(field, value)?;
+    if value > 0.0 {
+        Ok(())
+    } else {
+        Err(RuleViolation::new(field, value, "must be greater than 0"))
+    }
+}
