@@ -205,12 +205,25 @@ fn the_validate_command_writes_a_complete_report() {
         no_sweep: false,
         no_gpu: true,
         quiet: true,
+        lenses: vec![],
+        preset: flarefit::commands::fit_command::Preset::Reference,
+        json: false,
+        cubic: false,
+        centre_angles: 3,
     };
     run(&arguments).unwrap();
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
     assert_eq!(json["ghosts"].as_array().unwrap().len(), 2);
     assert!(json["ghosts"][0]["sensor_px"]["samples"].as_u64().unwrap() > 0);
+    // The headline: per-ghost energy shares add up to 1, and the centre measurement ran.
+    let per_ghost = json["summary"]["per_ghost"].as_array().unwrap();
+    let energy: f64 = per_ghost.iter().map(|g| g["energy_share"].as_f64().unwrap()).sum();
+    assert!((energy - 1.0).abs() < 1e-9, "energy shares sum to {energy}");
+    assert_eq!(json["centre_angles_deg"].as_array().unwrap().len(), 3);
+    assert!(per_ghost.iter().all(|g| g["centre_sensor_rmse_px"].is_number()));
+    let worst = &json["ghosts"][0]["worst_ray"];
+    assert!(worst["sensor_error_px"].as_f64().unwrap() >= json["ghosts"][0]["sensor_px"]["max"].as_f64().unwrap() - 1e-9);
     assert_eq!(json["images"].as_array().unwrap().len(), 2);
     let sweeps = json["sweeps"].as_array().unwrap();
     assert_eq!(sweeps.len(), 3);

@@ -1,7 +1,10 @@
 // Stage 2: evaluate the G × G ray grid of every (light, ghost, wavelength) slot. Mirrors
-// `monomial_evaluation.rs` and `cpu_evaluator.rs`: the powers of each input are computed
-// once, each distinct monomial once from them, every output's terms reuse them; positions
-// are rotated by the light's azimuth. One invocation per (ray, slot, light).
+// `zone_blend_evaluation.rs`, `monomial_evaluation.rs` and `cpu_evaluator.rs`: the grid
+// spans the blended domain; at each grid ray's entrance point every zone of the blend with
+// a non-zero weight evaluates its own polynomials in its own normalized coordinates (the
+// powers of each input once, each distinct monomial once from them, every output's terms
+// reusing them) and the outputs are blended with the zone weights; positions are rotated
+// by the light's azimuth. One invocation per (ray, slot, light).
 
 // Largest exponent + 1 (the table format's bound is 15).
 const POWER_SLOTS: u32 = 16u;
@@ -13,8 +16,9 @@ const MAX_MONOMIALS: u32 = 64u;
 @group(0) @binding(2) var<storage, read> ghost_words: array<u32>;
 @group(0) @binding(3) var<storage, read> monomials: array<u32>;
 @group(0) @binding(4) var<storage, read> term_monomials: array<u32>;
-@group(0) @binding(5) var<storage, read> blended: array<f32>;
+@group(0) @binding(5) var<storage, read> coefficients: array<f32>;
 @group(0) @binding(6) var<storage, read_write> rays: array<Ray>;
+@group(0) @binding(7) var<storage, read> domains: array<vec4<f32>>;
 
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -31,43 +35,63 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let wavelength = slot % frame.wavelength_count;
     let base = ghost * GHOST_STRIDE;
     let total_terms = ghost_words[base + 1u];
-    let coefficient_base = light_index * frame.blended_stride + ghost_words[base + 2u] + wavelength * total_terms;
+    let per_zone = frame.wavelength_count * total_terms;
+    let coefficient_base = ghost_words[base] + wavelength * total_terms;
     let monomial_offset = ghost_words[base + 3u];
     let monomial_count = ghost_words[base + 4u];
     let term_offset = ghost_words[base + 5u];
     let max_exponents = ghost_words[base + 13u];
+    let domain_offset = ghost_words[base + 14u];
+    let light = lights[light_index];
 
+    // The entrance point of this grid ray, on the blended domain (x_min, x_max, y_min, y_max).
+    let blended_domain = light.domain_weights.x * domains[domain_offset + light.domain_zones.x]
+        + light.domain_weights.y * domains[domain_offset + light.domain_zones.y];
     let step = 2.0 / f32(n - 1u);
-    let x_p = f32(ray_index % n) * step - 1.0;
-    let y_p = f32(ray_index / n) * step - 1.0;
-    let r_p = sqrt(x_p * x_p + y_p * y_p);
-    let inputs = array<f32, 4>(x_p, y_p, r_p, 1.0 - r_p);
+    let grid_x = f32(ray_index % n) * step - 1.0;
+    let grid_y = f32(ray_index / n) * step - 1.0;
+    let entrance_x = blended_domain.x + (grid_x + 1.0) * (0.5 * (blended_domain.y - blended_domain.x));
+    let entrance_y = blended_domain.z + (grid_y + 1.0) * (0.5 * (blended_domain.w - blended_domain.z));
 
-    var powers: array<f32, 64>;
-    for (var input = 0u; input < 4u; input = input + 1u) {
-        let highest = (max_exponents >> (8u * input)) & 0xffu;
-        powers[input * POWER_SLOTS] = 1.0;
-        for (var e = 1u; e <= highest; e = e + 1u) {
-            powers[input * POWER_SLOTS + e] = powers[input * POWER_SLOTS + e - 1u] * inputs[input];
+    var outputs = array<f32, 6>(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for (var k = 0u; k < 4u; k = k + 1u) {
+        let weight = light.weights[k];
+        if (weight == 0.0) {
+            continue;
         }
-    }
-    var values: array<f32, 64>;
-    for (var m = 0u; m < monomial_count; m = m + 1u) {
-        let packed = monomials[monomial_offset + m];
-        values[m] = powers[packed & 0xffu]
-            * powers[POWER_SLOTS + ((packed >> 8u) & 0xffu)]
-            * powers[2u * POWER_SLOTS + ((packed >> 16u) & 0xffu)]
-            * powers[3u * POWER_SLOTS + (packed >> 24u)];
-    }
-    var outputs: array<f32, 6>;
-    for (var output = 0u; output < 6u; output = output + 1u) {
-        var sum = 0.0;
-        let first = ghost_words[base + 6u + output];
-        let last = ghost_words[base + 7u + output];
-        for (var term = first; term < last; term = term + 1u) {
-            sum = sum + blended[coefficient_base + term] * values[term_monomials[term_offset + term]];
+        let zone = light.zones[k];
+        let zone_domain = domains[domain_offset + zone];
+        let x_p = (entrance_x - zone_domain.x) * (2.0 / (zone_domain.y - zone_domain.x)) - 1.0;
+        let y_p = (entrance_y - zone_domain.z) * (2.0 / (zone_domain.w - zone_domain.z)) - 1.0;
+        let r_p = sqrt(x_p * x_p + y_p * y_p);
+        let inputs = array<f32, 4>(x_p, y_p, r_p, 1.0 - r_p);
+
+        var powers: array<f32, 64>;
+        for (var input = 0u; input < 4u; input = input + 1u) {
+            let highest = (max_exponents >> (8u * input)) & 0xffu;
+            powers[input * POWER_SLOTS] = 1.0;
+            for (var e = 1u; e <= highest; e = e + 1u) {
+                powers[input * POWER_SLOTS + e] = powers[input * POWER_SLOTS + e - 1u] * inputs[input];
+            }
         }
-        outputs[output] = sum;
+        var values: array<f32, 64>;
+        for (var m = 0u; m < monomial_count; m = m + 1u) {
+            let packed = monomials[monomial_offset + m];
+            values[m] = powers[packed & 0xffu]
+                * powers[POWER_SLOTS + ((packed >> 8u) & 0xffu)]
+                * powers[2u * POWER_SLOTS + ((packed >> 16u) & 0xffu)]
+                * powers[3u * POWER_SLOTS + (packed >> 24u)];
+        }
+        let zone_base = coefficient_base + zone * per_zone;
+        for (var output = 0u; output < 6u; output = output + 1u) {
+            var sum = 0.0;
+            let first = ghost_words[base + 6u + output];
+            let last = ghost_words[base + 7u + output];
+            for (var term = first; term < last; term = term + 1u) {
+                sum = sum + coefficients[zone_base + term] * values[term_monomials[term_offset + term]];
+            }
+            outputs[output] = outputs[output] + weight * sum;
+        }
     }
     let c = lights[light_index].rotation.x;
     let s = lights[light_index].rotation.y;

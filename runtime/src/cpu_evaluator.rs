@@ -1,14 +1,16 @@
 //! The CPU evaluator: the same semantics as the GPU compute passes, in `f32` (to check the
-//! GPU) or `f64` (the reference): blend each ghost's coefficients between zones, evaluate
-//! the G × G grid over its blended domain at every wavelength, rotate positions by φ.
+//! GPU) or `f64` (the reference): lay the G × G grid over each ghost's blended domain, and
+//! at every grid ray and wavelength evaluate the zones of the blend at that entrance point
+//! and blend their outputs ([`crate::zone_blend_evaluation`]); rotate positions by φ.
 
-use crate::coefficient_interpolation::{interpolate_coefficients, interpolate_domain};
+use crate::coefficient_interpolation::interpolate_domain;
 use crate::flare_table::FlareTable;
-use crate::monomial_evaluation::{evaluate_outputs, polynomial_inputs, EvaluationScratch};
+use crate::monomial_evaluation::EvaluationScratch;
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot, RaySample};
 use crate::runtime_error::RuntimeError;
 use crate::scalar::EvalScalar;
+use crate::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, DomainPlacement};
 
 /// Smallest and largest grid size G.
 pub const GRID_SIZE_RANGE: std::ops::RangeInclusive<usize> = 2..=1024;
@@ -48,7 +50,7 @@ pub fn evaluate_ray_grids<S: EvalScalar>(
             lights.len() * table.ghosts().len() * wavelengths * grid_size * grid_size,
         ),
     };
-    let mut coefficients = Vec::new();
+    let mut terms = Vec::new();
     let mut scratch = EvaluationScratch::default();
     for (light_index, light) in lights.iter().enumerate() {
         let [cos, sin] = light.rotation().map(S::from_f64);
@@ -56,8 +58,9 @@ pub fn evaluate_ray_grids<S: EvalScalar>(
             table.ghosts().iter().zip(table.structures()).enumerate()
         {
             let domain = interpolate_domain(ghost, &light.weights);
+            let placement = DomainPlacement::<S>::of(&domain);
             for wavelength in 0..wavelengths {
-                interpolate_coefficients(ghost, &light.weights, wavelength, &mut coefficients);
+                zone_terms(ghost, &light.weights, wavelength, &mut terms);
                 grid.slots.push(RayGridSlot {
                     light: light_index,
                     ghost: ghost_index,
@@ -66,9 +69,9 @@ pub fn evaluate_ray_grids<S: EvalScalar>(
                 });
                 for &y_p in &coordinates {
                     for &x_p in &coordinates {
-                        let inputs = polynomial_inputs(x_p, y_p);
+                        let entrance_mm = placement.entrance_mm(x_p, y_p);
                         let outputs =
-                            evaluate_outputs(structure, &coefficients, inputs, &mut scratch);
+                            evaluate_zone_blend(structure, &terms, entrance_mm, &mut scratch);
                         grid.samples.push(rotated_sample(outputs, cos, sin));
                     }
                 }

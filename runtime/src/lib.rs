@@ -39,6 +39,7 @@ pub mod runtime_error;
 pub mod scalar;
 pub mod spectral_weights;
 pub mod tiled;
+pub mod zone_blend_evaluation;
 pub mod zone_interpolation;
 
 #[cfg(test)]

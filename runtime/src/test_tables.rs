@@ -213,3 +213,9 @@ pub(crate) fn random_ghost(
     };
     ghost(header, interfaces, outputs, variation, DOMAIN)
 }
+
+/// A random ghost over 3 zones at 0°, 1° and 2° (one wavelength) whose domains widen from
+/// zone to zone.
+pub(crate) fn ghost_table_with_moving_domains() -> GhostTable {
+    random_ghost(&header(3, 0.0, 2.0, &[550.0]), [3, 1], 4, 7)
+}

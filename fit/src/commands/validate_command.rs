@@ -17,11 +17,16 @@ use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::fit_config::FitConfig;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use super::fit_command::Preset;
 use super::render_command::{automatic_exposure, parse_resolution, png_bytes};
 use crate::lens_argument::resolve_lens_argument;
 use crate::validation::evaluation_timing::time_evaluation;
-use crate::validation::held_out_error::{measure_held_out_error, HeldOutOptions};
-use crate::validation::held_out_sampling::held_out_angles_deg;
+use crate::validation::held_out_error::HeldOutOptions;
+use crate::validation::held_out_summary::HeldOutSummary;
+use crate::validation::held_out_validation::{
+    spread, validate_held_out, HeldOutValidation, HeldOutValidationOptions,
+};
+use crate::validation::validation_report::write_headline;
 use crate::validation::image_comparison::render_and_compare;
 use crate::validation::stress_cases::run_stress_suite;
 use crate::validation::term_zone_sweep::{run_sweeps, SweepOptions};
@@ -51,6 +56,23 @@ pub struct ValidateArguments {
     /// Only these stress cases (comma separated).
     #[arg(long, value_delimiter = ',')]
     pub stress_case: Vec<String>,
+    /// Validate several lenses in one run (comma separated): each is fitted in-process with
+    /// `--preset` and held out; prints one table. Tables are written into `--out`.
+    #[arg(long, value_delimiter = ',', conflicts_with_all = ["lens", "table"])]
+    pub lenses: Vec<String>,
+    /// The fit preset of `--lenses`.
+    #[arg(long, value_enum, default_value = "reference")]
+    pub preset: Preset,
+    /// Print a JSON summary on stdout (the human-readable tables go to stderr).
+    #[arg(long)]
+    pub json: bool,
+    /// Blend coefficients with Catmull-Rom between zones (the runtime's `--cubic`) instead of
+    /// linearly.
+    #[arg(long)]
+    pub cubic: bool,
+    /// Zone centres held out at off-grid pupil positions, for the between/centre ratio.
+    #[arg(long, default_value_t = 48)]
+    pub centre_angles: usize,
     /// Random held-out angles besides the zone midpoints.
     #[arg(long, default_value_t = 8)]
     pub random_angles: usize,
@@ -112,9 +134,19 @@ fn write_file(directory: &Path, name: &str, bytes: &[u8]) -> Result<()> {
     write_atomically(&path, bytes).with_context(|| format!("writing `{}`", path.display()))
 }
 
+/// A line of human-readable output: stdout, or stderr when stdout carries `--json`.
+macro_rules! say {
+    ($arguments:expr, $($t:tt)*) => {
+        if $arguments.json { eprintln!($($t)*) } else { println!($($t)*) }
+    };
+}
+
 /// Runs `flarefit validate`.
 pub fn run(arguments: &ValidateArguments) -> Result<()> {
     let start = Instant::now();
+    if !arguments.lenses.is_empty() {
+        return validate_lenses(arguments);
+    }
     let mut report = match (&arguments.lens, &arguments.table) {
         (Some(lens), Some(table)) => validate_table(arguments, lens, table)?,
         (None, None) if arguments.stress => ValidationReport::default(),
@@ -126,7 +158,8 @@ pub fn run(arguments: &ValidateArguments) -> Result<()> {
             &progress_bar(arguments.quiet, "stress"),
         )?;
         for o in &outcomes {
-            println!(
+            say!(
+                arguments,
                 "stress {:<52} {}",
                 o.name,
                 if o.passed {
@@ -156,12 +189,127 @@ pub fn run(arguments: &ValidateArguments) -> Result<()> {
             error_against_run_time_svg(&report).as_bytes(),
         )?;
     }
-    println!(
+    if arguments.json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&JsonSummary {
+                lens: &report.lens,
+                table: &report.table,
+                summary: report.summary.as_ref(),
+            })?
+        );
+    }
+    say!(
+        arguments,
         "wrote {} in {:.1} s",
         arguments.out.display(),
         start.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// The `--json` summary of one table.
+#[derive(serde::Serialize)]
+struct JsonSummary<'a> {
+    lens: &'a str,
+    table: &'a str,
+    summary: Option<&'a HeldOutSummary>,
+}
+
+fn held_out_validation_options(arguments: &ValidateArguments) -> HeldOutValidationOptions {
+    HeldOutValidationOptions {
+        random_angles: arguments.random_angles,
+        centre_angles: arguments.centre_angles,
+        pupil_samples_per_axis: arguments.pupil,
+        seed: arguments.seed,
+        resolution: arguments.resolution,
+        mode: if arguments.cubic {
+            flarefit_runtime::InterpolationMode::CatmullRom
+        } else {
+            flarefit_runtime::InterpolationMode::Linear
+        },
+    }
+}
+
+/// Prints the per-ghost held-out table and the headline of one validation.
+fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOutValidation) {
+    let summary = &validation.summary;
+    say!(
+        arguments,
+        "held out: {} angles between zone centres, {} zone centres, {}² pupil samples + ring, per ghost, angle and wavelength; pixels at {}x{}",
+        validation.between_angles_deg.len(),
+        validation.centre_angles_deg.len(),
+        arguments.pupil,
+        arguments.resolution[0],
+        arguments.resolution[1]
+    );
+    say!(
+        arguments,
+        "{:<10} {:>8} {:>8} {:>10} {:>9} {:>9} {:>11} {:>9} {:>10} {:>11} {:>8}",
+        "ghost",
+        "energy",
+        "rays",
+        "RMSE px",
+        "p99 px",
+        "max px",
+        "τ rel RMSE",
+        "τ lost",
+        "τ spurious",
+        "centre RMSE",
+        "ratio"
+    );
+    for figure in &summary.per_ghost {
+        let Some(error) = validation.between.iter().find(|e| e.ghost == figure.ghost) else {
+            continue;
+        };
+        let bright = summary.bright_ghosts.contains(&figure.ghost);
+        say!(
+            arguments,
+            "{:<10} {:>7.2}% {:>8} {:>10.3} {:>9.3} {:>9.3} {:>11.3e} {:>8.3}% {:>9.3}% {:>11} {:>8}{}",
+            format!("({},{}){}", figure.ghost.0, figure.ghost.1, if bright { "*" } else { "" }),
+            100.0 * figure.energy_share,
+            error.sensor_px.samples,
+            figure.sensor_rmse_px,
+            figure.sensor_p99_px,
+            figure.sensor_max_px,
+            figure.tau_relative_rmse,
+            100.0 * error.sensor_validity.lost_share,
+            100.0 * error.sensor_validity.spurious_share,
+            figure
+                .centre_sensor_rmse_px
+                .map_or("-".into(), |c| format!("{c:.3}")),
+            figure
+                .between_over_centre()
+                .map_or("-".into(), |r| format!("{r:.2}")),
+            if figure.sensor_p99_px > POOR_GHOST_P99_PX { "  ⚠" } else { "" }
+        );
+    }
+    say!(arguments, "(* the ghosts carrying 90 % of the traced energy on the sensor; τ lost: traced flux on the sensor not drawn; τ spurious: drawn flux where the tracer clips; both as shares of the ghost's traced flux)");
+    let mut headline = String::new();
+    write_headline(&mut headline, summary, validation.centre_angles_deg.len());
+    say!(arguments, "{}", headline.trim_end());
+    for figure in summary.per_ghost.iter().filter(|f| summary.bright_ghosts.contains(&f.ghost)) {
+        let Some(worst) = validation
+            .between
+            .iter()
+            .find(|e| e.ghost == figure.ghost)
+            .and_then(|e| e.worst_ray)
+        else {
+            continue;
+        };
+        if worst.sensor_error_px > summary.targets.sensor_max_px {
+            say!(
+                arguments,
+                "worst ray of ({},{}): {:.2} px at {:.3}°, {} nm; reproduce: {}",
+                figure.ghost.0,
+                figure.ghost.1,
+                worst.sensor_error_px,
+                worst.angle_deg,
+                worst.wavelength_nm,
+                worst.trace_command(lens, figure.ghost)
+            );
+        }
+    }
 }
 
 fn validate_table(
@@ -186,19 +334,12 @@ fn validate_table(
                 .unwrap_or_default()
         );
     }
-    let held_out = HeldOutOptions {
-        angles_deg: held_out_angles_deg(
-            &table.header.zone_angles_deg,
-            arguments.random_angles,
-            arguments.seed,
-        ),
-        pupil_samples_per_axis: arguments.pupil,
-        seed: arguments.seed,
-        resolution: arguments.resolution,
-    };
-    let errors = measure_held_out_error(&lens.system, &table, &held_out)?;
-    let mut ghosts: Vec<GhostEntry> = errors
-        .into_iter()
+    let validation = validate_held_out(&lens.system, &table, &held_out_validation_options(arguments))?;
+    let held_out = validation.between_options(&held_out_validation_options(arguments));
+    let mut ghosts: Vec<GhostEntry> = validation
+        .between
+        .iter()
+        .cloned()
         .zip(&table.ghosts)
         .map(|(error, ghost)| GhostEntry {
             energy_rank: ghost.energy_rank as f64,
@@ -210,36 +351,7 @@ fn validate_table(
             .total_cmp(&a.energy_rank)
             .then(a.error.ghost.cmp(&b.error.ghost))
     });
-    println!(
-        "{:<10} {:>8} {:>12} {:>10} {:>10} {:>12} {:>14} {:>14}",
-        "ghost",
-        "rays",
-        "sensor px",
-        "p99 px",
-        "max px",
-        "τ rel RMSE",
-        "valid→clipped",
-        "invalid→valid"
-    );
-    for g in &ghosts {
-        let e = &g.error;
-        println!(
-            "{:<10} {:>8} {:>12.3} {:>10.3} {:>10.3} {:>12.3e} {:>13.2}% {:>13.2}%{}",
-            format!("({},{})", e.ghost.0, e.ghost.1),
-            e.sensor_px.samples,
-            e.sensor_px.rmse,
-            e.sensor_px.p99,
-            e.sensor_px.max,
-            e.tau_relative.rmse,
-            100.0 * e.predicted_valid_traced_clipped,
-            100.0 * e.predicted_invalid_traced_valid,
-            if e.sensor_px.p99 > POOR_GHOST_P99_PX {
-                "  ⚠"
-            } else {
-                ""
-            }
-        );
-    }
+    print_held_out(arguments, lens_name, &validation);
     let image_angles = spread(&held_out.angles_deg, arguments.image_angles);
     let pairs = render_and_compare(
         &lens,
@@ -256,7 +368,8 @@ fn validate_table(
         })
         .collect();
     for i in &images {
-        println!(
+        say!(
+            arguments,
             "image {:>7.3}°: relative L1 {:.4}, L2 {:.4}, energy {:+.3} %, PSNR {}",
             i.angle_deg,
             i.difference.relative_l1,
@@ -290,7 +403,7 @@ fn validate_table(
     let range = table.header.zone_range_deg;
     let light = Light::white(0.5 * (range[0] + range[1]) as f64, 0.0, 1.0);
     let table_timing = time_evaluation(&lens, &flare, &light, arguments.grid, 3, gpu.as_ref())?;
-    println!("run time: CPU f64 {:.1} ns/ray, CPU f32 {:.1} ns/ray, GPU {}, tracer {:.1} ns/ray (tracer / f32 = {:.1}×)", table_timing.cpu_f64_ns, table_timing.cpu_f32_ns, table_timing.gpu_ns.map_or("-".into(), |g| format!("{g:.2} ns/ray")), table_timing.tracer_ns, table_timing.tracer_over_f32());
+    say!(arguments, "run time: CPU f64 {:.1} ns/ray, CPU f32 {:.1} ns/ray, GPU {}, tracer {:.1} ns/ray (tracer / f32 = {:.1}×)", table_timing.cpu_f64_ns, table_timing.cpu_f32_ns, table_timing.gpu_ns.map_or("-".into(), |g| format!("{g:.2} ns/ray")), table_timing.tracer_ns, table_timing.tracer_over_f32());
     let sweep_ghosts: Vec<[u16; 2]> = ghosts
         .iter()
         .take(arguments.sweep_ghosts.max(1))
@@ -325,7 +438,7 @@ fn validate_table(
             &progress_bar(arguments.quiet, "sweep"),
         )?;
         for p in &points {
-            println!("sweep {:?} ≤{:>2} terms {:>3} zones: sensor RMSE {:.3} px, p99 {:.3} px; CPU f32 {:.1} ns/ray, tracer {:.1} ns/ray{}", p.kind, p.max_terms, p.zone_count, p.sensor_px_rmse, p.sensor_px_p99, p.timing.cpu_f32_ns, p.timing.tracer_ns, if p.on_pareto_front { "  ★ front" } else { "" });
+            say!(arguments, "sweep {:?} ≤{:>2} terms {:>3} zones: sensor RMSE {:.3} px, p99 {:.3} px; CPU f32 {:.1} ns/ray, tracer {:.1} ns/ray{}", p.kind, p.max_terms, p.zone_count, p.sensor_px_rmse, p.sensor_px_p99, p.timing.cpu_f32_ns, p.timing.tracer_ns, if p.on_pareto_front { "  ★ front" } else { "" });
         }
         points
     };
@@ -348,6 +461,8 @@ fn validate_table(
         held_out_angles_deg: held_out.angles_deg.clone(),
         pupil_samples_per_axis: arguments.pupil,
         ghosts,
+        summary: Some(validation.summary.clone()),
+        centre_angles_deg: validation.centre_angles_deg.clone(),
         images,
         sweeps,
         sweep_ghosts,
@@ -357,12 +472,115 @@ fn validate_table(
     })
 }
 
-/// `count` values spread evenly over `values` (all when fewer).
-fn spread(values: &[f64], count: usize) -> Vec<f64> {
-    if values.len() <= count {
-        return values.to_vec();
+
+/// One lens of `validate --lenses`.
+#[derive(serde::Serialize)]
+struct LensValidation {
+    lens: String,
+    ghosts: usize,
+    zones: usize,
+    fit_seconds: f64,
+    kilobytes_per_ghost: f64,
+    table: String,
+    summary: HeldOutSummary,
+}
+
+/// `flarefit validate --lenses A,B,...`: fits each lens with the preset, holds each table
+/// out against the tracer, and prints one row per lens.
+fn validate_lenses(arguments: &ValidateArguments) -> Result<()> {
+    let start = Instant::now();
+    let config = match arguments.preset {
+        Preset::Quick => FitConfig::quick_preset(),
+        Preset::Reference => FitConfig::default(),
+    };
+    std::fs::create_dir_all(&arguments.out)
+        .with_context(|| format!("creating `{}`", arguments.out.display()))?;
+    let mut rows = Vec::with_capacity(arguments.lenses.len());
+    for name in &arguments.lenses {
+        let lens = resolve_lens_argument(name)?;
+        let bar = progress_bar(arguments.quiet, &format!("fit {name}"));
+        let progress = crate::fitting::FitProgress {
+            ghosts: bar,
+            zones: indicatif::ProgressBar::hidden(),
+        };
+        let (table, report) = crate::fitting::fit_lens(
+            &lens.file,
+            lens.position.as_deref(),
+            &lens.system,
+            &config,
+            None,
+            &progress,
+        )?;
+        let path = arguments
+            .out
+            .join(format!("{}.fft", lens.system.name.replace('@', "-")));
+        let bytes = table.to_bytes()?;
+        write_file(
+            &arguments.out,
+            &format!("{}.fft", lens.system.name.replace('@', "-")),
+            &bytes,
+        )?;
+        let validation =
+            validate_held_out(&lens.system, &table, &held_out_validation_options(arguments))?;
+        say!(arguments, "\n== {name}: {} ghosts, fitted in {:.1} s ==", table.ghosts.len(), report.seconds);
+        print_held_out(arguments, name, &validation);
+        rows.push(LensValidation {
+            lens: name.clone(),
+            ghosts: table.ghosts.len(),
+            zones: table.header.zone_angles_deg.len(),
+            fit_seconds: report.seconds,
+            kilobytes_per_ghost: bytes.len() as f64 / 1000.0 / table.ghosts.len().max(1) as f64,
+            table: path.display().to_string(),
+            summary: validation.summary,
+        });
     }
-    (0..count)
-        .map(|i| values[i * (values.len() - 1) / (count.max(2) - 1)])
-        .collect()
+    say!(arguments, "\nheld-out summary ({:?} preset, pixels at {}x{}; the 90 % ghosts carry 90 % of each lens's traced energy):", arguments.preset, arguments.resolution[0], arguments.resolution[1]);
+    say!(
+        arguments,
+        "{:<24} {:>6} {:>7} {:>8} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10} {:>9} {:>12}",
+        "lens",
+        "ghosts",
+        "fit s",
+        "KB/ghost",
+        "90% set",
+        "RMSE px",
+        "p99 px",
+        "max px",
+        "validity",
+        "τ rel",
+        "ratio",
+        "energy OK"
+    );
+    for row in &rows {
+        let w = &row.summary.worst_bright;
+        say!(
+            arguments,
+            "{:<24} {:>6} {:>7.1} {:>8.1} {:>9} {:>9.3} {:>9.3} {:>9.3} {:>9.3}% {:>9.3}% {:>9.2} {:>11.1}%",
+            row.lens,
+            row.ghosts,
+            row.fit_seconds,
+            row.kilobytes_per_ghost,
+            row.summary.bright_ghosts.len(),
+            w.sensor_rmse_px,
+            w.sensor_p99_px,
+            w.sensor_max_px,
+            100.0 * w.validity_share,
+            100.0 * w.tau_relative_rmse,
+            w.between_over_centre,
+            100.0 * row.summary.energy_meeting.all
+        );
+    }
+    say!(arguments, "(RMSE … ratio: the worst of each lens's 90 % ghosts, between zone centres; validity: τ lost + spurious on the sensor; ratio: between-centre over at-centre RMSE; energy OK: share of the energy in ghosts meeting every target)");
+    let json = serde_json::to_string_pretty(&rows)?;
+    write_file(&arguments.out, "lenses.json", json.as_bytes())?;
+    if arguments.json {
+        println!("{json}");
+    }
+    say!(
+        arguments,
+        "wrote {} in {:.1} s",
+        arguments.out.display(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
 }

@@ -7,10 +7,9 @@
 
 use anyhow::Result;
 use flarefit_lenses::OpticalSystem;
-use flarefit_runtime::coefficient_interpolation::interpolate_coefficients;
-use flarefit_runtime::monomial_evaluation::{
-    evaluate_outputs, polynomial_inputs, EvaluationScratch,
-};
+use flarefit_runtime::coefficient_interpolation::interpolate_domain;
+use flarefit_runtime::monomial_evaluation::EvaluationScratch;
+use flarefit_runtime::zone_blend_evaluation::{evaluate_zone_blend, zone_terms};
 use flarefit_runtime::{GhostStructure, InterpolationMode, Light, PreparedLight};
 use flarefit_schemas::coefficient_table::{CoefficientTable, GhostTable};
 use flarefit_schemas::scene::SceneFile;
@@ -138,33 +137,29 @@ fn compare_ghost(
 ) -> GhostBudgetError {
     let (reference_structure, structure) =
         (GhostStructure::of(reference), GhostStructure::of(ghost));
-    let (mut reference_coefficients, mut coefficients) = (Vec::new(), Vec::new());
+    let (mut reference_terms, mut terms) = (Vec::new(), Vec::new());
     let mut scratch = EvaluationScratch::<f64>::default();
     let (mut sensor_sum, mut sensor_max, mut tau_sum, mut count) = (0.0, 0.0f64, 0.0, 0usize);
     let peak_tau = (reference.peak_tau as f64).max(f64::MIN_POSITIVE);
     let [a, b] = ghost.interfaces.map(|i| i as u64);
     for (angle_index, light) in lights.iter().enumerate() {
+        let domain = interpolate_domain(reference, &light.weights);
         for wavelength in 0..wavelengths {
-            interpolate_coefficients(
-                reference,
-                &light.weights,
-                wavelength,
-                &mut reference_coefficients,
-            );
-            interpolate_coefficients(ghost, &light.weights, wavelength, &mut coefficients);
+            zone_terms(reference, &light.weights, wavelength, &mut reference_terms);
+            zone_terms(ghost, &light.weights, wavelength, &mut terms);
             let samples_seed = sample_seed(seed, &[a, b, angle_index as u64, wavelength as u64]);
             for [x_p, y_p] in jittered_pupil_samples(pupil_samples_per_axis, samples_seed) {
-                let inputs = polynomial_inputs(x_p, y_p);
-                let truth = evaluate_outputs(
+                let entrance_mm = domain.denormalize(x_p, y_p);
+                let truth = evaluate_zone_blend(
                     &reference_structure,
-                    &reference_coefficients,
-                    inputs,
+                    &reference_terms,
+                    entrance_mm,
                     &mut scratch,
                 );
                 if !predicted_valid(&truth) {
                     continue;
                 }
-                let found = evaluate_outputs(&structure, &coefficients, inputs, &mut scratch);
+                let found = evaluate_zone_blend(&structure, &terms, entrance_mm, &mut scratch);
                 let sensor_px = (found[2] - truth[2]).hypot(found[3] - truth[3]) / pixel_mm;
                 sensor_sum += sensor_px * sensor_px;
                 sensor_max = sensor_max.max(sensor_px);

@@ -26,6 +26,19 @@ pub enum BlockSource<'a> {
     Stored(&'a GhostDataset),
 }
 
+/// A lit zone's domain grown by its own size on every side: where the neighbouring zone's
+/// sliver of the ghost is looked for.
+fn grown_window(domain: &SamplingDomain) -> SamplingDomain {
+    let width = domain.x_max_mm - domain.x_min_mm;
+    let height = domain.y_max_mm - domain.y_min_mm;
+    SamplingDomain {
+        x_min_mm: domain.x_min_mm - width,
+        x_max_mm: domain.x_max_mm + width,
+        y_min_mm: domain.y_min_mm - height,
+        y_max_mm: domain.y_max_mm + height,
+    }
+}
+
 impl<'a> BlockSource<'a> {
     /// A traced source: probes every zone's sampling domain (in parallel over zones).
     pub fn traced(
@@ -35,20 +48,36 @@ impl<'a> BlockSource<'a> {
         probe_grid: usize,
     ) -> BlockSource<'a> {
         let thetas_rad: Vec<f64> = zone_angles_deg.iter().map(|a| a.to_radians()).collect();
-        let middle = tracer.paths.len() / 2;
-        let probes: Vec<_> = thetas_rad
-            .par_iter()
-            .map(|&theta| {
-                probe_sampling_domain(
-                    std::slice::from_ref(&tracer.paths[middle]),
-                    theta,
-                    tracer.entrance_z_mm,
-                    tracer.front_semi_aperture_mm,
-                    tracer.sensor_half_mm,
-                    probe_grid,
-                )
-            })
+        let probe = |theta: f64, window: Option<SamplingDomain>| {
+            probe_sampling_domain(
+                &tracer.paths,
+                theta,
+                tracer.entrance_z_mm,
+                tracer.front_semi_aperture_mm,
+                tracer.front_surface_depth_mm,
+                tracer.sensor_half_mm,
+                probe_grid,
+                window,
+            )
+        };
+        let mut probes: Vec<_> = thetas_rad.par_iter().map(|&theta| probe(theta, None)).collect();
+        // A ghost that narrows to a sliver as it fades out can fall between the full probe's
+        // rays: probe an empty zone next to a lit one again, densely, around the lit zone's
+        // domain, forwards then backwards so a run of slivers is followed.
+        let zones = probes.len();
+        let order: Vec<(usize, usize)> = (1..zones)
+            .map(|z| (z, z - 1))
+            .chain((0..zones.saturating_sub(1)).rev().map(|z| (z, z + 1)))
             .collect();
+        for (zone, neighbour) in order {
+            if probes[zone].valid_probe_fraction > 0.0 || probes[neighbour].valid_probe_fraction == 0.0 {
+                continue;
+            }
+            let retry = probe(thetas_rad[zone], Some(grown_window(&probes[neighbour].domain)));
+            if retry.valid_probe_fraction > 0.0 {
+                probes[zone] = retry;
+            }
+        }
         let domains = probes.iter().map(|p| p.domain).collect();
         let probed_valid = probes
             .iter()
@@ -101,6 +130,32 @@ impl<'a> BlockSource<'a> {
                         .any(|s| crate::training::sample_classification::is_valid_class(s.class))
                 })
             }),
+        }
+    }
+
+    /// The block of `zone` at `wavelength` traced over `domain` instead of the zone's own;
+    /// `None` for stored training data (which holds each zone's own domain only).
+    pub fn block_on_domain(
+        &self,
+        zone: usize,
+        wavelength: usize,
+        domain: SamplingDomain,
+    ) -> Option<DatasetBlock> {
+        match self {
+            BlockSource::Traced {
+                tracer,
+                thetas_rad,
+                grid,
+                ..
+            } => Some(trace_zone_block(
+                tracer,
+                zone,
+                *thetas_rad.get(zone)?,
+                wavelength,
+                domain,
+                *grid,
+            )),
+            BlockSource::Stored(_) => None,
         }
     }
 

@@ -12,7 +12,7 @@ use rayon::prelude::*;
 use super::block_source::BlockSource;
 use super::deterministic_subsample::{derived_seed, subsample_indices};
 use super::output_systems::output_system;
-use super::zone_fit::{fit_zone, ZoneFit};
+use super::zone_fit::{fit_zone, fit_zone_continuation, ZoneFit};
 use crate::solver::{greedy_fit, GreedyConfig, Monomial, Parity, SystemFlag};
 
 /// Below this share of valid rays a zone is flagged (the "at least half").
@@ -232,6 +232,32 @@ pub fn fit_ghost(
             flags[zone] = ZoneFlag::UsedNeighbour {
                 zone: nearest as u16,
             };
+        }
+        // A zone next to a lit one is blended with it: give it the ghost's continued
+        // geometry over the lit zone's domain (τ stays 0).
+        let lit = |z: usize| fits[z].valid_fraction >= MIN_FITTED_VALID_FRACTION;
+        let continued: Vec<(usize, usize)> = (0..zone_count)
+            .filter(|&zone| !lit(zone))
+            .filter_map(|zone| match flags[zone] {
+                ZoneFlag::UsedNeighbour { zone: nearest }
+                    if (nearest as usize).abs_diff(zone) == 1 =>
+                {
+                    Some((zone, nearest as usize))
+                }
+                _ => None,
+            })
+            .collect();
+        let continuations = continued
+            .par_iter()
+            .map(|&(zone, nearest)| {
+                let domain = source.domain(nearest)?;
+                fit_zone_continuation(source, zone, domain, &sets, config, &solver)
+            })
+            .collect::<Result<Vec<_>>>()?;
+        for (&(zone, _), continuation) in continued.iter().zip(continuations) {
+            if let Some(coefficients) = continuation {
+                fits[zone].coefficients = coefficients;
+            }
         }
     }
     let flagged_zones = flags.iter().filter(|f| !matches!(f, ZoneFlag::Ok)).count();

@@ -4,7 +4,8 @@
 use anyhow::Result;
 use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 use flarefit_schemas::dataset::DatasetBlock;
-use flarefit_schemas::fit_config::FitConfig;
+use flarefit_schemas::coefficient_table::SamplingDomain;
+use flarefit_schemas::fit_config::{ClassWeights, FitConfig};
 
 use super::block_source::BlockSource;
 use super::output_systems::output_system;
@@ -115,3 +116,59 @@ pub fn fit_zone(
     }
     Ok(fit)
 }
+
+/// Every sample that has outputs weighs the same in a continuation fit: none of them
+/// reaches the sensor, and the unclipped outputs are the geometry to continue.
+const CONTINUATION_WEIGHTS: ClassWeights = ClassWeights {
+    interior: 1.0,
+    boundary: 1.0,
+    exterior: 1.0,
+    outside_range: 1.0,
+};
+
+/// The geometric continuation of a ghost into `zone`, where (almost) none of its rays reach
+/// the sensor: each output except τ fitted on the unclipped outputs of the zone's rays over
+/// `domain` (the neighbouring lit zone's), τ zero. The runtime blends a lit zone towards
+/// this one as the light turns; the ghost then fades out where the rays really go instead of
+/// staying frozen at the lit zone's geometry (heliar-tronnier's (4,2): 85 px halfway into
+/// its first empty zone). `None` when the rays cannot be retraced (stored training data) or
+/// too few have outputs.
+pub fn fit_zone_continuation(
+    source: &BlockSource<'_>,
+    zone: usize,
+    domain: SamplingDomain,
+    sets: &[Vec<Monomial>],
+    config: &FitConfig,
+    solver: &[GreedyConfig],
+) -> Result<Option<Vec<Vec<Vec<f64>>>>> {
+    let mut per_wavelength = Vec::with_capacity(config.wavelengths_nm.len());
+    for wavelength in 0..config.wavelengths_nm.len() {
+        let Some(block) = source.block_on_domain(zone, wavelength, domain) else {
+            return Ok(None);
+        };
+        let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
+        for (output, set) in sets.iter().enumerate() {
+            if output == TAU_OUTPUT {
+                per_output.push(vec![0.0; set.len()]);
+                continue;
+            }
+            let system = output_system(&block, output, &CONTINUATION_WEIGHTS, None);
+            if system.targets.len() < 4 * set.len().max(1) {
+                return Ok(None);
+            }
+            let result = fit_coefficients(std::slice::from_ref(&system), set, &solver[output])?;
+            let Some(coefficients) = result.coefficients.into_iter().next() else {
+                return Ok(None);
+            };
+            if coefficients.iter().any(|c| !c.is_finite()) {
+                return Ok(None);
+            }
+            per_output.push(coefficients);
+        }
+        per_wavelength.push(per_output);
+    }
+    Ok(Some(per_wavelength))
+}
+
+/// Storage index of τ among the outputs.
+const TAU_OUTPUT: usize = 4;

@@ -18,6 +18,10 @@ pub struct GhostTracer {
     pub entrance_z_mm: f64,
     /// Front clear semi-aperture, mm.
     pub front_semi_aperture_mm: f64,
+    /// Axial depth of the first surface within its clear aperture, mm: from the entrance
+    /// plane to the surface's farthest point (|sag at the rim|). A tilted ray entering
+    /// below the aperture can still reach the surface inside it.
+    pub front_surface_depth_mm: f64,
     /// Half width and half height of the sensor, mm.
     pub sensor_half_mm: [f64; 2],
 }
@@ -34,6 +38,9 @@ impl GhostTracer {
                 .collect(),
             entrance_z_mm: system.entrance_plane_z_mm(),
             front_semi_aperture_mm: system.interfaces[0].semi_aperture_mm,
+            front_surface_depth_mm: system
+                .sag_mm(0, system.interfaces[0].semi_aperture_mm)
+                .abs(),
             sensor_half_mm: [
                 0.5 * system.sensor_size_mm[0],
                 0.5 * system.sensor_size_mm[1],

@@ -18,19 +18,18 @@
 use anyhow::{bail, Result};
 use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::{Ghost, OpticalSystem, RayStatus};
-use flarefit_runtime::coefficient_interpolation::{interpolate_coefficients, interpolate_domain};
-use flarefit_runtime::monomial_evaluation::{
-    evaluate_outputs, polynomial_inputs, EvaluationScratch,
-};
+use flarefit_runtime::coefficient_interpolation::interpolate_domain;
+use flarefit_runtime::monomial_evaluation::EvaluationScratch;
+use flarefit_runtime::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, ZoneTerm};
 use flarefit_runtime::{GhostStructure, InterpolationMode, Light, PreparedLight, SensorMapping};
 use flarefit_schemas::coefficient_table::{CoefficientTable, GhostTable};
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::held_out_sampling::{jittered_pupil_samples, sample_seed};
+use super::held_out_sampling::{jittered_pupil_samples, ring_pupil_samples, sample_seed};
 pub use super::output_error_statistics::OutputErrorStatistics;
 use super::validity_agreement::{predicted_valid, ValidityCounts};
-use crate::training::sample_classification::is_valid_class;
+use crate::training::sample_classification::{is_valid_class, SENSOR_MARGIN};
 use crate::training::{classify_trace, GhostTracer};
 
 /// What to hold out and at which image size to express pixel errors.
@@ -70,7 +69,77 @@ pub struct GhostHeldOutError {
     pub per_angle: Vec<(f64, OutputErrorStatistics)>,
     /// The raw validity counts behind the two rates.
     pub validity: ValidityCounts,
+    /// Validity on the sensor, as shares of the ghost's traced τ: light lost (traced on the
+    /// sensor, not drawn, inside the domain or outside it) and light added (drawn where the
+    /// tracer clips).
+    pub sensor_validity: SensorValidity,
+    /// The held-out ray with the largest sensor error, to reproduce with `flarefit trace`.
+    pub worst_ray: Option<WorstRay>,
 }
+
+/// Validity counted where it shows: on the sensor, weighted by τ.
+///
+/// Held-out rays cover the blended domain and a ring around it
+/// ([`DOMAIN_RING_SCALE`] times its size); a ray in the ring is never drawn, so light the
+/// tracer delivers there counts as lost. Each ray weighs τ × its cell's entrance-plane
+/// area (mm²), so the shares are shares of flux.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct SensorValidity {
+    /// Traced flux on the sensor (within its margin), Σ τ · area over angles and
+    /// wavelengths, mm², divided by the number of (angle, wavelength) pairs: the mean flux
+    /// per light of unit irradiance.
+    pub traced_flux_mm2: f64,
+    /// Share of the traced flux the runtime does not draw.
+    pub lost_share: f64,
+    /// Of that share, the part outside the blended domain (the runtime's ray grid never
+    /// reaches it).
+    pub lost_outside_domain_share: f64,
+    /// Drawn flux (predicted τ) landing on the sensor where the tracer clips, as a share of
+    /// the traced flux.
+    pub spurious_share: f64,
+}
+
+impl SensorValidity {
+    /// Lost plus spurious: the validity disagreement on the sensor.
+    pub fn disagreement_share(&self) -> f64 {
+        self.lost_share + self.spurious_share
+    }
+}
+
+/// One held-out ray, as `flarefit trace` takes it.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WorstRay {
+    /// Incidence angle, degrees.
+    pub angle_deg: f64,
+    /// Wavelength, nm.
+    pub wavelength_nm: f64,
+    /// Ray origin on the entrance plane (x, y, z), mm, lens frame.
+    pub origin_mm: [f64; 3],
+    /// Beam direction (0, sin θ, cos θ).
+    pub direction: [f64; 3],
+    /// Sensor position error, pixels.
+    pub sensor_error_px: f64,
+    /// Predicted sensor position, mm.
+    pub predicted_sensor_mm: [f64; 2],
+    /// Traced sensor position, mm.
+    pub traced_sensor_mm: [f64; 2],
+}
+
+impl WorstRay {
+    /// The `flarefit trace` command line that reproduces this ray on `lens` for `ghost`.
+    pub fn trace_command(&self, lens: &str, ghost: (usize, usize)) -> String {
+        let [x, y, z] = self.origin_mm;
+        let [dx, dy, dz] = self.direction;
+        format!(
+            "flarefit trace {lens} --ghost {},{} --wavelength {} --origin {x:.6},{y:.6},{z:.6} --direction {dx:.9},{dy:.9},{dz:.9}",
+            ghost.0, ghost.1, self.wavelength_nm
+        )
+    }
+}
+
+/// The ring of held-out rays around the blended domain reaches this multiple of the
+/// domain's half size (normalized coordinates in [−1.25, 1.25]²).
+pub const DOMAIN_RING_SCALE: f64 = 1.25;
 
 /// Measures every ghost of `table` against the exact tracer of `system`, with linear zone
 /// blending (the runtime's default).
@@ -173,40 +242,68 @@ fn measure_ghost(
     let [a, b] = ghost.interfaces.map(|i| i as usize);
     let tracer = GhostTracer::new(system, Ghost { a, b }, wavelengths);
     let structure = GhostStructure::of(ghost);
-    let mut coefficients: Vec<f64> = Vec::new();
+    let mut terms: Vec<ZoneTerm<f64>> = Vec::new();
     let mut scratch = EvaluationScratch::<f64>::default();
     let mut all: Vec<RayErrors> = Vec::new();
     let mut validity = ValidityCounts::default();
     let mut per_angle = Vec::with_capacity(lights.len());
     let mut traced_peak_tau: f64 = 0.0;
+    let mut flux = FluxTally::default();
+    let mut worst_ray: Option<WorstRay> = None;
+    let n = options.pupil_samples_per_axis;
     for (angle_index, (light, &angle_deg)) in lights.iter().zip(&options.angles_deg).enumerate() {
         let theta = angle_deg.to_radians();
         let domain = interpolate_domain(ghost, &light.weights);
+        let half_area_mm2 = 0.25
+            * (domain.x_max_mm - domain.x_min_mm) as f64
+            * (domain.y_max_mm - domain.y_min_mm) as f64;
         let mut angle_sensor_px = Vec::new();
         for (wavelength, path) in tracer.paths.iter().enumerate() {
-            interpolate_coefficients(ghost, &light.weights, wavelength, &mut coefficients);
+            zone_terms(ghost, &light.weights, wavelength, &mut terms);
             let seed = sample_seed(
                 options.seed,
                 &[a as u64, b as u64, angle_index as u64, wavelength as u64],
             );
-            for [x_p, y_p] in jittered_pupil_samples(options.pupil_samples_per_axis, seed) {
-                let predicted = evaluate_outputs(
-                    &structure,
-                    &coefficients,
-                    polynomial_inputs(x_p, y_p),
-                    &mut scratch,
-                );
+            let inside = jittered_pupil_samples(n, seed);
+            let ring = ring_pupil_samples(n, DOMAIN_RING_SCALE, seed ^ 0x5249_4E47);
+            let inside_area = half_area_mm2 * (2.0 / n as f64).powi(2);
+            let ring_area = half_area_mm2 * (2.0 * DOMAIN_RING_SCALE / ring.per_axis as f64).powi(2);
+            for [x_p, y_p] in ring.samples {
                 let [x_mm, y_mm] = domain.denormalize(x_p, y_p);
+                let trace = path.trace(beam_ray(theta, tracer.entrance_z_mm, x_mm, y_mm));
+                if let Some(outputs) = trace.outputs {
+                    if is_valid_class(classify_trace(&trace, tracer.sensor_half_mm)) {
+                        flux.traced += outputs.transmittance * ring_area;
+                        flux.lost_outside += outputs.transmittance * ring_area;
+                    }
+                }
+            }
+            for [x_p, y_p] in inside {
+                let [x_mm, y_mm] = domain.denormalize(x_p, y_p);
+                let predicted = evaluate_zone_blend(&structure, &terms, [x_mm, y_mm], &mut scratch);
                 let trace = path.trace(beam_ray(theta, tracer.entrance_z_mm, x_mm, y_mm));
                 let traced_valid = trace.status == RayStatus::ReachedSensor;
                 let drawn = predicted_valid(&predicted);
                 validity.add(drawn, traced_valid);
+                let predicted_on_sensor = predicted[2].abs()
+                    <= SENSOR_MARGIN * tracer.sensor_half_mm[0]
+                    && predicted[3].abs() <= SENSOR_MARGIN * tracer.sensor_half_mm[1];
+                if drawn && !traced_valid && predicted_on_sensor && predicted[4].is_finite() {
+                    flux.spurious += predicted[4].max(0.0) * inside_area;
+                }
                 let Some(outputs) = trace.outputs else {
                     continue;
                 };
+                let on_sensor = is_valid_class(classify_trace(&trace, tracer.sensor_half_mm));
+                if on_sensor {
+                    flux.traced += outputs.transmittance * inside_area;
+                    if !drawn {
+                        flux.lost_inside += outputs.transmittance * inside_area;
+                    }
+                }
                 // Output errors are over the rays the runtime draws and the tracer lights;
                 // a ray only one of them counts is a validity disagreement, reported above.
-                if !drawn || !is_valid_class(classify_trace(&trace, tracer.sensor_half_mm)) {
+                if !drawn || !on_sensor {
                     continue;
                 }
                 traced_peak_tau = traced_peak_tau.max(outputs.transmittance);
@@ -218,12 +315,32 @@ fn measure_ghost(
                     tau: (predicted[4] - outputs.transmittance).abs(),
                     rho: (predicted[5] - outputs.relative_radius).abs(),
                 };
-                angle_sensor_px.push(errors.sensor_mm / mm_per_pixel);
+                let error_px = errors.sensor_mm / mm_per_pixel;
+                if worst_ray.is_none_or(|w| !(error_px <= w.sensor_error_px)) {
+                    worst_ray = Some(WorstRay {
+                        angle_deg,
+                        wavelength_nm: wavelengths[wavelength],
+                        origin_mm: [x_mm, y_mm, tracer.entrance_z_mm],
+                        direction: [0.0, theta.sin(), theta.cos()],
+                        sensor_error_px: error_px,
+                        predicted_sensor_mm: [predicted[2], predicted[3]],
+                        traced_sensor_mm: outputs.sensor_mm,
+                    });
+                }
+                angle_sensor_px.push(error_px);
                 all.push(errors);
             }
         }
         per_angle.push((angle_deg, OutputErrorStatistics::of(&angle_sensor_px)));
     }
+    let pairs = (lights.len() * tracer.paths.len()).max(1) as f64;
+    let share = |value: f64| if flux.traced > 0.0 { value / flux.traced } else { 0.0 };
+    let sensor_validity = SensorValidity {
+        traced_flux_mm2: flux.traced / pairs,
+        lost_share: share(flux.lost_inside + flux.lost_outside),
+        lost_outside_domain_share: share(flux.lost_outside),
+        spurious_share: share(flux.spurious),
+    };
     let peak_tau = if ghost.peak_tau.is_finite() && ghost.peak_tau > 0.0 {
         ghost.peak_tau as f64
     } else {
@@ -248,5 +365,16 @@ fn measure_ghost(
         predicted_invalid_traced_valid: validity.predicted_invalid_traced_valid_rate(),
         per_angle,
         validity,
+        sensor_validity,
+        worst_ray,
     }
+}
+
+/// Flux sums of one ghost (Σ τ · entrance area, mm²).
+#[derive(Default)]
+struct FluxTally {
+    traced: f64,
+    lost_inside: f64,
+    lost_outside: f64,
+    spurious: f64,
 }

@@ -84,6 +84,38 @@ pub fn jittered_pupil_samples(n: usize, seed: u64) -> Vec<[f64; 2]> {
     samples
 }
 
+/// Jittered normalized positions in the ring between the unit square and the square
+/// [−scale, scale]²: the cells of an m × m partition of the larger square (m = ⌈n · scale⌉,
+/// so cells are about as large as those of [`jittered_pupil_samples`]) that lie outside
+/// (−1, 1)², one jittered point each.
+pub struct RingSamples {
+    /// Cells per axis of the partition of [−scale, scale]².
+    pub per_axis: usize,
+    /// The samples, row-major.
+    pub samples: Vec<[f64; 2]>,
+}
+
+/// See [`RingSamples`].
+pub fn ring_pupil_samples(n: usize, scale: f64, seed: u64) -> RingSamples {
+    let m = ((n.max(1) as f64 * scale).ceil() as usize).max(1);
+    let mut generator = SplitMix64::new(seed);
+    let cell = 2.0 * scale / m as f64;
+    let mut samples = Vec::new();
+    for row in 0..m {
+        for column in 0..m {
+            let x = -scale + cell * (column as f64 + generator.next_unit());
+            let y = -scale + cell * (row as f64 + generator.next_unit());
+            if x.abs() >= 1.0 || y.abs() >= 1.0 {
+                samples.push([x, y]);
+            }
+        }
+    }
+    RingSamples {
+        per_axis: m,
+        samples,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -104,6 +136,19 @@ mod tests {
         assert!(angles.contains(&5.0) && angles.contains(&35.0));
         assert_eq!(angles, held_out_angles_deg(&zones, 20, 7));
         assert_ne!(angles, held_out_angles_deg(&zones, 20, 8));
+    }
+
+    #[test]
+    fn ring_samples_lie_outside_the_domain_and_inside_the_scaled_square() {
+        let ring = ring_pupil_samples(24, 1.25, 5);
+        assert_eq!(ring.per_axis, 30);
+        assert!(!ring.samples.is_empty());
+        for [x, y] in &ring.samples {
+            assert!(x.abs().max(y.abs()) >= 1.0 && x.abs().max(y.abs()) <= 1.25);
+        }
+        // The ring's share of the cells is about its share of the area, 1 − 1/1.25².
+        let share = ring.samples.len() as f64 / (30 * 30) as f64;
+        assert!((share - (1.0 - 1.0 / 1.5625)).abs() < 0.05, "{share}");
     }
 
     #[test]

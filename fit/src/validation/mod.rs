@@ -6,6 +6,8 @@ pub mod finite_checks;
 pub mod ghost_subset_fit;
 pub mod held_out_error;
 pub mod held_out_sampling;
+pub mod held_out_summary;
+pub mod held_out_validation;
 pub mod image_comparison;
 pub mod output_error_statistics;
 pub mod pareto_front;

@@ -36,10 +36,9 @@ use anyhow::Result;
 use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::library::library_names;
 use flarefit_lenses::{Ghost, PreparedPath, RayPath, RayStatus};
-use flarefit_runtime::coefficient_interpolation::{interpolate_coefficients, interpolate_domain};
-use flarefit_runtime::monomial_evaluation::{
-    evaluate_outputs, polynomial_inputs, EvaluationScratch,
-};
+use flarefit_runtime::coefficient_interpolation::interpolate_domain;
+use flarefit_runtime::monomial_evaluation::EvaluationScratch;
+use flarefit_runtime::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, ZoneTerm};
 use flarefit_runtime::precision_bound::f32_error_bound;
 use flarefit_runtime::{
     evaluate_ray_grids, rasterize_ray_grids, FlareTable, GhostStructure, HdrImage,
@@ -267,7 +266,7 @@ pub fn aperture_edges(lens: &ResolvedLens, table: &CoefficientTable) -> Result<S
         .collect();
     let (mut disagreements, mut near_edge, mut rays, mut non_finite) =
         (0usize, 0usize, 0usize, 0usize);
-    let mut coefficients: Vec<f64> = Vec::new();
+    let mut terms: Vec<ZoneTerm<f64>> = Vec::new();
     let mut scratch = EvaluationScratch::<f64>::default();
     for ghost in &table.ghosts {
         let structure = GhostStructure::of(ghost);
@@ -281,16 +280,11 @@ pub fn aperture_edges(lens: &ResolvedLens, table: &CoefficientTable) -> Result<S
             )?;
             let domain = interpolate_domain(ghost, &light.weights);
             for (w, path) in tracer.paths.iter().enumerate() {
-                interpolate_coefficients(ghost, &light.weights, w, &mut coefficients);
+                zone_terms(ghost, &light.weights, w, &mut terms);
                 for [x_p, y_p] in jittered_pupil_samples(options.pupil_samples_per_axis, 3) {
-                    let p = evaluate_outputs(
-                        &structure,
-                        &coefficients,
-                        polynomial_inputs(x_p, y_p),
-                        &mut scratch,
-                    );
-                    non_finite += p.iter().filter(|v| !v.is_finite()).count();
                     let [x, y] = domain.denormalize(x_p, y_p);
+                    let p = evaluate_zone_blend(&structure, &terms, [x, y], &mut scratch);
+                    non_finite += p.iter().filter(|v| !v.is_finite()).count();
                     let trace =
                         path.trace(beam_ray(angle.to_radians(), tracer.entrance_z_mm, x, y));
                     rays += 1;

@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use super::evaluation_timing::EvaluationTiming;
 use super::held_out_error::GhostHeldOutError;
+use super::held_out_summary::HeldOutSummary;
 use super::image_comparison::ImageDifference;
 use super::stress_cases::StressOutcome;
 use super::term_zone_sweep::{SweepKind, SweepPoint};
@@ -53,6 +54,11 @@ pub struct ValidationReport {
     pub pupil_samples_per_axis: usize,
     /// Per ghost, brightest first.
     pub ghosts: Vec<GhostEntry>,
+    /// The held-out headline: energy in ghosts meeting each target, worst bright ghost,
+    /// between-centre against at-centre error.
+    pub summary: Option<HeldOutSummary>,
+    /// The zone centres measured for the between/centre ratio, degrees.
+    pub centre_angles_deg: Vec<f64>,
     /// Image-level comparison per angle.
     pub images: Vec<ImageEntry>,
     /// The term and zone sweeps.
@@ -110,8 +116,11 @@ impl ValidationReport {
     }
 
     fn write_summary(&self, md: &mut String) {
-        let _ = writeln!(md, "Held out: {} angles between the {} zone centres ({}), {}² jittered pupil samples per ghost, angle and wavelength. Pixels are at {}×{} ({:.4} mm/px). Predictions are the runtime's zone blend (linear) and evaluator (f64); truth is the exact tracer.\n",
+        let _ = writeln!(md, "Held out: {} angles between the {} zone centres ({}), {}² jittered pupil samples per ghost, angle and wavelength, plus a ring out to 1.25× the blended domain (light there is never drawn). Pixels are at {}×{} ({:.4} mm/px). Predictions are the runtime's zone blend (linear) and evaluator (f64); truth is the exact tracer.\n",
             self.held_out_angles_deg.len(), self.zone_angles_deg.len(), list(&self.held_out_angles_deg), self.pupil_samples_per_axis, self.resolution[0], self.resolution[1], self.mm_per_pixel);
+        if let Some(summary) = &self.summary {
+            write_headline(md, summary, self.centre_angles_deg.len());
+        }
         let poor: Vec<String> = self
             .ghosts
             .iter()
@@ -147,10 +156,10 @@ impl ValidationReport {
 
     fn write_ghosts(&self, md: &mut String) {
         let _ = writeln!(md, "## Per ghost (brightest first)\n");
-        let _ = writeln!(md, "| ghost | energy rank | rays | sensor RMSE mm | sensor RMSE px | p99 px | max px | aperture RMSE | τ rel RMSE | τ rel p99 | ρ RMSE | pred. valid, traced clipped | pred. invalid, traced valid | worst angle |");
+        let _ = writeln!(md, "| ghost | energy rank | rays | sensor RMSE mm | sensor RMSE px | p99 px | max px | aperture RMSE | τ rel RMSE | τ rel p99 | ρ RMSE | pred. valid, traced clipped | pred. invalid, traced valid | on-sensor τ lost | on-sensor τ spurious | worst angle |");
         let _ = writeln!(
             md,
-            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
         );
         for g in &self.ghosts {
             let e = &g.error;
@@ -166,8 +175,31 @@ impl ValidationReport {
             } else {
                 ""
             };
-            let _ = writeln!(md, "| ({},{}){mark} | {:.3e} | {} | {:.3e} | {:.3} | {:.3} | {:.3} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.2} % | {:.2} % | {worst} |",
-                e.ghost.0, e.ghost.1, g.energy_rank, e.sensor_mm.samples, e.sensor_mm.rmse, e.sensor_px.rmse, e.sensor_px.p99, e.sensor_px.max, e.aperture.rmse, e.tau_relative.rmse, e.tau_relative.p99, e.rho.rmse, 100.0 * e.predicted_valid_traced_clipped, 100.0 * e.predicted_invalid_traced_valid);
+            let _ = writeln!(md, "| ({},{}){mark} | {:.3e} | {} | {:.3e} | {:.3} | {:.3} | {:.3} | {:.3e} | {:.3e} | {:.3e} | {:.3e} | {:.2} % | {:.2} % | {:.3} % | {:.3} % | {worst} |",
+                e.ghost.0, e.ghost.1, g.energy_rank, e.sensor_mm.samples, e.sensor_mm.rmse, e.sensor_px.rmse, e.sensor_px.p99, e.sensor_px.max, e.aperture.rmse, e.tau_relative.rmse, e.tau_relative.p99, e.rho.rmse, 100.0 * e.predicted_valid_traced_clipped, 100.0 * e.predicted_invalid_traced_valid, 100.0 * e.sensor_validity.lost_share, 100.0 * e.sensor_validity.spurious_share);
+        }
+        let worst_rays: Vec<String> = self
+            .ghosts
+            .iter()
+            .filter_map(|g| {
+                let w = g.error.worst_ray?;
+                Some(format!(
+                    "- ({},{}) {:.3} px at {:.3}°, {} nm: `{}`",
+                    g.error.ghost.0,
+                    g.error.ghost.1,
+                    w.sensor_error_px,
+                    w.angle_deg,
+                    w.wavelength_nm,
+                    w.trace_command(&self.lens, g.error.ghost)
+                ))
+            })
+            .collect();
+        if !worst_rays.is_empty() {
+            let _ = writeln!(
+                md,
+                "\nWorst held-out ray per ghost (reproduce it with the command shown):\n\n{}",
+                worst_rays.join("\n")
+            );
         }
         let _ = writeln!(
             md,
@@ -223,6 +255,27 @@ impl ValidationReport {
         }
         let _ = writeln!(md, "\nPlot: `error_vs_runtime.svg`.\n");
     }
+}
+
+/// Appends the headline: energy in ghosts meeting each target.
+pub fn write_headline(md: &mut String, summary: &HeldOutSummary, centre_angles: usize) {
+    let t = &summary.targets;
+    let e = &summary.energy_meeting;
+    let w = &summary.worst_bright;
+    let _ = writeln!(md, "## Headline\n");
+    let _ = writeln!(md, "{} ghosts carry 90 % of the traced energy on the sensor; they {} every target. Energy-weighted median sensor RMSE {:.3} px.\n",
+        summary.bright_ghosts.len(), if summary.bright_ghosts_meet_all { "meet" } else { "do not all meet" }, summary.energy_weighted_median_rmse_px);
+    let _ = writeln!(md, "| target | bound | share of energy in ghosts meeting it | worst of the 90 % ghosts |");
+    let _ = writeln!(md, "|---|---|---|---|");
+    let _ = writeln!(md, "| sensor RMSE | ≤ {} px | {:.1} % | {:.3} px |", t.sensor_rmse_px, 100.0 * e.sensor_rmse, w.sensor_rmse_px);
+    let _ = writeln!(md, "| sensor p99 | ≤ {} px | {:.1} % | {:.3} px |", t.sensor_p99_px, 100.0 * e.sensor_p99, w.sensor_p99_px);
+    let _ = writeln!(md, "| sensor max | ≤ {} px | {:.1} % | {:.3} px |", t.sensor_max_px, 100.0 * e.sensor_max, w.sensor_max_px);
+    let _ = writeln!(md, "| validity on the sensor (τ lost + spurious) | ≤ {} % | {:.1} % | {:.3} % |", 100.0 * t.validity_share, 100.0 * e.validity, 100.0 * w.validity_share);
+    let _ = writeln!(md, "| τ RMSE / peak τ | ≤ {} % | {:.1} % | {:.3} % |", 100.0 * t.tau_relative_rmse, 100.0 * e.tau, 100.0 * w.tau_relative_rmse);
+    if centre_angles > 0 {
+        let _ = writeln!(md, "| between-centre RMSE / at-centre RMSE ({centre_angles} centres) | ≤ {} | {:.1} % | {:.2} |", t.between_over_centre, 100.0 * e.between_over_centre, w.between_over_centre);
+    }
+    let _ = writeln!(md, "| every target | | {:.1} % | |\n", 100.0 * e.all);
 }
 
 /// Appends the stress suite's table.

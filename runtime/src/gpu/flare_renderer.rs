@@ -341,8 +341,9 @@ impl GpuFlareRenderer {
                         &t.ghost_words,
                         &t.monomials,
                         &t.term_monomials,
-                        &blended,
+                        &t.coefficients,
                         &rays,
+                        &t.domains,
                     ],
                 ),
                 quad_group: group(
