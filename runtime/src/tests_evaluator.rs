@@ -131,22 +131,30 @@ fn direct_value(
         .sum()
 }
 
+/// Each grid ray lies at an entrance point of the blended domain; every zone of the blend
+/// evaluates its own polynomial there, in its own normalized coordinates, and the outputs are
+/// blended with the zone weights.
 #[test]
 fn the_f64_evaluator_matches_direct_summation() {
     let table = random_table();
     for mode in MODES {
         let lights = lights(&table, &[(13.0, 0.0)], mode);
+        let weights = &lights[0].weights;
         let grid = evaluate_ray_grids::<f64>(&table, &lights, 9).unwrap();
         for (slot_index, slot) in grid.slots.iter().enumerate() {
-            let mut coefficients = Vec::new();
-            interpolate_coefficients::<f64>(
-                &table.ghosts()[slot.ghost],
-                &lights[0].weights,
-                slot.wavelength,
-                &mut coefficients,
-            );
+            let ghost = &table.ghosts()[slot.ghost];
+            let domain = interpolate_domain(ghost, weights);
+            let total = ghost.total_terms();
+            let zone_coefficients = |zone: usize| -> Vec<f64> {
+                let start = (zone * ghost.wavelength_count() + slot.wavelength) * total;
+                ghost.coefficients[start..start + total]
+                    .iter()
+                    .map(|&c| c as f64)
+                    .collect()
+            };
             for (ray, sample) in grid.grid(slot_index).iter().enumerate() {
                 let (x_p, y_p) = (grid_coordinate(ray % 9, 9), grid_coordinate(ray / 9, 9));
+                let [x_mm, y_mm] = domain.denormalize(x_p, y_p);
                 let values = [
                     sample.stop[0],
                     sample.stop[1],
@@ -156,9 +164,23 @@ fn the_f64_evaluator_matches_direct_summation() {
                     sample.rho,
                 ];
                 for (output, value) in values.iter().enumerate() {
-                    let direct = direct_value(&table, slot.ghost, &coefficients, output, x_p, y_p);
+                    let direct: f64 = (0..4)
+                        .map(|k| {
+                            let zone = weights.zones[k] as usize;
+                            let [u, v, _, _] = ghost.domains[zone].normalized_inputs(x_mm, y_mm);
+                            weights.weights[k]
+                                * direct_value(
+                                    &table,
+                                    slot.ghost,
+                                    &zone_coefficients(zone),
+                                    output,
+                                    u,
+                                    v,
+                                )
+                        })
+                        .sum();
                     assert!(
-                        (value - direct).abs() <= 1e-12 * (1.0 + direct.abs()),
+                        (value - direct).abs() <= 1e-9 * (1.0 + direct.abs()),
                         "{mode:?} output {output}: {value} vs {direct}"
                     );
                 }

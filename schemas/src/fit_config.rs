@@ -112,7 +112,7 @@ pub struct SearchConfig {
 impl Default for SearchConfig {
     fn default() -> Self {
         SearchConfig {
-            max_terms: 8,
+            max_terms: 12,
             max_exponent: 5,
             stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 5e-3, 1e-2],
             accept_margin: 1e-3,

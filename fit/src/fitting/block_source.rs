@@ -5,6 +5,7 @@ use flarefit_schemas::coefficient_table::SamplingDomain;
 use flarefit_schemas::dataset::{DatasetBlock, GhostDataset};
 use rayon::prelude::*;
 
+use crate::training::sampling_domain_probe::ProbedDomain;
 use crate::training::{probe_sampling_domain, trace_zone_block, GhostTracer};
 
 /// The training blocks of one ghost.
@@ -24,6 +25,34 @@ pub enum BlockSource<'a> {
     },
     /// Read back from `flarefit dataset` output.
     Stored(&'a GhostDataset),
+}
+
+/// Each lit zone's domain grown to the bounding box of its own and its lit neighbours'
+/// probed domains. Between two zone centres the runtime evaluates both zones' polynomials
+/// at the entrance points where the ghost lies at that angle, which lie between the two
+/// zones' regions: each zone's polynomials must hold there too, not only on its own
+/// region (with 2° zones heliar-tronnier's (3,1) ghost moves half its size from one zone to
+/// the next). Empty zones keep their probe's full-aperture domain.
+fn domains_covering_neighbours(probes: &[ProbedDomain]) -> Vec<SamplingDomain> {
+    let lit = |z: usize| probes[z].valid_probe_fraction > 0.0;
+    (0..probes.len())
+        .map(|zone| {
+            let mut domain = probes[zone].domain;
+            if !lit(zone) {
+                return domain;
+            }
+            for neighbour in [zone.wrapping_sub(1), zone + 1] {
+                if neighbour < probes.len() && lit(neighbour) {
+                    let other = probes[neighbour].domain;
+                    domain.x_min_mm = domain.x_min_mm.min(other.x_min_mm);
+                    domain.x_max_mm = domain.x_max_mm.max(other.x_max_mm);
+                    domain.y_min_mm = domain.y_min_mm.min(other.y_min_mm);
+                    domain.y_max_mm = domain.y_max_mm.max(other.y_max_mm);
+                }
+            }
+            domain
+        })
+        .collect()
 }
 
 /// A lit zone's domain grown by its own size on every side: where the neighbouring zone's
@@ -78,7 +107,7 @@ impl<'a> BlockSource<'a> {
                 probes[zone] = retry;
             }
         }
-        let domains = probes.iter().map(|p| p.domain).collect();
+        let domains = domains_covering_neighbours(&probes);
         let probed_valid = probes
             .iter()
             .map(|p| p.valid_probe_fraction > 0.0)

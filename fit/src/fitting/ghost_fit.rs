@@ -233,8 +233,9 @@ pub fn fit_ghost(
                 zone: nearest as u16,
             };
         }
-        // A zone next to a lit one is blended with it: give it the ghost's continued
-        // geometry over the lit zone's domain (τ stays 0).
+        // A zone next to a lit one is blended with it: give it the ghost's continued rays
+        // over the lit zone's domain, τ included; its ρ and stop outputs then clip them
+        // where the tracer does, instead of dimming the whole ghost.
         let lit = |z: usize| fits[z].valid_fraction >= MIN_FITTED_VALID_FRACTION;
         let continued: Vec<(usize, usize)> = (0..zone_count)
             .filter(|&zone| !lit(zone))
@@ -254,9 +255,29 @@ pub fn fit_ghost(
                 fit_zone_continuation(source, zone, domain, &sets, config, &solver)
             })
             .collect::<Result<Vec<_>>>()?;
+        let mut continued_zones = Vec::new();
         for (&(zone, _), continuation) in continued.iter().zip(continuations) {
             if let Some(coefficients) = continuation {
                 fits[zone].coefficients = coefficients;
+                continued_zones.push(zone);
+            }
+        }
+        // Zones further out take the continued geometry with τ = 0: between them and the
+        // continued zone the ghost stays where its rays go, and dark.
+        for zone in 0..zone_count {
+            let ZoneFlag::UsedNeighbour { zone: nearest } = flags[zone] else {
+                continue;
+            };
+            let nearest = nearest as usize;
+            if nearest.abs_diff(zone) < 2 {
+                continue;
+            }
+            let continued_zone = if zone > nearest { nearest + 1 } else { nearest - 1 };
+            if continued_zones.contains(&continued_zone) {
+                fits[zone].coefficients = fits[continued_zone].coefficients.clone();
+                for per_output in &mut fits[zone].coefficients {
+                    per_output[TAU_OUTPUT].iter_mut().for_each(|c| *c = 0.0);
+                }
             }
         }
     }

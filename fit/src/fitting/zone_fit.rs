@@ -126,12 +126,12 @@ const CONTINUATION_WEIGHTS: ClassWeights = ClassWeights {
     outside_range: 1.0,
 };
 
-/// The geometric continuation of a ghost into `zone`, where (almost) none of its rays reach
-/// the sensor: each output except τ fitted on the unclipped outputs of the zone's rays over
-/// `domain` (the neighbouring lit zone's), τ zero. The runtime blends a lit zone towards
-/// this one as the light turns; the ghost then fades out where the rays really go instead of
-/// staying frozen at the lit zone's geometry (heliar-tronnier's (4,2): 85 px halfway into
-/// its first empty zone). `None` when the rays cannot be retraced (stored training data) or
+/// The continuation of a ghost into `zone`, where (almost) none of its rays reach the
+/// sensor: every output fitted on the unclipped outputs of the zone's rays over `domain`
+/// (the neighbouring lit zone's). The runtime blends a lit zone towards this one as the
+/// light turns; the ghost's rays then go where they really go and are clipped by the
+/// blended ρ and stop outputs, instead of staying frozen at the lit zone's geometry
+/// (heliar-tronnier's (4,2): 85 px halfway into its first empty zone) and dimming. `None` when the rays cannot be retraced (stored training data) or
 /// too few have outputs.
 pub fn fit_zone_continuation(
     source: &BlockSource<'_>,
@@ -148,10 +148,6 @@ pub fn fit_zone_continuation(
         };
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
-            if output == TAU_OUTPUT {
-                per_output.push(vec![0.0; set.len()]);
-                continue;
-            }
             let system = output_system(&block, output, &CONTINUATION_WEIGHTS, None);
             if system.targets.len() < 4 * set.len().max(1) {
                 return Ok(None);
@@ -169,6 +165,3 @@ pub fn fit_zone_continuation(
     }
     Ok(Some(per_wavelength))
 }
-
-/// Storage index of τ among the outputs.
-const TAU_OUTPUT: usize = 4;
