@@ -10,7 +10,7 @@ use crate::error_analysis::ErrorAnalysisOptions;
 use crate::geometry::Vec3;
 use crate::io::truth::{TruthPoseReader, TRUTH_POSES_FILE};
 use crate::locate::{Method, TrackerSettings};
-use crate::pipeline::{for_each_estimate, locate_run};
+use crate::pipeline::{for_each_estimate, locate_run, LocateSummary};
 use crate::plot::trajectory::TrajectoryPicture;
 use crate::plot::{save_canvas, ImageFormat};
 use crate::simulate::{write_simulated_run, SimulationConfig};
@@ -27,23 +27,28 @@ pub fn simulate(config: &SimulationConfig, out: &Path) -> Result<String> {
     ))
 }
 
-/// `barytrack locate`; with `stats` the timing and memory line is appended.
+/// `barytrack locate`; with `stats` the timing and memory line is appended;
+/// with `strict` the first inconsistent frame stops it.
 pub fn locate(
     run: &Path,
     method: Method,
     settings: TrackerSettings,
     out: &Path,
     stats: bool,
+    strict: bool,
 ) -> Result<String> {
     let start = Instant::now();
-    let summary = locate_run(run, method, settings, out)?;
+    let summary = locate_run(run, method, settings, out, strict)?;
     let seconds = start.elapsed().as_secs_f64();
     let mut text = format!(
-        "{method}: {} frames, {} foods located, {} reference switches, {} degenerate frames; wrote {} and {}",
+        "{method}: {} frames, {} foods located, {} reference switches, {} degenerate, {} degenerate-fallback and {} inconsistent frames (largest residual {:e}); wrote {} and {}",
         summary.frames,
         summary.foods_located,
         summary.reference_switches,
         summary.degenerate_frames,
+        summary.fallback_frames,
+        summary.inconsistent_frames,
+        summary.max_residual,
         out.display(),
         crate::io::track::foods_path_for(out).display()
     );
@@ -80,11 +85,17 @@ pub fn plot(
     ImageFormat::from_path(out)?;
     let mut path = Vec::new();
     let mut foods = Vec::new();
-    for_each_estimate(run, method, settings, |_, estimate, located| {
-        path.push(estimate.pose.position);
-        foods.extend(located.iter().map(|f| f.global));
-        Ok(())
-    })?;
+    for_each_estimate(
+        run,
+        method,
+        settings,
+        &mut LocateSummary::default(),
+        |_, estimate, located, _| {
+            path.push(estimate.pose.position);
+            foods.extend(located.iter().map(|f| f.global));
+            Ok(())
+        },
+    )?;
     let truth_path = match truth {
         Some(directory) => {
             let mut reader = TruthPoseReader::open(&directory.join(TRUTH_POSES_FILE))?;

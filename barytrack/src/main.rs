@@ -2,14 +2,15 @@
 //! work is done by `barytrack::commands`.
 //!
 //! Exit codes: 0 success, 1 runtime or I/O error, 2 bad command line,
-//! 3 invalid input data (the message names file, line and value).
+//! 3 invalid input data (the message names file, line and value),
+//! 4 `locate --strict` stopped at an inconsistent frame.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use barytrack::error::{BarytrackError, EXIT_USAGE};
 use barytrack::error_analysis::{ErrorAnalysisOptions, DEFAULT_NOISE_LEVELS};
-use barytrack::locate::{Method, TrackerSettings};
+use barytrack::locate::{Method, TrackerSettings, DEFAULT_MAX_RESIDUAL};
 use barytrack::plot::ImageFormat;
 use barytrack::simulate::SimulationConfig;
 use clap::{Args, Parser, Subcommand};
@@ -30,6 +31,10 @@ struct Conditioning {
     /// Reference sets with a larger condition number are degenerate.
     #[arg(long, default_value_t = 1e6)]
     max_condition: f64,
+    /// Frames whose consistency residual exceeds this fraction of the
+    /// visible foods' spread are flagged `inconsistent`.
+    #[arg(long, default_value_t = DEFAULT_MAX_RESIDUAL)]
+    max_residual: f64,
 }
 
 impl Conditioning {
@@ -40,8 +45,15 @@ impl Conditioning {
                 self.max_condition
             )));
         }
+        if !(self.max_residual.is_finite() && self.max_residual > 0.0) {
+            return Err(BarytrackError::Usage(format!(
+                "--max-residual = {} must be a positive finite number",
+                self.max_residual
+            )));
+        }
         Ok(TrackerSettings {
             max_condition: self.max_condition,
+            max_residual: self.max_residual,
         })
     }
 }
@@ -84,17 +96,29 @@ enum Command {
         sensor_range: f64,
         #[arg(long, default_value_t = 50.0)]
         sensor_half_angle_degrees: f64,
+        /// First frame of a stretch in which new foods appear on one plane.
+        #[arg(long, default_value_t = 0)]
+        coplanar_start: u64,
+        /// Length of that stretch in frames (0: none).
+        #[arg(long, default_value_t = 0)]
+        coplanar_frames: u64,
     },
     /// Recover global poses and food positions (streamed).
     Locate {
         run: PathBuf,
-        #[arg(long, value_parser = parse_method)]
+        /// rigid (the default) is the most accurate and never diverges on
+        /// the measured runs; paper is the paper's method, for comparison.
+        #[arg(long, value_parser = parse_method, default_value = "rigid")]
         method: Method,
         #[arg(long)]
         out: PathBuf,
         /// Print frames per second and peak memory on stderr.
         #[arg(long)]
         stats: bool,
+        /// Stop at the first frame flagged `inconsistent` (exit code 4);
+        /// the frames before it are kept in TRACK.partial.csv.
+        #[arg(long)]
+        strict: bool,
         #[command(flatten)]
         conditioning: Conditioning,
     },
@@ -181,6 +205,8 @@ fn run(command: Command) -> Result<String, BarytrackError> {
             body_radius,
             sensor_range,
             sensor_half_angle_degrees,
+            coplanar_start,
+            coplanar_frames,
         } => {
             let config = SimulationConfig {
                 frames,
@@ -198,6 +224,8 @@ fn run(command: Command) -> Result<String, BarytrackError> {
                 body_radius,
                 sensor_range,
                 sensor_half_angle_degrees,
+                coplanar_start,
+                coplanar_frames,
             };
             config.validate().map_err(BarytrackError::Usage)?;
             barytrack::commands::simulate(&config, &out)
@@ -207,8 +235,11 @@ fn run(command: Command) -> Result<String, BarytrackError> {
             method,
             out,
             stats,
+            strict,
             conditioning,
-        } => barytrack::commands::locate(&run, method, conditioning.settings()?, &out, stats),
+        } => {
+            barytrack::commands::locate(&run, method, conditioning.settings()?, &out, stats, strict)
+        }
         Command::Error {
             run,
             truth,
@@ -329,7 +360,10 @@ fn main() -> ExitCode {
                 .next()
                 .unwrap_or("invalid command line")
                 .trim_start_matches("error: ");
-            eprintln!("barytrack: {first} (see barytrack --help)");
+            eprintln!(
+                "barytrack: {} (see barytrack --help)",
+                barytrack::error::cap_quoted_values(first)
+            );
             return ExitCode::from(EXIT_USAGE as u8);
         }
     };

@@ -59,6 +59,9 @@ pub struct ErrorAccumulator {
     max_angle: f64,
     switches: u64,
     degenerate: u64,
+    fallback: u64,
+    inconsistent: u64,
+    first_inconsistent: Option<u64>,
     regression: [f64; 5],
     jump_at_switch: (f64, u64),
     step_elsewhere: (f64, u64),
@@ -84,6 +87,11 @@ pub struct MethodErrors {
     pub max_food: f64,
     pub switches: u64,
     pub degenerate_frames: u64,
+    /// Frames solved by the rigid fallback.
+    pub fallback_frames: u64,
+    /// Frames flagged `inconsistent`, and the first of them.
+    pub inconsistent_frames: u64,
+    pub first_inconsistent_frame: Option<u64>,
     /// Least-squares slope of the position error against the number of
     /// reference switches so far: the drift each switch adds.
     pub drift_per_switch: f64,
@@ -136,6 +144,15 @@ impl ErrorAccumulator {
         }
     }
 
+    /// Counts a frame's fallback and consistency flags.
+    pub fn add_flags(&mut self, frame: u64, fallback: bool, inconsistent: bool) {
+        self.fallback += fallback as u64;
+        self.inconsistent += inconsistent as u64;
+        if inconsistent {
+            self.first_inconsistent.get_or_insert(frame);
+        }
+    }
+
     pub fn add_food(&mut self, error: f64) {
         self.foods += 1;
         self.food_sum_squared += error * error;
@@ -168,6 +185,9 @@ impl ErrorAccumulator {
             max_food: self.food_max,
             switches: self.switches,
             degenerate_frames: self.degenerate,
+            fallback_frames: self.fallback,
+            inconsistent_frames: self.inconsistent,
+            first_inconsistent_frame: self.first_inconsistent,
             drift_per_switch: slope,
             mean_jump_at_switch: mean(self.jump_at_switch),
             mean_step_elsewhere: mean(self.step_elsewhere),

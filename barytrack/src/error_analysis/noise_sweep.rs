@@ -9,9 +9,9 @@ use std::path::Path;
 use crate::error::Result;
 use crate::error_analysis::run_errors::food_error;
 use crate::error_analysis::{ErrorAccumulator, ErrorAnalysisOptions, MethodErrors};
-use crate::io::foods::{FoodFrame, FoodFrameReader};
+use crate::io::foods::FoodFrame;
+use crate::io::run_reader::RunReader;
 use crate::io::truth::{read_truth_foods, TruthPoseReader, TRUTH_FOODS_FILE, TRUTH_POSES_FILE};
-use crate::io::RunPaths;
 use crate::locate::{FrameEstimate, Method, Tracker};
 use crate::random::unit_observation_noise;
 
@@ -38,18 +38,19 @@ pub fn sweep_noise(
     truth: &Path,
     options: &ErrorAnalysisOptions,
 ) -> Result<Vec<NoiseSweepCell>> {
-    let paths = RunPaths::in_directory(run);
     let truth_foods_path = truth.join(TRUTH_FOODS_FILE);
     let truth_foods = read_truth_foods(&truth_foods_path)?;
     let mut truth_poses = TruthPoseReader::open(&truth.join(TRUTH_POSES_FILE))?;
-    let mut reader = FoodFrameReader::open(&paths.foods)?;
+    let mut reader = RunReader::open(run)?;
+    let foods_path = reader.paths().foods.clone();
+    let mut detections = Vec::new();
     let mut lanes: Vec<Lane> = Vec::new();
     for &noise in &options.noise_levels {
         for method in Method::ALL {
             lanes.push(Lane {
                 noise,
                 method,
-                tracker: Tracker::new(method, options.settings, &paths.foods),
+                tracker: Tracker::new(method, options.settings, &foods_path),
                 accumulator: ErrorAccumulator::default(),
                 failure: None,
             });
@@ -60,7 +61,7 @@ pub fn sweep_noise(
     let mut noisy = FoodFrame::default();
     let mut estimate = FrameEstimate::default();
     let mut located = Vec::new();
-    while reader.next_frame_into(&mut schedule)? {
+    while reader.next_frame_into(&mut schedule, &mut detections)? {
         let pose = truth_poses.pose_of(schedule.frame)?;
         exact.clone_from(&schedule);
         let mut unit_noise = Vec::with_capacity(schedule.observations.len());
@@ -104,6 +105,8 @@ pub fn sweep_noise(
                 estimate.reference_switch,
                 estimate.degenerate,
             );
+            lane.accumulator
+                .add_flags(schedule.frame, estimate.fallback, estimate.inconsistent);
             for food in &located {
                 lane.accumulator
                     .add_food(food_error(&truth_foods, &truth_foods_path, food)?);

@@ -87,7 +87,7 @@ pub fn summary_text(run: &RunErrors, sweep: &[NoiseSweepCell]) -> String {
     );
     let _ = writeln!(
         out,
-        "{:<7}{:>8}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}{:>10}{:>14}{:>13}{:>11}{:>7}",
+        "{:<7}{:>8}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}{:>10}{:>14}{:>13}{:>11}{:>7}{:>9}{:>8}{:>13}",
         "method",
         "frames",
         "rms_pos",
@@ -100,13 +100,16 @@ pub fn summary_text(run: &RunErrors, sweep: &[NoiseSweepCell]) -> String {
         "drift/switch",
         "jump@switch",
         "step_else",
-        "degen"
+        "degen",
+        "fallback",
+        "incons",
+        "first_incons"
     );
     for m in &run.methods {
         let e = m.accumulator.summary();
         let _ = writeln!(
             out,
-            "{:<7}{:>8}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}{:>10}{:>14}{:>13}{:>11}{:>7}",
+            "{:<7}{:>8}{:>11}{:>11}{:>11}{:>11}{:>11}{:>11}{:>10}{:>14}{:>13}{:>11}{:>7}{:>9}{:>8}{:>13}",
             m.method.name(),
             e.frames,
             number(e.rms_position),
@@ -119,7 +122,11 @@ pub fn summary_text(run: &RunErrors, sweep: &[NoiseSweepCell]) -> String {
             number(e.drift_per_switch),
             number(e.mean_jump_at_switch),
             number(e.mean_step_elsewhere),
-            e.degenerate_frames
+            e.degenerate_frames,
+            e.fallback_frames,
+            e.inconsistent_frames,
+            e.first_inconsistent_frame
+                .map_or_else(|| "-".to_string(), |f| f.to_string())
         );
         if let Some(failure) = &m.failure {
             let _ = writeln!(out, "  {} stopped: {failure}", m.method.name());
@@ -142,6 +149,21 @@ pub fn summary_text(run: &RunErrors, sweep: &[NoiseSweepCell]) -> String {
             match sweep.iter().find(|c| c.noise == level && c.method == m) {
                 Some(cell) if cell.failure.is_none() => {
                     let _ = write!(out, "{:>11}", number(cell.errors.rms_position));
+                }
+                _ => {
+                    let _ = write!(out, "{:>11}", "failed");
+                }
+            }
+        }
+        out.push('\n');
+    }
+    let _ = writeln!(out, "\nAmplification: RMS position error / noise");
+    for &level in levels.iter().filter(|&&l| l > 0.0) {
+        let _ = write!(out, "{:<10}", number(level));
+        for m in Method::ALL {
+            match sweep.iter().find(|c| c.noise == level && c.method == m) {
+                Some(cell) if cell.failure.is_none() => {
+                    let _ = write!(out, "{:>11}", number(cell.errors.rms_position / level));
                 }
                 _ => {
                     let _ = write!(out, "{:>11}", "failed");

@@ -7,11 +7,11 @@ use std::path::Path;
 use crate::error::{BarytrackError, InputError, Result};
 use crate::error_analysis::ErrorAccumulator;
 use crate::io::atomic_file::AtomicFile;
-use crate::io::foods::{FoodFrame, FoodFrameReader};
+use crate::io::foods::FoodFrame;
+use crate::io::run_reader::RunReader;
 use crate::io::truth::{
     read_truth_foods, TruthFood, TruthPoseReader, TRUTH_FOODS_FILE, TRUTH_POSES_FILE,
 };
-use crate::io::RunPaths;
 use crate::locate::{FrameEstimate, LocatedFood, Method, Tracker, TrackerSettings};
 
 /// One method's result on a run. `failure` holds the error that stopped it.
@@ -68,14 +68,15 @@ pub fn analyse_run_errors(
     settings: TrackerSettings,
     mut per_frame: Option<&mut AtomicFile>,
 ) -> Result<RunErrors> {
-    let paths = RunPaths::in_directory(run);
     let truth_foods_path = truth.join(TRUTH_FOODS_FILE);
     let truth_foods = read_truth_foods(&truth_foods_path)?;
     let mut truth_poses = TruthPoseReader::open(&truth.join(TRUTH_POSES_FILE))?;
-    let mut reader = FoodFrameReader::open(&paths.foods)?;
+    let mut reader = RunReader::open(run)?;
+    let foods_path = reader.paths().foods.clone();
+    let mut detections = Vec::new();
     let mut trackers: Vec<Tracker> = Method::ALL
         .iter()
-        .map(|&m| Tracker::new(m, settings, &paths.foods))
+        .map(|&m| Tracker::new(m, settings, &foods_path))
         .collect();
     let mut methods: Vec<MethodRun> = Method::ALL
         .iter()
@@ -92,7 +93,7 @@ pub fn analyse_run_errors(
     let mut estimate = FrameEstimate::default();
     let mut located = Vec::new();
     let mut row = String::new();
-    while reader.next_frame_into(&mut frame)? {
+    while reader.next_frame_into(&mut frame, &mut detections)? {
         let truth_pose = truth_poses.pose_of(frame.frame)?;
         row.clear();
         row.push_str(&frame.frame.to_string());
@@ -116,6 +117,9 @@ pub fn analyse_run_errors(
                 estimate.reference_switch,
                 estimate.degenerate,
             );
+            result
+                .accumulator
+                .add_flags(frame.frame, estimate.fallback, estimate.inconsistent);
             for food in &located {
                 result
                     .accumulator

@@ -137,3 +137,90 @@ fn error_report_files_are_written_and_consistent() {
     let svg = std::fs::read_to_string(out.join("error_vs_noise.svg")).unwrap();
     assert!(svg.starts_with("<svg") && svg.contains("best4"));
 }
+
+/// RMS position error over noise at `noise` for each method, on a run
+/// simulated with `config` (noise-free; the sweep adds the noise).
+fn amplification_by_method(
+    config: SimulationConfig,
+    noise: f64,
+) -> Vec<(crate::locate::Method, f64)> {
+    let dir = tempfile::tempdir().unwrap();
+    let run = dir.path().join("run");
+    write_simulated_run(&config, &run).unwrap();
+    let options = ErrorAnalysisOptions {
+        noise_levels: vec![noise],
+        ..ErrorAnalysisOptions::default()
+    };
+    sweep_noise(&run, &run.join("truth"), &options)
+        .unwrap()
+        .into_iter()
+        .map(|cell| {
+            assert!(
+                cell.failure.is_none(),
+                "{}: {:?}",
+                cell.method,
+                cell.failure
+            );
+            (cell.method, cell.errors.rms_position / noise)
+        })
+        .collect()
+}
+
+#[test]
+fn noise_amplification_depends_on_the_setting_and_rigid_is_lowest_everywhere() {
+    use crate::locate::Method;
+    let settings = [
+        (
+            "ordinary",
+            SimulationConfig {
+                frames: 1500,
+                ..SimulationConfig::default()
+            },
+        ),
+        (
+            "long fast travel",
+            SimulationConfig {
+                frames: 4000,
+                speed: 1.0,
+                seed: 3,
+                ..SimulationConfig::default()
+            },
+        ),
+        (
+            "coplanar stretch",
+            SimulationConfig {
+                frames: 2000,
+                speed: 0.2,
+                seed: 2,
+                coplanar_start: 200,
+                coplanar_frames: 1600,
+                ..SimulationConfig::default()
+            },
+        ),
+    ];
+    let mut table = Vec::new();
+    for (name, config) in settings {
+        let amplification = amplification_by_method(config, 1e-5);
+        let of = |m: Method| amplification.iter().find(|(k, _)| *k == m).unwrap().1;
+        for m in [Method::Paper, Method::BestFour, Method::LeastSquares] {
+            assert!(
+                of(Method::Rigid) < of(m),
+                "{name}: rigid {} vs {m} {}",
+                of(Method::Rigid),
+                of(m)
+            );
+        }
+        table.push((name, of(Method::Paper), of(Method::Rigid)));
+    }
+    // Error accumulates with the distance travelled: 4,000 units of fast
+    // travel amplify the noise far more than 75 units of ordinary crawling.
+    assert!(
+        table[1].2 > 10.0 * table[0].2,
+        "rigid amplification {table:?}"
+    );
+    // No single figure holds: the paper's amplification changes by more than
+    // 2x from one setting to another.
+    let low = table.iter().map(|t| t.1).fold(f64::INFINITY, f64::min);
+    let high = table.iter().map(|t| t.1).fold(0.0, f64::max);
+    assert!(high > 2.0 * low, "paper amplification {table:?}");
+}

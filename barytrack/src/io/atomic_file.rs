@@ -61,7 +61,15 @@ impl AtomicFile {
     }
 
     /// Flushes, closes and renames the temporary file over the target.
-    pub fn commit(mut self) -> Result<()> {
+    pub fn commit(self) -> Result<()> {
+        let target = self.target.clone();
+        self.commit_as(&target)
+    }
+
+    /// Flushes, closes and renames the temporary file to `destination`
+    /// instead of the target (which stays untouched): how a stream stopped
+    /// by an error keeps what it had written.
+    pub fn commit_as(mut self, destination: &Path) -> Result<()> {
         let writer = self.writer.take().expect("commit once");
         let file = writer
             .into_inner()
@@ -69,8 +77,8 @@ impl AtomicFile {
         file.sync_all()
             .map_err(|e| BarytrackError::io(&self.target, e))?;
         drop(file);
-        std::fs::rename(&self.temporary, &self.target)
-            .map_err(|e| BarytrackError::io(&self.target, e))
+        std::fs::rename(&self.temporary, destination)
+            .map_err(|e| BarytrackError::io(destination, e))
     }
 }
 
@@ -106,5 +114,12 @@ mod tests {
         assert!(!temporary_path(&target).exists());
         write_atomically(&target, b"new").unwrap();
         assert_eq!(std::fs::read(&target).unwrap(), b"new");
+        let elsewhere = dir.path().join("out.partial.csv");
+        let mut file = AtomicFile::create(&target).unwrap();
+        file.write_all(b"stopped").unwrap();
+        file.commit_as(&elsewhere).unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), b"new");
+        assert_eq!(std::fs::read(&elsewhere).unwrap(), b"stopped");
+        assert!(!temporary_path(&target).exists());
     }
 }

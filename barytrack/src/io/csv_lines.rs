@@ -7,7 +7,7 @@ use std::fs::File;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};
 
-use crate::error::{BarytrackError, InputError, Result};
+use crate::error::{echo, BarytrackError, InputError, Result};
 
 /// One data line: its 1-based number and its fields.
 pub struct CsvRecord<'a> {
@@ -81,7 +81,7 @@ impl CsvLines {
             return Err(InputError::new(
                 path,
                 lines.line_number,
-                format!("header is `{found}`; expected `{expected}`"),
+                format!("header is `{}`; expected `{expected}`", echo(&found)),
             )
             .into());
         }
@@ -139,7 +139,7 @@ impl CsvLines {
                     "expected {} fields, found {}: `{}`",
                     self.expected_fields,
                     self.ranges.len(),
-                    text
+                    echo(text)
                 ),
             )
             .into());
@@ -163,21 +163,25 @@ pub fn parse_unsigned(
         InputError::new(
             path,
             line,
-            format!("{column} = `{text}` is not a non-negative integer"),
+            format!("{column} = `{}` is not a non-negative integer", echo(text)),
         )
     })
 }
 
 /// Parses a finite floating-point field; NaN and infinities are rejected.
 pub fn parse_finite(path: &Path, line: usize, column: &str, text: &str) -> Result<f64, InputError> {
-    let value = text
-        .parse::<f64>()
-        .map_err(|_| InputError::new(path, line, format!("{column} = `{text}` is not a number")))?;
+    let value = text.parse::<f64>().map_err(|_| {
+        InputError::new(
+            path,
+            line,
+            format!("{column} = `{}` is not a number", echo(text)),
+        )
+    })?;
     if !value.is_finite() {
         return Err(InputError::new(
             path,
             line,
-            format!("{column} = `{text}` is not a finite number"),
+            format!("{column} = `{}` is not a finite number", echo(text)),
         ));
     }
     Ok(value)

@@ -9,6 +9,7 @@ pub mod csv_lines;
 pub mod detections;
 pub mod foods;
 pub mod organism;
+pub mod run_reader;
 pub mod track;
 pub mod truth;
 

@@ -17,7 +17,7 @@ use std::path::Path;
 use serde::Deserialize;
 use toml::Spanned;
 
-use crate::error::{BarytrackError, InputError, Result};
+use crate::error::{cap_quoted_values, BarytrackError, InputError, Result};
 use crate::geometry::Vec3;
 
 /// One sensory cell, fixed on the body.
@@ -77,7 +77,7 @@ impl Organism {
     pub fn parse(path: &Path, text: &str) -> Result<Self, InputError> {
         let file: OrganismFile = toml::from_str(text).map_err(|e| {
             let line = e.span().map(|s| line_of(text, s.start)).unwrap_or(0);
-            InputError::new(path, line, e.message().trim().to_string())
+            InputError::new(path, line, cap_quoted_values(e.message().trim()))
         })?;
         let error = |span: std::ops::Range<usize>, message: String| {
             InputError::new(path, line_of(text, span.start), message)

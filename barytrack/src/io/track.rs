@@ -2,13 +2,18 @@
 //!
 //! `TRACK.csv`, one row per frame (pose body → global, `qw ≥ 0`):
 //! ```text
-//! frame,x,y,z,qw,qx,qy,qz,condition,references,status
-//! 12,0.61,0.02,-0.1,0.99,0.0,0.1,0.0,3.2,4;9;11;15,ok
+//! frame,x,y,z,qw,qx,qy,qz,condition,residual,references,status
+//! 12,0.61,0.02,-0.1,0.99,0.0,0.1,0.0,3.2,2.1e-15,4;9;11;15,ok
 //! ```
-//! `references` lists the item ids the estimate rests on, separated by `;`.
-//! `status` is `first` (the first frame, which defines the global frame),
-//! `ok`, or `degenerate` (no acceptable reference set: the pose is a finite
-//! best effort, and no food was located in that frame).
+//! `residual` is the consistency residual (length unit, see
+//! [`crate::locate::consistency`]). `references` lists the item ids the
+//! estimate rests on, separated by `;`. `status` is `first` (the first frame,
+//! which defines the global frame), `ok`, `degenerate-fallback` (the method's
+//! set was degenerate; the rigid fit over all visible known foods placed the
+//! organism and the new foods), `inconsistent` (the residual is above
+//! `--max-residual` times the foods' spread), or `degenerate` (no acceptable
+//! set, not even for the rigid fit: the pose is a finite best effort, and no
+//! food was located in that frame).
 //!
 //! `TRACK.foods.csv` (the track's path with its extension replaced by
 //! `foods.csv`), one row per food when it is first located:
@@ -25,7 +30,7 @@ use crate::io::csv_lines::{parse_finite, parse_unsigned, CsvLines};
 use crate::io::truth::{parse_pose_fields, write_pose_fields};
 use crate::locate::{FrameEstimate, LocatedFood};
 
-pub const TRACK_HEADER: [&str; 11] = [
+pub const TRACK_HEADER: [&str; 12] = [
     "frame",
     "x",
     "y",
@@ -35,6 +40,7 @@ pub const TRACK_HEADER: [&str; 11] = [
     "qy",
     "qz",
     "condition",
+    "residual",
     "references",
     "status",
 ];
@@ -45,14 +51,27 @@ pub fn foods_path_for(track: &Path) -> PathBuf {
     track.with_extension("foods.csv")
 }
 
-/// The status word of an estimate.
+/// The status words, most serious last.
+pub const STATUS_FIRST: &str = "first";
+pub const STATUS_OK: &str = "ok";
+pub const STATUS_FALLBACK: &str = "degenerate-fallback";
+pub const STATUS_INCONSISTENT: &str = "inconsistent";
+pub const STATUS_DEGENERATE: &str = "degenerate";
+
+/// The status word of an estimate: `degenerate` before `inconsistent`
+/// before `degenerate-fallback` (an inconsistent fallback frame reads
+/// `inconsistent`).
 pub fn status_of(estimate: &FrameEstimate) -> &'static str {
     if estimate.first_frame {
-        "first"
+        STATUS_FIRST
     } else if estimate.degenerate {
-        "degenerate"
+        STATUS_DEGENERATE
+    } else if estimate.inconsistent {
+        STATUS_INCONSISTENT
+    } else if estimate.fallback {
+        STATUS_FALLBACK
     } else {
-        "ok"
+        STATUS_OK
     }
 }
 
@@ -77,7 +96,7 @@ impl TrackWriter {
         (|| -> std::io::Result<()> {
             write!(out, "{},", estimate.frame)?;
             write_pose_fields(out, &estimate.pose)?;
-            write!(out, ",{},", estimate.condition)?;
+            write!(out, ",{},{},", estimate.condition, estimate.residual)?;
             for (k, item) in estimate.references.iter().enumerate() {
                 if k > 0 {
                     out.write_all(b";")?;
@@ -104,6 +123,13 @@ impl TrackWriter {
         self.poses.commit()?;
         self.foods.commit()
     }
+
+    /// Commits what was written to the track `destination` (and its foods
+    /// file) instead, leaving the target track untouched.
+    pub fn commit_as(self, destination: &Path) -> Result<()> {
+        self.poses.commit_as(destination)?;
+        self.foods.commit_as(&foods_path_for(destination))
+    }
 }
 
 /// One row of a track file as read back.
@@ -126,21 +152,28 @@ pub fn read_track(path: &Path) -> Result<Vec<TrackRow>> {
             .field(8)
             .parse::<f64>()
             .map_err(|_| InputError::new(&path, line, "condition is not a number"))?;
-        let references = record
+        let residual = record
             .field(9)
+            .parse::<f64>()
+            .map_err(|_| InputError::new(&path, line, "residual is not a number"))?;
+        let references = record
+            .field(10)
             .split(';')
             .filter(|s| !s.is_empty())
             .map(|s| parse_unsigned(&path, line, "references", s))
             .collect::<Result<Vec<u64>, InputError>>()?;
-        let status = record.field(10).to_string();
+        let status = record.field(11).to_string();
         rows.push(TrackRow {
             estimate: FrameEstimate {
                 frame,
                 pose,
                 condition,
                 references,
-                degenerate: status == "degenerate",
-                first_frame: status == "first",
+                degenerate: status == STATUS_DEGENERATE,
+                fallback: status == STATUS_FALLBACK,
+                residual,
+                inconsistent: status == STATUS_INCONSISTENT,
+                first_frame: status == STATUS_FIRST,
                 reference_switch: false,
             },
             status,

@@ -13,6 +13,7 @@
 //! - [`Method::Rigid`]: the least-squares rigid motion (Kabsch 1976) over all of them.
 
 pub mod best_four;
+pub mod consistency;
 pub mod frame_map;
 pub mod least_squares;
 pub mod paper;
@@ -21,7 +22,9 @@ pub mod rigid;
 pub mod tracker;
 
 pub use frame_map::FrameMap;
-pub use tracker::{FrameEstimate, LocatedFood, Tracker, TrackerSettings, VisibleKnownFood};
+pub use tracker::{
+    FrameEstimate, LocatedFood, Tracker, TrackerSettings, VisibleKnownFood, DEFAULT_MAX_RESIDUAL,
+};
 
 use std::fmt;
 use std::str::FromStr;
@@ -67,7 +70,12 @@ impl FromStr for Method {
         Method::ALL
             .into_iter()
             .find(|m| m.name() == text)
-            .ok_or_else(|| format!("method `{text}` is not one of paper, best4, lstsq, rigid"))
+            .ok_or_else(|| {
+                format!(
+                    "method `{}` is not one of paper, best4, lstsq, rigid",
+                    crate::error::echo(text)
+                )
+            })
     }
 }
 

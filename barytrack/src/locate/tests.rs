@@ -232,21 +232,25 @@ fn a_reference_becoming_coplanar_with_the_others_is_avoided_when_another_set_exi
             } else if method == Method::Rigid {
                 // Coplanar foods still fix a rigid motion.
                 assert!(
-                    !estimate.degenerate && error < 1e-9,
+                    !estimate.degenerate && !estimate.fallback && error < 1e-9,
                     "{method} frame {k}: error {error}"
                 );
             } else {
+                // Only a coplanar set is left: the affine solve is degenerate
+                // and the rigid fit takes over, flagged as such.
                 assert!(
-                    estimate.degenerate,
-                    "{method} frame {k}: only a coplanar set is left"
+                    estimate.fallback && !estimate.degenerate && error < 1e-9,
+                    "{method} frame {k}: fallback {} error {error}",
+                    estimate.fallback
                 );
+                assert_eq!(estimate.references, vec![0, 1, 2, 9], "{method} frame {k}");
             }
         }
     }
 }
 
 #[test]
-fn foods_appearing_in_a_degenerate_frame_are_located_later() {
+fn foods_appearing_in_a_coplanar_frame_are_located_by_the_rigid_fallback() {
     let globals = [
         (0, Vec3::new(1.0, 0.0, 0.0)),
         (1, Vec3::new(0.0, 1.5, 0.0)),
@@ -257,33 +261,40 @@ fn foods_appearing_in_a_degenerate_frame_are_located_later() {
     ];
     let poses = turning_poses(4);
     // Frame 1: only the coplanar four are known and a new food 7 appears;
-    // frame 2: food 4 reappears? No: food 4 is seen from frame 0, hidden in
-    // frame 1 (forgotten), then listed again from frame 2 and located afresh.
+    // food 4 is seen in frame 0, hidden in frame 1 (forgotten), then listed
+    // again from frame 2 and located afresh.
     let frames = observe(&poses, &globals, |k, item| match item {
         4 => k != 1,
         7 => k >= 1,
         _ => true,
     });
-    let (estimates, located) =
-        locate_frames(&frames, Method::Paper, TrackerSettings::default()).unwrap();
-    assert!(estimates[1].degenerate);
-    assert!(
-        !located.iter().any(|f| f.frame == 1),
-        "nothing is located in a degenerate frame"
-    );
-    // Frames 2 and 3 stay degenerate for the paper method (no food off the plane is known).
-    assert!(estimates[2].degenerate && estimates[3].degenerate);
-    let (estimates, located) =
-        locate_frames(&frames, Method::Rigid, TrackerSettings::default()).unwrap();
-    assert!(!estimates[1].degenerate);
-    let food7 = located.iter().find(|f| f.item == 7).unwrap();
-    assert_eq!(food7.frame, 1);
-    assert!((food7.global - globals[5].1).norm() < 1e-9);
-    let food4 = located.iter().filter(|f| f.item == 4).collect::<Vec<_>>();
-    assert_eq!(food4.len(), 2, "a reappearing id is located afresh");
-    assert!((food4[1].global - globals[4].1).norm() < 1e-9);
-    for estimate in &estimates {
-        assert!(estimate.pose.position.iter().all(|v| v.is_finite()));
+    for method in Method::ALL {
+        let (estimates, located) =
+            locate_frames(&frames, method, TrackerSettings::default()).unwrap();
+        assert!(estimates.iter().all(|e| !e.degenerate), "{method}");
+        assert_eq!(
+            estimates[1].fallback,
+            method != Method::Rigid,
+            "{method}: the affine methods fall back in the coplanar frame"
+        );
+        let food7 = located.iter().find(|f| f.item == 7).unwrap();
+        assert_eq!(food7.frame, 1, "{method}");
+        assert!((food7.global - globals[5].1).norm() < 1e-9, "{method}");
+        let food4 = located.iter().filter(|f| f.item == 4).collect::<Vec<_>>();
+        assert_eq!(
+            food4.len(),
+            2,
+            "{method}: a reappearing id is located afresh"
+        );
+        assert!((food4[1].global - globals[4].1).norm() < 1e-9, "{method}");
+        // From frame 2 food 7 is known and off the plane: a good affine set again.
+        assert!(!estimates[2].fallback && !estimates[3].fallback, "{method}");
+        for (estimate, truth) in estimates.iter().zip(&poses) {
+            assert!(
+                (estimate.pose.position - truth.position).norm() < 1e-9,
+                "{method}"
+            );
+        }
     }
 }
 
@@ -391,5 +402,105 @@ fn paper_method_keeps_its_references_until_one_disappears() {
                 .count();
             assert_eq!(kept, still, "frame {k}: visible references are kept");
         }
+    }
+}
+
+#[test]
+fn paper_diverges_on_long_fast_travel_and_the_consistency_residual_flags_it() {
+    // One length unit per frame, 8 foods per frame, one turned over per
+    // frame. The paper keeps its references while they are visible, so they
+    // are the oldest foods, behind the organism; every new food ahead is
+    // placed by extrapolation from them (barycentric weights far outside
+    // [0, 1]), and each generation of references multiplies the error of
+    // the last: round-off grows geometrically with every frame `ok`.
+    let run = crate::simulate::conveyor::conveyor_run(600, 8, 4.0, 5);
+    let settings = TrackerSettings::default();
+    let error_of = |estimates: &[FrameEstimate]| -> Vec<f64> {
+        estimates
+            .iter()
+            .zip(&run.poses)
+            .map(|(e, p)| (e.pose.position - p.position).norm())
+            .collect()
+    };
+    let (paper, _) = locate_frames(&run.frames, Method::Paper, settings).unwrap();
+    let error = error_of(&paper);
+    let first_over = |limit: f64| error.iter().position(|&e| !(e <= limit));
+    let diverged = first_over(1e-4).expect("the paper's method diverges");
+    let huge = first_over(1e3).expect("and keeps diverging");
+    assert!(
+        paper.iter().all(|e| e.condition < 1e3 && !e.degenerate),
+        "the condition number does not see it"
+    );
+    let flagged = paper
+        .iter()
+        .position(|e| e.inconsistent)
+        .expect("the residual flags the divergence");
+    let over_one_percent = first_over(1e-2).unwrap();
+    assert!(
+        flagged <= over_one_percent,
+        "flagged at frame {flagged}, error over 1e-2 from frame {over_one_percent}"
+    );
+    assert!(
+        error[..flagged].iter().all(|&e| e < 1e-2),
+        "nothing is flagged while the estimate is still good to 1e-2: first at {flagged}"
+    );
+    assert!(
+        paper[over_one_percent..]
+            .iter()
+            .all(|e| e.inconsistent || e.degenerate),
+        "once diverged every frame stays flagged"
+    );
+    assert!(diverged < huge && huge < 600, "{diverged} {huge}");
+    assert!(
+        paper[flagged].residual > 1e-3,
+        "{}",
+        paper[flagged].residual
+    );
+    // The other methods stay exact on the same run, and none of their frames is flagged.
+    for method in [Method::BestFour, Method::LeastSquares, Method::Rigid] {
+        let (estimates, _) = locate_frames(&run.frames, method, settings).unwrap();
+        let largest = error_of(&estimates).into_iter().fold(0.0, f64::max);
+        assert!(largest < 1e-8, "{method}: error {largest}");
+        assert!(estimates.iter().all(|e| !e.inconsistent), "{method}");
+        assert!(
+            estimates.iter().all(|e| e.residual < 1e-9),
+            "{method}: residuals stay at round-off"
+        );
+    }
+}
+
+#[test]
+fn coplanar_stretches_fall_back_to_the_rigid_fit_and_never_abort() {
+    let run = simulate(SimulationConfig {
+        frames: 3000,
+        speed: 0.2,
+        seed: 2,
+        coplanar_start: 200,
+        coplanar_frames: 2400,
+        ..SimulationConfig::default()
+    });
+    for method in Method::ALL {
+        let (estimates, located) = locate_frames(&run.frames, method, TrackerSettings::default())
+            .unwrap_or_else(|e| panic!("{method}: {e}"));
+        let e = errors(&run, &estimates, &located);
+        assert!(
+            e.position < 1e-9 && e.food < 1e-9,
+            "{method}: {} {}",
+            e.position,
+            e.food
+        );
+        assert_eq!(e.degenerate, 0, "{method}");
+        assert_eq!(
+            located.len(),
+            run.foods.len(),
+            "{method}: every food is located"
+        );
+        let fallback = estimates.iter().filter(|e| e.fallback).count();
+        if method == Method::Rigid {
+            assert_eq!(fallback, 0);
+        } else {
+            assert!(fallback > 200, "{method}: only {fallback} coplanar frames");
+        }
+        assert!(estimates.iter().all(|e| !e.inconsistent), "{method}");
     }
 }

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use crate::error::InputError;
 use crate::geometry::{Pose, Vec3};
 use crate::io::foods::{FoodFrame, FoodObservation};
-use crate::locate::{Method, MethodState};
+use crate::locate::consistency::{consistency_residual, local_spread};
+use crate::locate::{rigid, Method, MethodSolution, MethodState};
 
 /// Settings common to all methods.
 #[derive(Debug, Clone, Copy)]
@@ -14,11 +15,21 @@ pub struct TrackerSettings {
     /// Reference sets whose condition number exceeds this are degenerate:
     /// avoided when another set exists, flagged when none does.
     pub max_condition: f64,
+    /// A frame whose consistency residual exceeds this fraction of the
+    /// visible known foods' spread (RMS distance from their centroid, in the
+    /// body frame) is flagged `inconsistent` (dimensionless).
+    pub max_residual: f64,
 }
+
+/// Default of [`TrackerSettings::max_residual`]: 1e-3 of the foods' spread.
+pub const DEFAULT_MAX_RESIDUAL: f64 = 1e-3;
 
 impl Default for TrackerSettings {
     fn default() -> Self {
-        TrackerSettings { max_condition: 1e6 }
+        TrackerSettings {
+            max_condition: 1e6,
+            max_residual: DEFAULT_MAX_RESIDUAL,
+        }
     }
 }
 
@@ -41,9 +52,21 @@ pub struct FrameEstimate {
     pub condition: f64,
     /// Item ids of the foods the estimate rests on (empty in the first frame).
     pub references: Vec<u64>,
-    /// No acceptable reference set existed; the pose is a finite best effort
-    /// and no new food was located in this frame.
+    /// No acceptable reference set existed, not even for the rigid fallback;
+    /// the pose is a finite best effort and no new food was located in this frame.
     pub degenerate: bool,
+    /// The method's own set was degenerate (coplanar foods for the affine
+    /// methods) and the frame was solved by the rigid fit over all visible
+    /// known foods instead (status `degenerate-fallback`).
+    pub fallback: bool,
+    /// Consistency residual (length unit): the largest distance between a
+    /// visible known food's known global position and where this frame's map
+    /// puts it, over the foods the estimate does not rest on; over all
+    /// visible known foods when it rests on all of them (lstsq, rigid,
+    /// fallback). 0 in the first frame.
+    pub residual: f64,
+    /// The residual exceeds `max_residual` times the foods' spread.
+    pub inconsistent: bool,
     /// The first frame, which defines the global frame.
     pub first_frame: bool,
     /// The references differ from the previous frame's.
@@ -58,6 +81,9 @@ impl Default for FrameEstimate {
             condition: 1.0,
             references: Vec::new(),
             degenerate: false,
+            fallback: false,
+            residual: 0.0,
+            inconsistent: false,
             first_frame: true,
             reference_switch: false,
         }
@@ -117,6 +143,9 @@ impl Tracker {
 
     /// Processes one frame: fills `estimate` and appends newly located foods
     /// to `located`. Fails when fewer than four known foods are visible.
+    /// When the method's set is degenerate but the rigid fit over all visible
+    /// known foods is not (coplanar foods), the rigid fit places the organism
+    /// and the new foods (`fallback`).
     pub fn process(
         &mut self,
         frame: &FoodFrame,
@@ -162,11 +191,24 @@ impl Tracker {
                 ),
             ));
         }
-        let solution = self.method.solve(
+        let mut solution = self.method.solve(
             &self.visible,
             self.settings.max_condition,
             &mut estimate.references,
         );
+        estimate.fallback = false;
+        if solution.degenerate && !matches!(self.method, MethodState::Rigid) {
+            let rigid_solution = rigid::solve(&self.visible, self.settings.max_condition);
+            if !rigid_solution.degenerate {
+                solution = rigid_solution;
+                estimate.fallback = true;
+                estimate.references.clear();
+                estimate
+                    .references
+                    .extend(self.visible.iter().map(|v| v.item));
+            }
+        }
+        self.check_consistency(&solution, estimate);
         estimate.pose = Pose {
             rotation: solution.map.orientation(),
             position: solution.map.to_global(&Vec3::zeros()),
@@ -189,6 +231,14 @@ impl Tracker {
             }
         }
         Ok(())
+    }
+
+    /// Fills the estimate's consistency residual and flag.
+    fn check_consistency(&self, solution: &MethodSolution, estimate: &mut FrameEstimate) {
+        estimate.residual =
+            consistency_residual(&solution.map, &self.visible, &estimate.references);
+        let spread = local_spread(&self.visible);
+        estimate.inconsistent = !(estimate.residual <= self.settings.max_residual * spread);
     }
 
     /// The first frame defines the global frame: every food's global position
@@ -229,6 +279,9 @@ impl Tracker {
         estimate.condition = 1.0;
         estimate.references.clear();
         estimate.degenerate = false;
+        estimate.fallback = false;
+        estimate.residual = 0.0;
+        estimate.inconsistent = false;
         estimate.reference_switch = false;
         self.previous_references.clear();
         Ok(())

@@ -28,6 +28,12 @@ pub struct SimulationConfig {
     pub body_radius: f64,
     pub sensor_range: f64,
     pub sensor_half_angle_degrees: f64,
+    /// First frame of the coplanar stretch: foods appearing in
+    /// `[coplanar_start, coplanar_start + coplanar_frames)` lie on one
+    /// horizontal plane (the global z of the organism at `coplanar_start`).
+    pub coplanar_start: u64,
+    /// Length of the coplanar stretch in frames (0: none).
+    pub coplanar_frames: u64,
 }
 
 impl Default for SimulationConfig {
@@ -48,6 +54,8 @@ impl Default for SimulationConfig {
             body_radius: 0.3,
             sensor_range: 5.0,
             sensor_half_angle_degrees: 50.0,
+            coplanar_start: 0,
+            coplanar_frames: 0,
         }
     }
 }
@@ -116,13 +124,19 @@ impl SimulationConfig {
         Ok(())
     }
 
+    /// Whether foods appearing in `frame` lie on the coplanar stretch's plane.
+    pub fn in_coplanar_stretch(&self, frame: u64) -> bool {
+        frame >= self.coplanar_start && frame - self.coplanar_start < self.coplanar_frames
+    }
+
     /// The settings as TOML, kept with the truth for the record.
     pub fn to_toml(&self) -> String {
         format!(
-            "# barytrack simulate settings\nframes = {}\nseed = {}\nfoods = {}\nsensors = {}\nnoise = {:?}\nspeed = {:?}\nmax_turn_degrees = {:?}\ntumble_probability = {:?}\nspawn_min = {:?}\nspawn_max = {:?}\neat_distance = {:?}\nvanish_distance = {:?}\nbody_radius = {:?}\nsensor_range = {:?}\nsensor_half_angle_degrees = {:?}\n",
+            "# barytrack simulate settings\nframes = {}\nseed = {}\nfoods = {}\nsensors = {}\nnoise = {:?}\nspeed = {:?}\nmax_turn_degrees = {:?}\ntumble_probability = {:?}\nspawn_min = {:?}\nspawn_max = {:?}\neat_distance = {:?}\nvanish_distance = {:?}\nbody_radius = {:?}\nsensor_range = {:?}\nsensor_half_angle_degrees = {:?}\ncoplanar_start = {}\ncoplanar_frames = {}\n",
             self.frames, self.seed, self.foods, self.sensors, self.noise, self.speed, self.max_turn_degrees,
             self.tumble_probability, self.spawn_min, self.spawn_max, self.eat_distance, self.vanish_distance,
-            self.body_radius, self.sensor_range, self.sensor_half_angle_degrees
+            self.body_radius, self.sensor_range, self.sensor_half_angle_degrees,
+            self.coplanar_start, self.coplanar_frames
         )
     }
 }

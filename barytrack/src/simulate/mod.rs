@@ -10,6 +10,7 @@
 //! range and cone, from the noise-free positions).
 
 pub mod config;
+pub mod conveyor;
 pub mod food_field;
 pub mod motion;
 pub mod sensing;

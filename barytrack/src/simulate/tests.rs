@@ -134,3 +134,79 @@ fn bad_settings_are_rejected_with_the_option_name() {
         assert!(message.contains(expected), "{message}");
     }
 }
+
+/// Foods of `frame` that were already listed in `previous`.
+fn carried_over(previous: &SimulatedFrame, frame: &SimulatedFrame) -> usize {
+    frame
+        .foods
+        .observations
+        .iter()
+        .filter(|o| previous.foods.observations.iter().any(|p| p.item == o.item))
+        .count()
+}
+
+#[test]
+fn every_frame_carries_at_least_four_foods_over_even_on_fast_travel() {
+    // `simulate --frames 20000 --speed 1.0 --seed 3` used to lose 7 of its
+    // 10 foods at once at frame 17,167.
+    let config = SimulationConfig {
+        frames: 20_000,
+        speed: 1.0,
+        seed: 3,
+        ..SimulationConfig::default()
+    };
+    let mut simulator = Simulator::new(config.clone()).unwrap();
+    let mut previous = SimulatedFrame::default();
+    let mut frame = SimulatedFrame::default();
+    let mut fewest = usize::MAX;
+    let mut reprieves = 0;
+    let mut frames = 0;
+    while simulator.next_frame(&mut frame) {
+        if frames > 0 {
+            let carried = carried_over(&previous, &frame);
+            fewest = fewest.min(carried);
+            reprieves += (carried == food_field::MIN_CARRIED_FOODS) as usize;
+        }
+        assert_eq!(frame.foods.observations.len(), config.foods);
+        std::mem::swap(&mut previous, &mut frame);
+        frames += 1;
+    }
+    assert_eq!(frames, 20_000);
+    assert!(
+        fewest >= food_field::MIN_CARRIED_FOODS,
+        "a frame carried {fewest} foods over"
+    );
+    assert!(reprieves > 0, "the fast run never came close to the limit");
+}
+
+#[test]
+fn foods_of_the_coplanar_stretch_lie_on_one_plane() {
+    let config = SimulationConfig {
+        frames: 1500,
+        speed: 0.2,
+        coplanar_start: 300,
+        coplanar_frames: 1000,
+        ..SimulationConfig::default()
+    };
+    let mut simulator = Simulator::new(config).unwrap();
+    let mut frame = SimulatedFrame::default();
+    let mut truth = Vec::new();
+    while simulator.next_frame(&mut frame) {
+        truth.extend(frame.retired.iter().copied());
+    }
+    let inside: Vec<f64> = truth
+        .iter()
+        .filter(|f| (300..1300).contains(&f.first_frame))
+        .map(|f| f.global.z)
+        .collect();
+    assert!(
+        inside.len() > 20,
+        "only {} foods in the stretch",
+        inside.len()
+    );
+    assert!(inside.iter().all(|z| *z == inside[0]), "{inside:?}");
+    let outside = truth
+        .iter()
+        .filter(|f| f.first_frame >= 1300 || f.first_frame < 300);
+    assert!(outside.filter(|f| f.global.z != inside[0]).count() > 5);
+}

@@ -12,11 +12,10 @@ use rerun::{
 use crate::error::{BarytrackError, Result};
 use crate::geometry::Vec3;
 use crate::io::atomic_file::temporary_path;
-use crate::io::detections::{Detection, DetectionReader};
 use crate::io::organism::{Organism, SensoryCell};
 use crate::io::RunPaths;
 use crate::locate::{Method, TrackerSettings};
-use crate::pipeline::for_each_estimate;
+use crate::pipeline::{for_each_estimate, LocateSummary};
 
 /// Radius of a food sphere and of its detection halo (length unit).
 pub const FOOD_RADIUS: f32 = 0.12;
@@ -129,9 +128,7 @@ pub fn write_recording(
     every: u64,
     out: &Path,
 ) -> Result<ViewSummary> {
-    let paths = RunPaths::in_directory(run);
-    let organism = Organism::read(&paths.organism)?;
-    let mut detections_reader = DetectionReader::open(&paths.detections)?;
+    let organism = Organism::read(&RunPaths::in_directory(run).organism)?;
     if let Some(parent) = out.parent().filter(|p| !p.as_os_str().is_empty()) {
         std::fs::create_dir_all(parent).map_err(|e| BarytrackError::io(parent, e))?;
     }
@@ -144,97 +141,101 @@ pub fn write_recording(
     let result = (|| -> Result<ViewSummary> {
         log_static_scene(&rec, &organism)?;
         let mut foods: HashMap<u64, Vec3> = HashMap::new();
-        let mut detections: Vec<Detection> = Vec::new();
         let mut low = Vec3::repeat(f64::INFINITY);
         let mut high = Vec3::repeat(f64::NEG_INFINITY);
         let mut path: Vec<[f32; 3]> = Vec::new();
         let mut path_stride = 1u64;
         let mut frames_logged = 0u64;
         let mut seen = 0u64;
-        for_each_estimate(run, method, settings, |frame, estimate, located| {
-            detections_reader.detections_for(frame, &organism, &mut detections)?;
-            for food in located {
-                foods.insert(food.item, food.global);
-            }
-            foods.retain(|item, _| frame.observations.iter().any(|o| o.item == *item));
-            let pose = estimate.pose;
-            low = low.inf(&pose.position);
-            high = high.sup(&pose.position);
-            for g in foods.values() {
-                low = low.inf(g);
-                high = high.sup(g);
-            }
-            if seen % path_stride == 0 {
-                path.push(f32x3(&pose.position));
-                if path.len() >= MAX_PATH_POINTS {
-                    path = path.iter().step_by(2).copied().collect();
-                    path_stride *= 2;
+        let mut counts = LocateSummary::default();
+        for_each_estimate(
+            run,
+            method,
+            settings,
+            &mut counts,
+            |frame, estimate, located, detections| {
+                for food in located {
+                    foods.insert(food.item, food.global);
                 }
-            }
-            seen += 1;
-            if (seen - 1) % every != 0 {
-                return Ok(());
-            }
-            frames_logged += 1;
-            rec.set_time_sequence("frame", frame.frame as i64);
-            rec.log(
-                "world/organism",
-                &Transform3D::from_translation_rotation(
-                    f32x3(&pose.position),
-                    quaternion(&pose.rotation),
-                ),
-            )
-            .map_err(recording_error)?;
-            let mut items: Vec<u64> = foods.keys().copied().collect();
-            items.sort_unstable();
-            rec.log(
-                "world/foods",
-                &Ellipsoids3D::from_centers_and_radii(
-                    items.iter().map(|i| f32x3(&foods[i])),
-                    items.iter().map(|_| FOOD_RADIUS),
+                foods.retain(|item, _| frame.observations.iter().any(|o| o.item == *item));
+                let pose = estimate.pose;
+                low = low.inf(&pose.position);
+                high = high.sup(&pose.position);
+                for g in foods.values() {
+                    low = low.inf(g);
+                    high = high.sup(g);
+                }
+                if seen % path_stride == 0 {
+                    path.push(f32x3(&pose.position));
+                    if path.len() >= MAX_PATH_POINTS {
+                        path = path.iter().step_by(2).copied().collect();
+                        path_stride *= 2;
+                    }
+                }
+                seen += 1;
+                if (seen - 1) % every != 0 {
+                    return Ok(());
+                }
+                frames_logged += 1;
+                rec.set_time_sequence("frame", frame.frame as i64);
+                rec.log(
+                    "world/organism",
+                    &Transform3D::from_translation_rotation(
+                        f32x3(&pose.position),
+                        quaternion(&pose.rotation),
+                    ),
                 )
-                .with_colors(items.iter().map(|&i| food_color(i, 255)))
-                .with_fill_mode(FillMode::Solid),
-            )
-            .map_err(recording_error)?;
-            let mut detected: Vec<u64> = detections
-                .iter()
-                .map(|d| d.item)
-                .filter(|i| foods.contains_key(i))
-                .collect();
-            detected.sort_unstable();
-            detected.dedup();
-            rec.log(
-                "world/halos",
-                &Ellipsoids3D::from_centers_and_radii(
-                    detected.iter().map(|i| f32x3(&foods[i])),
-                    detected.iter().map(|_| HALO_RADIUS),
+                .map_err(recording_error)?;
+                let mut items: Vec<u64> = foods.keys().copied().collect();
+                items.sort_unstable();
+                rec.log(
+                    "world/foods",
+                    &Ellipsoids3D::from_centers_and_radii(
+                        items.iter().map(|i| f32x3(&foods[i])),
+                        items.iter().map(|_| FOOD_RADIUS),
+                    )
+                    .with_colors(items.iter().map(|&i| food_color(i, 255)))
+                    .with_fill_mode(FillMode::Solid),
                 )
-                .with_colors(detected.iter().map(|&i| food_color(i, 60)))
-                .with_fill_mode(FillMode::Solid),
-            )
-            .map_err(recording_error)?;
-            let lines: Vec<Vec<[f32; 3]>> = detections
-                .iter()
-                .filter_map(|d| {
-                    let food = foods.get(&d.item)?;
-                    let cell = organism.sensor(d.sensor)?;
-                    Some(vec![
-                        f32x3(&pose.body_to_global(&cell.position)),
-                        f32x3(food),
-                    ])
-                })
-                .collect();
-            rec.log(
-                "world/detections",
-                &LineStrips3D::new(lines)
-                    .with_radii([0.01f32])
-                    .with_colors([Color::from_unmultiplied_rgba(255, 255, 160, 200)]),
-            )
-            .map_err(recording_error)?;
-            Ok(())
-        })?;
-        detections_reader.finish()?;
+                .map_err(recording_error)?;
+                let mut detected: Vec<u64> = detections
+                    .iter()
+                    .map(|d| d.item)
+                    .filter(|i| foods.contains_key(i))
+                    .collect();
+                detected.sort_unstable();
+                detected.dedup();
+                rec.log(
+                    "world/halos",
+                    &Ellipsoids3D::from_centers_and_radii(
+                        detected.iter().map(|i| f32x3(&foods[i])),
+                        detected.iter().map(|_| HALO_RADIUS),
+                    )
+                    .with_colors(detected.iter().map(|&i| food_color(i, 60)))
+                    .with_fill_mode(FillMode::Solid),
+                )
+                .map_err(recording_error)?;
+                let lines: Vec<Vec<[f32; 3]>> = detections
+                    .iter()
+                    .filter_map(|d| {
+                        let food = foods.get(&d.item)?;
+                        let cell = organism.sensor(d.sensor)?;
+                        Some(vec![
+                            f32x3(&pose.body_to_global(&cell.position)),
+                            f32x3(food),
+                        ])
+                    })
+                    .collect();
+                rec.log(
+                    "world/detections",
+                    &LineStrips3D::new(lines)
+                        .with_radii([0.01f32])
+                        .with_colors([Color::from_unmultiplied_rgba(255, 255, 160, 200)]),
+                )
+                .map_err(recording_error)?;
+                Ok(())
+            },
+        )?;
         if low.x.is_finite() {
             let center = (low + high) / 2.0;
             let half = (high - low) / 2.0;
