@@ -504,3 +504,24 @@ fn coplanar_stretches_fall_back_to_the_rigid_fit_and_never_abort() {
         assert!(estimates.iter().all(|e| !e.inconsistent), "{method}");
     }
 }
+
+#[test]
+fn the_fast_seed_3_run_that_used_to_run_out_of_known_foods_is_tracked_by_every_method() {
+    // `barytrack simulate --frames 20000 --speed 1.0 --seed 3` stopped every
+    // method at frame 17,167 with 3 known foods.
+    let run = simulate(SimulationConfig {
+        frames: 20_000,
+        speed: 1.0,
+        seed: 3,
+        ..SimulationConfig::default()
+    });
+    for method in Method::ALL {
+        let (estimates, located) = locate_frames(&run.frames, method, TrackerSettings::default())
+            .unwrap_or_else(|e| panic!("{method}: {e}"));
+        assert_eq!(estimates.len(), 20_000, "{method}");
+        let e = errors(&run, &estimates, &located);
+        // Round-off accumulates over 20,000 units of travel (README: Error analysis).
+        assert!(e.position < 1e-4, "{method}: {}", e.position);
+        assert_eq!(located.len(), run.foods.len(), "{method}");
+    }
+}
