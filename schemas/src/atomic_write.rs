@@ -5,6 +5,11 @@
 //! rename is atomic), flush it to disk with fsync, rename it over the target, then fsync the
 //! directory so the rename itself survives a crash (best effort: some file systems refuse a
 //! directory fsync). When the target is a symbolic link, the link itself is replaced.
+//!
+//! A process killed mid-write (kill -9, SIGXFSZ) leaves its temporary file
+//! `.NAME.tmp-PID-N` behind. The next write of the same target removes the temporaries of
+//! that target whose process no longer runs ([`remove_orphaned_temporaries`]); where the
+//! platform cannot tell (no `/proc`), they are left and reported by that function.
 
 use std::fs::{self, File, OpenOptions};
 use std::io::{self, Write};
@@ -24,6 +29,8 @@ fn write_atomically_with(
     write_contents: impl FnOnce(&mut File) -> io::Result<()>,
 ) -> io::Result<()> {
     let (directory, file_name) = split_target(path)?;
+    // Best effort: a failure to clean up an old orphan must not stop this write.
+    let _ = remove_orphaned_temporaries(path);
     let (temporary_path, mut temporary_file) = create_temporary_file(&directory, &file_name)?;
     let written = fill_and_sync(&mut temporary_file, path, write_contents);
     drop(temporary_file);
@@ -52,10 +59,53 @@ fn split_target(path: &Path) -> io::Result<(PathBuf, String)> {
     Ok((directory, file_name.to_string_lossy().into_owned()))
 }
 
+/// The temporaries of writes of `path` that were interrupted: files `.NAME.tmp-PID-N`
+/// beside it whose process `PID` no longer runs. They are removed where the platform can
+/// tell that the process is gone (`/proc`); the result lists each one with `true` when it
+/// was removed, `false` when it was left (platform cannot tell).
+pub fn remove_orphaned_temporaries(path: &Path) -> io::Result<Vec<(PathBuf, bool)>> {
+    let (directory, file_name) = split_target(path)?;
+    let prefix = format!(".{}.tmp-", temporary_stem(&file_name));
+    let can_tell = Path::new("/proc/self").exists();
+    let mut found = Vec::new();
+    for entry in fs::read_dir(&directory)? {
+        let entry = entry?;
+        let name = entry.file_name();
+        let Some(rest) = name.to_str().and_then(|name| name.strip_prefix(&prefix)) else {
+            continue;
+        };
+        let Some(pid) = temporary_owner(rest) else {
+            continue;
+        };
+        let orphan = entry.path();
+        if !can_tell {
+            found.push((orphan, false));
+            continue;
+        }
+        if pid != std::process::id() && !Path::new("/proc").join(pid.to_string()).exists() {
+            let removed = fs::remove_file(&orphan).is_ok();
+            found.push((orphan, removed));
+        }
+    }
+    Ok(found)
+}
+
+/// The process id of a temporary's `PID-N` suffix, when it has that form.
+fn temporary_owner(suffix: &str) -> Option<u32> {
+    let (pid, serial) = suffix.split_once('-')?;
+    let digits = |text: &str| !text.is_empty() && text.bytes().all(|b| b.is_ascii_digit());
+    (digits(pid) && digits(serial)).then(|| pid.parse().ok())?
+}
+
+/// The part of the target's file name a temporary's name starts with (64 characters).
+fn temporary_stem(file_name: &str) -> String {
+    file_name.chars().take(64).collect()
+}
+
 /// Creates a new, uniquely named hidden file beside the target.
 fn create_temporary_file(directory: &Path, file_name: &str) -> io::Result<(PathBuf, File)> {
     static COUNTER: AtomicU64 = AtomicU64::new(0);
-    let short_name: String = file_name.chars().take(64).collect();
+    let short_name = temporary_stem(file_name);
     let mut attempts = 0;
     loop {
         let serial = COUNTER.fetch_add(1, Ordering::Relaxed);
@@ -179,6 +229,27 @@ mod tests {
     fn path_without_a_file_name_is_refused() {
         let error = write_atomically(Path::new("/"), b"x").unwrap_err();
         assert_eq!(error.kind(), io::ErrorKind::InvalidInput);
+    }
+
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn orphaned_temporaries_of_dead_processes_are_removed_by_the_next_write() {
+        let directory = tempfile::tempdir().unwrap();
+        let target = directory.path().join("table.fft");
+        // No process has pid 4294967294 (above Linux's pid_max); ours still runs.
+        let orphan = directory.path().join(".table.fft.tmp-4294967294-7");
+        let live = directory
+            .path()
+            .join(format!(".table.fft.tmp-{}-999", std::process::id()));
+        let other_target = directory.path().join(".other.fft.tmp-4294967294-1");
+        for file in [&orphan, &live, &other_target] {
+            fs::write(file, b"half").unwrap();
+        }
+        write_atomically(&target, b"new").unwrap();
+        assert!(!orphan.exists());
+        assert!(live.exists(), "a temporary of a running process is kept");
+        assert!(other_target.exists(), "another target's temporary is kept");
+        assert_eq!(fs::read(&target).unwrap(), b"new");
     }
 
     #[cfg(unix)]

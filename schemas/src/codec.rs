@@ -351,12 +351,12 @@ pub enum BoundedReadError {
     },
 }
 
-/// The bytes of the file at `path`, refusing (before reading) a file longer than `limit`
-/// bytes, and never reading more than `limit + 1` bytes of a file that grows meanwhile.
+/// The bytes of the file at `path`, refusing (before reading) anything but a regular file
+/// and a file longer than `limit` bytes, and never reading more than `limit + 1` bytes of a
+/// file that grows meanwhile.
 pub fn read_file_at_most(path: &std::path::Path, limit: u64) -> Result<Vec<u8>, BoundedReadError> {
     use std::io::Read;
-    let file = std::fs::File::open(path)?;
-    let bytes = file.metadata()?.len();
+    let (file, bytes) = open_regular_file(path)?;
     if bytes > limit {
         return Err(BoundedReadError::TooLarge { bytes, limit });
     }
@@ -369,6 +369,86 @@ pub fn read_file_at_most(path: &std::path::Path, limit: u64) -> Result<Vec<u8>, 
         });
     }
     Ok(contents)
+}
+
+/// Opens `path` for reading, refusing anything but a regular file before it is opened (a
+/// named pipe would block the open itself), and returns it with its size in bytes.
+fn open_regular_file(path: &std::path::Path) -> Result<(std::fs::File, u64), BoundedReadError> {
+    let not_regular = || {
+        BoundedReadError::Io(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "not a regular file (a directory, pipe or device)",
+        ))
+    };
+    if !std::fs::metadata(path)?.is_file() {
+        return Err(not_regular());
+    }
+    let file = std::fs::File::open(path)?;
+    let metadata = file.metadata()?;
+    if !metadata.is_file() {
+        return Err(not_regular());
+    }
+    Ok((file, metadata.len()))
+}
+
+/// The bytes of the framed file at `path` (see [`frame`]): its 20-byte header is read
+/// first, and the payload length it claims is checked against `max_payload_bytes` and
+/// against the file's real size before the payload is read, so a header claiming 1 GiB in a
+/// small file costs 20 bytes of reading. The frame itself is checked by [`unframe`] later.
+pub fn read_framed_file(
+    path: &std::path::Path,
+    kind: FrameKind,
+    max_payload_bytes: u64,
+) -> Result<Vec<u8>, FramedReadError> {
+    use std::io::Read;
+    let (file, bytes) = open_regular_file(path).map_err(FramedReadError::Read)?;
+    let limit = max_payload_bytes.saturating_add(FRAME_OVERHEAD_BYTES as u64);
+    if bytes > limit {
+        return Err(FramedReadError::Read(BoundedReadError::TooLarge { bytes, limit }));
+    }
+    let mut file = file.take(limit + 1);
+    let mut header = vec![0u8; FRAME_HEADER_BYTES.min(bytes as usize)];
+    file.read_exact(&mut header)
+        .map_err(|error| FramedReadError::Read(error.into()))?;
+    if header.len() == FRAME_HEADER_BYTES && header[..8] == kind.magic {
+        let claimed = u64::from_le_bytes(take_array(&header, 12));
+        if claimed > max_payload_bytes {
+            return Err(FramedReadError::Frame(FrameError::PayloadTooLarge {
+                claimed,
+                limit: max_payload_bytes,
+            }));
+        }
+        let needed = claimed.saturating_add(FRAME_OVERHEAD_BYTES as u64);
+        if needed > bytes {
+            return Err(FramedReadError::Frame(FrameError::Truncated {
+                claimed,
+                needed,
+                bytes: bytes as usize,
+            }));
+        }
+    }
+    let mut contents = Vec::with_capacity(bytes as usize);
+    contents.extend_from_slice(&header);
+    file.read_to_end(&mut contents)
+        .map_err(|error| FramedReadError::Read(error.into()))?;
+    if contents.len() as u64 > limit {
+        return Err(FramedReadError::Read(BoundedReadError::TooLarge {
+            bytes: contents.len() as u64,
+            limit,
+        }));
+    }
+    Ok(contents)
+}
+
+/// Why [`read_framed_file`] returned no bytes.
+#[derive(Debug, thiserror::Error)]
+pub enum FramedReadError {
+    /// The file could not be opened or read, or is too large or not a regular file.
+    #[error("{0}")]
+    Read(BoundedReadError),
+    /// The header's payload length disagrees with the limit or the file size.
+    #[error("{0}")]
+    Frame(FrameError),
 }
 
 /// The `N` bytes at `offset`; callers have checked that they exist.

@@ -4,6 +4,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::error_text::{echo_explanation, echo_path, echo_value};
+use crate::input_limits::MAX_SELECTION_SAMPLES_PER_GHOST;
 use crate::lens::lens_error::RuleViolation;
 use crate::source_location::locate_field;
 
@@ -98,6 +100,7 @@ pub struct SearchConfig {
     /// peak τ, ρ absolute. The defaults are what the product needs: 0.1 % of the iris,
     /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.5 %, ρ to 1e-2
     /// (it only drives the fade at the rim).
+    #[serde(deserialize_with = "crate::fixed_array::exactly")]
     pub stop_rmse: [f64; 6],
     /// A move is accepted only when it lowers Ω by at least this fraction.
     pub accept_margin: f64,
@@ -168,7 +171,7 @@ impl Default for FitConfig {
 
 /// A bad fit config.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("fit config `{file}`{}: {field}{}: {problem}", line.map_or(String::new(), |l| format!(", line {l}")), if value.is_empty() { String::new() } else { format!(" = {value}") })]
+#[error("fit config `{}`{}: {}{}: {}", echo_path(file), line.map_or(String::new(), |l| format!(", line {l}")), echo_value(field), if value.is_empty() { String::new() } else { format!(" = {}", echo_value(value)) }, echo_explanation(problem))]
 pub struct FitConfigError {
     /// The file.
     pub file: String,
@@ -221,6 +224,22 @@ impl FitConfig {
             problem: v.problem,
         })?;
         Ok(config)
+    }
+
+    /// Reads (a regular file of at most [`crate::input_limits::MAX_TEXT_FILE_BYTES`]),
+    /// parses and validates the config file at `path`.
+    pub fn load(path: &std::path::Path) -> Result<FitConfig, FitConfigError> {
+        let file = path.display().to_string();
+        let source = crate::validated_toml::read_toml_source(path).map_err(|problem| {
+            FitConfigError {
+                file: file.clone(),
+                line: None,
+                field: "(file)".to_string(),
+                value: String::new(),
+                problem: problem.problem,
+            }
+        })?;
+        FitConfig::from_toml_str(&source, &file)
     }
 
     /// The config as TOML (what the table records, and what the content hash covers).
@@ -300,6 +319,17 @@ impl FitConfig {
                     "must be between 200 and 2000 nm",
                 ));
             }
+            let stored = *w as f32;
+            if let Some(first) = self.wavelengths_nm[..i]
+                .iter()
+                .position(|earlier| *earlier as f32 == stored)
+            {
+                return Err(RuleViolation::new(
+                    format!("wavelengths_nm[{i}]"),
+                    w,
+                    format!("repeats wavelengths_nm[{first}]; give each wavelength once"),
+                ));
+            }
         }
         if !(4..=1024).contains(&self.grid) {
             return Err(RuleViolation::new(
@@ -352,6 +382,18 @@ impl FitConfig {
                 "must be at least 1",
             ));
         }
+        let selection_samples =
+            (s.selection_zones.min(z.count) as u128) * (self.wavelengths_nm.len() as u128)
+                * (self.grid as u128) * (self.grid as u128);
+        if selection_samples > MAX_SELECTION_SAMPLES_PER_GHOST as u128 {
+            return Err(RuleViolation::new(
+                "search.selection_zones",
+                s.selection_zones,
+                format!(
+                    "selection zones × wavelengths × grid² = {selection_samples} training samples per ghost, more than the limit of {MAX_SELECTION_SAMPLES_PER_GHOST}"
+                ),
+            ));
+        }
         if s.selection_samples < 16 {
             return Err(RuleViolation::new(
                 "search.selection_samples",
@@ -399,5 +441,42 @@ mod tests {
         check_error("[weights]\nexterior = -1.0\n", "weights.exterior", 2);
         let error = FitConfig::from_toml_str("[search]\nmax_term = 3\n", "fit.toml").unwrap_err();
         assert_eq!(error.line, Some(2), "{error}");
+    }
+
+    #[test]
+    fn stop_rmse_takes_exactly_six_values() {
+        let error = FitConfig::from_toml_str(
+            "[search]\nstop_rmse = [1e-3, 1e-3, 1.5e-3, 1.5e-3, 5e-3, 1e-2, 1.0, 2.0]\n",
+            "fit.toml",
+        )
+        .unwrap_err();
+        assert_eq!(error.line, Some(2), "{error}");
+        assert!(error.problem.contains("expected an array of 6 values, found 8"), "{error}");
+    }
+
+    #[test]
+    fn repeated_wavelengths_are_refused() {
+        check_error("wavelengths_nm = [475.0, 550.0, 550.0]\n", "wavelengths_nm[2]", 1);
+        let error = FitConfig::from_toml_str("wavelengths_nm = [550.0, 550.0]\n", "fit.toml")
+            .unwrap_err();
+        assert!(error.problem.contains("repeats wavelengths_nm[0]"), "{error}");
+    }
+
+    #[test]
+    fn training_samples_per_ghost_are_bounded() {
+        let mut config = FitConfig::default();
+        config.grid = 1024;
+        config.wavelengths_nm = (0..64).map(|i| 400.0 + 5.0 * i as f64).collect();
+        let violation = config.validate().unwrap_err();
+        assert_eq!(violation.field, "search.selection_zones", "{violation:?}");
+        assert!(violation.problem.contains("more than the limit"), "{violation:?}");
+    }
+
+    #[test]
+    fn config_errors_print_short_numbers_on_one_line() {
+        let error = FitConfig::from_toml_str("[zones]\nmax_deg = 1e300\n", "fit.toml").unwrap_err();
+        let text = error.to_string();
+        assert!(text.contains("= 1e300"), "{text}");
+        assert!(!text.contains('\n'), "{text}");
     }
 }

@@ -6,8 +6,15 @@ pub mod atomic_write;
 pub mod codec;
 pub mod coefficient_table;
 pub mod dataset;
+pub mod error_text;
+pub mod file_name_rule;
 pub mod fit_config;
+pub mod fixed_array;
+pub mod input_limits;
 pub mod lens;
 pub mod scene;
 pub mod source_location;
 pub mod validated_toml;
+
+#[cfg(test)]
+mod fuzz_harness;

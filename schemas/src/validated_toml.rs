@@ -6,6 +6,9 @@ use std::path::Path;
 
 use serde::de::DeserializeOwned;
 
+use crate::codec::read_file_at_most;
+use crate::error_text::echo_explanation;
+use crate::input_limits::MAX_TEXT_FILE_BYTES;
 use crate::lens::lens_error::RuleViolation;
 use crate::source_location::{line_column_of_offset, locate_field};
 
@@ -33,7 +36,7 @@ pub fn parse_validated_toml<T: DeserializeOwned>(
             .map(|span| line_column_of_offset(source, span.start).line),
         field: String::new(),
         value: String::new(),
-        problem: error.message().trim().to_string(),
+        problem: echo_explanation(error.message()),
     })?;
     validate(&value).map_err(|violation| LocatedProblem {
         line: locate_field(source, &violation.field).map(|l| l.line),
@@ -44,13 +47,23 @@ pub fn parse_validated_toml<T: DeserializeOwned>(
     Ok(value)
 }
 
-/// The text of the file at `path`.
+/// The text of the file at `path`: a regular file of at most
+/// [`MAX_TEXT_FILE_BYTES`], in UTF-8 (a pipe, a device or a larger file is refused before
+/// reading).
 pub fn read_toml_source(path: &Path) -> Result<String, LocatedProblem> {
-    std::fs::read_to_string(path).map_err(|error| LocatedProblem {
+    let problem = |problem: String| LocatedProblem {
         line: None,
         field: String::new(),
         value: String::new(),
-        problem: format!("cannot read: {error}"),
+        problem,
+    };
+    let bytes = read_file_at_most(path, MAX_TEXT_FILE_BYTES)
+        .map_err(|error| problem(format!("cannot read: {error}")))?;
+    String::from_utf8(bytes).map_err(|error| {
+        problem(format!(
+            "cannot read: not UTF-8 text (byte {})",
+            error.utf8_error().valid_up_to()
+        ))
     })
 }
 

@@ -11,7 +11,7 @@ use super::table_error::TableError;
 use super::table_header::TableHeader;
 use super::validation_problem::{require, ValidationProblem};
 use crate::atomic_write::write_atomically;
-use crate::codec::{self, BoundedReadError, FrameKind, FRAME_OVERHEAD_BYTES};
+use crate::codec::{self, BoundedReadError, FrameKind, FramedReadError, FRAME_OVERHEAD_BYTES};
 
 /// Magic bytes and format version of coefficient table files.
 pub const TABLE_FRAME: FrameKind = FrameKind {
@@ -134,18 +134,26 @@ impl CoefficientTable {
     }
 }
 
-/// The file's bytes, refusing before reading a file larger than any valid table.
+/// The file's bytes, refusing before reading a file that is not a regular file, is larger
+/// than any valid table, or is shorter than the payload its header claims.
 fn read_bounded(path: &Path, file_name: &str) -> Result<Vec<u8>, TableError> {
-    let limit = MAX_TABLE_PAYLOAD_BYTES + FRAME_OVERHEAD_BYTES as u64;
-    codec::read_file_at_most(path, limit).map_err(|error| match error {
-        BoundedReadError::Io(error) => TableError::Read {
-            file: file_name.to_string(),
-            error,
-        },
-        BoundedReadError::TooLarge { bytes, limit } => TableError::FileTooLarge {
-            file: file_name.to_string(),
-            bytes,
-            limit,
-        },
+    codec::read_framed_file(path, TABLE_FRAME, MAX_TABLE_PAYLOAD_BYTES).map_err(|error| {
+        match error {
+            FramedReadError::Read(BoundedReadError::Io(error)) => TableError::Read {
+                file: file_name.to_string(),
+                error,
+            },
+            FramedReadError::Read(BoundedReadError::TooLarge { bytes, limit }) => {
+                TableError::FileTooLarge {
+                    file: file_name.to_string(),
+                    bytes,
+                    limit,
+                }
+            }
+            FramedReadError::Frame(frame) => TableError::Frame {
+                file: file_name.to_string(),
+                frame,
+            },
+        }
     })
 }

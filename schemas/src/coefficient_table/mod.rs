@@ -31,11 +31,14 @@ mod sampling_domain;
 mod table_error;
 mod table_header;
 mod table_summary;
+mod table_with_sidecar;
 mod validation_problem;
 mod zone_flag;
 
 #[cfg(test)]
-mod test_tables;
+pub(crate) mod test_tables;
+#[cfg(test)]
+mod tests_adversarial;
 #[cfg(test)]
 mod tests_corruption;
 #[cfg(test)]
@@ -60,6 +63,7 @@ pub use table_header::{
     ZONE_ANGLE_TOLERANCE,
 };
 pub use table_summary::sidecar_path;
+pub use table_with_sidecar::SidecarState;
 pub use validation_problem::ValidationProblem;
 pub use zone_flag::ZoneFlag;
 

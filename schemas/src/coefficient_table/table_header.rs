@@ -105,6 +105,18 @@ impl TableHeader {
                 || "is empty".into(),
             )?;
         }
+        let config_hash = crate::codec::content_hash(self.fit_config_toml.as_bytes());
+        require(
+            config_hash == self.fit_config_hash,
+            || "header.fit_config_toml".into(),
+            || {
+                format!(
+                    "its SHA-256 {} differs from header.fit_config_hash {}: the stored fit config was changed",
+                    crate::codec::hash_to_hex(&config_hash),
+                    crate::codec::hash_to_hex(&self.fit_config_hash)
+                )
+            },
+        )?;
         require(
             !self.generator.is_empty(),
             || "header.generator".into(),

@@ -1,4 +1,5 @@
-//! The human-readable JSON summary written beside a table (`<table file name>.json`).
+//! The human-readable JSON summary written beside a table (`<table file name>.json`). It
+//! names the SHA-256 of the table file it describes (`table_file_sha256`).
 
 use std::path::{Path, PathBuf};
 
@@ -9,7 +10,8 @@ use super::ghost_table::GhostTable;
 use super::outputs::{Output, OUTPUT_NAMES};
 use super::table_error::TableError;
 use crate::atomic_write::write_atomically;
-use crate::codec::hash_to_hex;
+use super::coefficient_table_file::IN_MEMORY_TABLE_NAME;
+use crate::codec::{content_hash, hash_to_hex};
 
 impl CoefficientTable {
     /// Summary of the table: lens, format, zones, wavelengths, bytes, and per ghost its
@@ -32,6 +34,7 @@ impl CoefficientTable {
                 "hash_sha256": hash_to_hex(&header.lens_hash),
             },
             "fit_config_hash_sha256": hash_to_hex(&header.fit_config_hash),
+            "table_file_sha256": hash_to_hex(&content_hash(&self.encode_unchecked(IN_MEMORY_TABLE_NAME)?)),
             "bytes": self.byte_size()?,
             "zones": {
                 "count": header.zone_count(),
@@ -46,21 +49,29 @@ impl CoefficientTable {
         }))
     }
 
-    /// Writes [`CoefficientTable::to_summary_json`] atomically to
+    /// Writes [`CoefficientTable::sidecar_text`] atomically to
     /// [`sidecar_path`]`(table_path)` and returns that path.
     pub fn write_sidecar(&self, table_path: impl AsRef<Path>) -> Result<PathBuf, TableError> {
         let path = sidecar_path(table_path.as_ref());
         let file = path.display().to_string();
-        let summary = self.to_summary_json()?;
-        let mut text =
-            serde_json::to_string_pretty(&summary).map_err(|error| TableError::Encode {
-                file: file.clone(),
-                message: error.to_string(),
-            })?;
-        text.push('\n');
+        let text = self.sidecar_text(&file)?;
         write_atomically(&path, text.as_bytes())
             .map_err(|error| TableError::Write { file, error })?;
         Ok(path)
+    }
+
+    /// The sidecar's exact text: [`CoefficientTable::to_summary_json`], pretty printed,
+    /// with a final line break. It is derived from the table alone, so a missing or stale
+    /// sidecar can always be rewritten; `file` names it in errors.
+    pub fn sidecar_text(&self, file: &str) -> Result<String, TableError> {
+        let summary = self.to_summary_json()?;
+        let mut text =
+            serde_json::to_string_pretty(&summary).map_err(|error| TableError::Encode {
+                file: file.to_string(),
+                message: error.to_string(),
+            })?;
+        text.push('\n');
+        Ok(text)
     }
 }
 
@@ -74,7 +85,7 @@ pub fn sidecar_path(table_path: &Path) -> PathBuf {
 
 fn ghost_summary(ghost: &GhostTable) -> Result<Value, TableError> {
     let bytes = ghost.byte_size().map_err(|error| TableError::Encode {
-        file: super::coefficient_table_file::IN_MEMORY_TABLE_NAME.to_string(),
+        file: IN_MEMORY_TABLE_NAME.to_string(),
         message: error.to_string(),
     })?;
     let mut terms = Map::new();

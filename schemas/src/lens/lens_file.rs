@@ -189,8 +189,10 @@ pub enum CoatingKeyword {
 #[serde(deny_unknown_fields)]
 pub struct SellmeierTerms {
     /// B₁..B₃ (dimensionless).
+    #[serde(deserialize_with = "crate::fixed_array::exactly")]
     pub b: [f64; 3],
     /// C₁..C₃, µm².
+    #[serde(deserialize_with = "crate::fixed_array::exactly")]
     pub c_um2: [f64; 3],
 }
 

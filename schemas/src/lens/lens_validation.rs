@@ -10,6 +10,13 @@ use super::lens_error::RuleViolation;
 use super::lens_file::{
     CoatingChoice, InterfaceSpec, LensFile, PerPosition, LENS_FORMAT_NAME, LENS_FORMAT_VERSION,
 };
+use crate::error_text::echo_value;
+use crate::file_name_rule::check_name_for_file;
+use crate::input_limits::{
+    COATING_INDEX_RANGE, COATING_WAVELENGTH_RANGE_NM, MAX_ABBE_NUMBER, MAX_ABS_RADIUS_MM,
+    MAX_INTERFACES, MAX_REFRACTIVE_INDEX, MAX_THICKNESS_MM, MAX_ZOOM_POSITIONS,
+    SEMI_APERTURE_RANGE_MM, SENSOR_SIZE_RANGE_MM,
+};
 use crate::validated_toml::{require_finite, require_positive};
 
 /// The wavelengths over which indices must stay ≥ 1, nm (the visible range).
@@ -42,16 +49,25 @@ fn validate_header(lens: &LensFile) -> Result<(), RuleViolation> {
             format!("this flarefit reads lens format version {LENS_FORMAT_VERSION}"),
         ));
     }
-    if lens.name.trim().is_empty() {
-        return Err(RuleViolation::new("name", "\"\"", "must not be empty"));
+    if let Err(problem) = check_name_for_file(&lens.name) {
+        return Err(RuleViolation::new(
+            "name",
+            format!("{:?}", lens.name),
+            format!("a lens name {problem}"),
+        ));
     }
-    require_positive("sensor.width_mm", lens.sensor.width_mm)?;
-    require_positive("sensor.height_mm", lens.sensor.height_mm)?;
-    require_positive(
+    require_within("sensor.width_mm", lens.sensor.width_mm, SENSOR_SIZE_RANGE_MM)?;
+    require_within("sensor.height_mm", lens.sensor.height_mm, SENSOR_SIZE_RANGE_MM)?;
+    require_within(
         "default_coating.wavelength_nm",
         lens.default_coating.wavelength_nm,
+        COATING_WAVELENGTH_RANGE_NM,
     )?;
-    require_positive("default_coating.index", lens.default_coating.index)?;
+    require_within(
+        "default_coating.index",
+        lens.default_coating.index,
+        COATING_INDEX_RANGE,
+    )?;
     if let Some(f_number) = lens.stated.f_number {
         require_positive("stated.f_number", f_number)?;
     }
@@ -68,7 +84,28 @@ fn validate_header(lens: &LensFile) -> Result<(), RuleViolation> {
             "a lens needs at least one interface",
         ));
     }
+    if lens.interfaces.len() > MAX_INTERFACES {
+        return Err(RuleViolation::new(
+            format!("interface[{MAX_INTERFACES}]"),
+            format!("({} interfaces)", lens.interfaces.len()),
+            format!("a lens has at most {MAX_INTERFACES} interfaces"),
+        ));
+    }
     Ok(())
+}
+
+/// `Err` unless `value` is finite and within `[range[0], range[1]]`.
+fn require_within(field: &str, value: f64, range: [f64; 2]) -> Result<(), RuleViolation> {
+    require_finite(field, value)?;
+    if (range[0]..=range[1]).contains(&value) {
+        Ok(())
+    } else {
+        Err(RuleViolation::new(
+            field,
+            echo_value(&value.to_string()),
+            format!("must be between {:e} and {:e}", range[0], range[1]),
+        ))
+    }
 }
 
 fn validate_zoom(lens: &LensFile) -> Result<(), RuleViolation> {
@@ -82,13 +119,20 @@ fn validate_zoom(lens: &LensFile) -> Result<(), RuleViolation> {
             "a zoom lens needs at least one position",
         ));
     }
+    if zoom.positions.len() > MAX_ZOOM_POSITIONS {
+        return Err(RuleViolation::new(
+            format!("zoom.positions[{MAX_ZOOM_POSITIONS}]"),
+            format!("({} positions)", zoom.positions.len()),
+            format!("a zoom lens has at most {MAX_ZOOM_POSITIONS} positions"),
+        ));
+    }
     for (i, name) in zoom.positions.iter().enumerate() {
         let field = format!("zoom.positions[{i}]");
-        if name.trim().is_empty() || name.contains('@') || name.contains(char::is_whitespace) {
+        if name.contains(char::is_whitespace) || check_name_for_file(name).is_err() {
             return Err(RuleViolation::new(
                 field,
                 format!("{name:?}"),
-                "position names are single words without '@'",
+                "position names are single words without '@', '/', '\\' or a leading '.' (they become parts of file names)",
             ));
         }
         if zoom.positions[..i].contains(name) {
@@ -180,9 +224,18 @@ fn validate_interface(
     interface: &InterfaceSpec,
 ) -> Result<(), RuleViolation> {
     let field = |name: &str| format!("interface[{index}].{name}");
-    require_finite(&field("radius_mm"), interface.radius_mm)?;
+    require_within(
+        &field("radius_mm"),
+        interface.radius_mm,
+        [-MAX_ABS_RADIUS_MM, MAX_ABS_RADIUS_MM],
+    )?;
     validate_per_position(lens, &field("thickness_mm"), &interface.thickness_mm)?;
     require_positive(&field("semi_aperture_mm"), interface.semi_aperture_mm)?;
+    require_within(
+        &field("semi_aperture_mm"),
+        interface.semi_aperture_mm,
+        SEMI_APERTURE_RANGE_MM,
+    )?;
     if interface.radius_mm != 0.0 && interface.semi_aperture_mm > interface.radius_mm.abs() {
         return Err(RuleViolation::new(
             field("semi_aperture_mm"),
@@ -195,8 +248,12 @@ fn validate_interface(
     }
     validate_medium(index, interface)?;
     if let CoatingChoice::Film(film) = interface.coating {
-        require_positive(&field("coating.wavelength_nm"), film.wavelength_nm)?;
-        require_positive(&field("coating.index"), film.index)?;
+        require_within(
+            &field("coating.wavelength_nm"),
+            film.wavelength_nm,
+            COATING_WAVELENGTH_RANGE_NM,
+        )?;
+        require_within(&field("coating.index"), film.index, COATING_INDEX_RANGE)?;
     }
     Ok(())
 }
@@ -240,6 +297,8 @@ fn validate_medium(index: usize, interface: &InterfaceSpec) -> Result<(), RuleVi
                 "refractive index must be ≥ 1",
             ));
         }
+        require_within(&field("n_d"), n_d, [1.0, MAX_REFRACTIVE_INDEX])?;
+        require_within(&field("v_d"), v_d, [0.0, MAX_ABBE_NUMBER])?;
         require_index_at_least_one(&field("n_d"), n_d, |l| cauchy_index(n_d, v_d, l))?;
     }
     if let Some(name) = &interface.glass {
@@ -288,7 +347,8 @@ fn require_index_at_least_one(
     Ok(())
 }
 
-/// Vertices must not cross on the axis: every thickness ≥ 0 at every zoom position.
+/// Vertices must not cross on the axis: every thickness in [0, [`MAX_THICKNESS_MM`]] at
+/// every zoom position.
 fn validate_axial_order(lens: &LensFile) -> Result<(), RuleViolation> {
     for (index, interface) in lens.interfaces.iter().enumerate() {
         for (position, thickness) in interface.thickness_mm.values() {
@@ -301,6 +361,17 @@ fn validate_axial_order(lens: &LensFile) -> Result<(), RuleViolation> {
                     field,
                     thickness,
                     "negative axial gap: the next surface would cross this one on the axis",
+                ));
+            }
+            if thickness > MAX_THICKNESS_MM {
+                let field = match position {
+                    Some(p) => format!("interface[{index}].thickness_mm.{p}"),
+                    None => format!("interface[{index}].thickness_mm"),
+                };
+                return Err(RuleViolation::new(
+                    field,
+                    echo_value(&thickness.to_string()),
+                    format!("must be at most {MAX_THICKNESS_MM:e} mm"),
                 ));
             }
         }

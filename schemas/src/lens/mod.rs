@@ -29,11 +29,13 @@ pub mod lens_file;
 pub mod lens_reference;
 pub mod lens_toml_writer;
 pub mod lens_validation;
+pub mod sag_crossing_check;
 
 pub use lens_error::LensError;
 pub use lens_file::*;
 pub use lens_reference::LensReference;
 pub use lens_toml_writer::lens_file_to_toml;
+pub use sag_crossing_check::{find_sag_crossings, SagCrossing};
 
 use std::path::Path;
 
@@ -54,3 +56,5 @@ pub fn load_lens_file(path: &Path) -> Result<LensFile, LensError> {
 
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tests_adversarial;

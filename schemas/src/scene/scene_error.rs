@@ -3,6 +3,8 @@
 
 use std::fmt;
 
+use crate::error_text::{echo_explanation, echo_path, echo_value};
+
 /// What went wrong with a scene file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SceneError {
@@ -20,17 +22,17 @@ pub struct SceneError {
 
 impl fmt::Display for SceneError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "scene file `{}`", self.file)?;
+        write!(f, "scene file `{}`", echo_path(&self.file))?;
         if let Some(line) = self.line {
             write!(f, ", line {line}")?;
         }
         if !self.field.is_empty() {
-            write!(f, ": {}", self.field)?;
+            write!(f, ": {}", echo_value(&self.field))?;
             if !self.value.is_empty() {
-                write!(f, " = {}", self.value)?;
+                write!(f, " = {}", echo_value(&self.value))?;
             }
         }
-        write!(f, ": {}", self.problem)
+        write!(f, ": {}", echo_explanation(&self.problem))
     }
 }
 

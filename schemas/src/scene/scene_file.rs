@@ -46,6 +46,7 @@ pub struct SceneCamera {
     /// Sensor height (y), mm.
     pub sensor_height_mm: f64,
     /// Output image width and height, pixels.
+    #[serde(deserialize_with = "crate::fixed_array::exactly")]
     pub resolution: [u32; 2],
 }
 
@@ -62,7 +63,11 @@ pub struct SceneAngles {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub margin_deg: Option<f64>,
     /// Smallest and largest incidence angle, degrees, `0 ≤ first ≤ last < 90`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[serde(
+        default,
+        skip_serializing_if = "Option::is_none",
+        deserialize_with = "crate::fixed_array::optional_exactly"
+    )]
     pub range_deg: Option<[f64; 2]>,
 }
 
@@ -86,6 +91,7 @@ pub struct SceneIris {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub blades: Option<u32>,
     /// Smallest and largest f-number the scene uses, `0 < first ≤ last`.
+    #[serde(deserialize_with = "crate::fixed_array::exactly")]
     pub f_number_range: [f64; 2],
 }
 

@@ -173,3 +173,41 @@ fn a_missing_file_is_an_error_naming_it() {
     assert_eq!(error.file, "/nonexistent/scene.toml");
     assert!(error.problem.starts_with("cannot read"), "{error}");
 }
+
+#[test]
+fn fixed_size_arrays_with_extra_elements_are_refused_on_their_line() {
+    for (from, to, line) in [
+        ("resolution = [1920, 1080]", "resolution = [1920, 1080, 3]", 8),
+        ("resolution = [1920, 1080]", "resolution = [1920]", 8),
+        ("f_number_range = [2.8, 8.0]", "f_number_range = [2.8, 8.0, 11.0]", 17),
+        (
+            "field_of_view_deg = 60.0\nmargin_deg = 5.0",
+            "range_deg = [0.0, 10.0, 20.0]",
+            11,
+        ),
+    ] {
+        let error = parse_scene_file(&edited(from, to), "scene.toml").expect_err(to);
+        assert_eq!(error.line, Some(line), "{error}");
+        let text = error.to_string();
+        assert!(text.contains("expected an array of"), "{text}");
+        assert!(!text.contains('\n'), "{text}");
+    }
+    let scene = parse_scene_file(
+        &edited("field_of_view_deg = 60.0\nmargin_deg = 5.0", "range_deg = [0.0, 10.0]"),
+        "scene.toml",
+    )
+    .unwrap();
+    assert_eq!(scene.angles.range_deg, Some([0.0, 10.0]));
+}
+
+#[test]
+fn scene_errors_escape_control_characters_and_cut_long_values() {
+    let source = edited("[camera]", "[camera\u{7}]");
+    let text = parse_scene_file(&source, "scene.toml").unwrap_err().to_string();
+    assert!(!text.chars().any(char::is_control), "{text:?}");
+    let huge = format!("sensor_px = {}", "9".repeat(5000));
+    let text = parse_scene_file(&edited("sensor_px = 0.5", &huge), "scene.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(text.chars().count() < 800, "{text}");
+}
