@@ -119,6 +119,17 @@ pub enum BenchCommand {
     },
 }
 
+/// A command line that parsed but is wrong (a repeated `--wavelengths` value, an
+/// out-of-range flag): `main` prints it once and exits with status 2, like a usage error.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("{0}")]
+pub struct CommandLineError(pub String);
+
+/// `Err` of a [`CommandLineError`] with `message`.
+pub fn command_line_error<T>(message: impl Into<String>) -> Result<T> {
+    Err(CommandLineError(message.into()).into())
+}
+
 /// Runs a parsed command line.
 pub fn run(cli: Cli) -> Result<()> {
     match cli.command {

@@ -6,6 +6,7 @@ pub mod commands;
 pub mod export;
 pub mod fitting;
 pub mod lens_argument;
+pub mod output_guard;
 pub mod solver;
 pub mod training;
 pub mod validation;

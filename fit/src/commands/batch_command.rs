@@ -1,6 +1,8 @@
 //! `flarefit batch LENS... --out-dir DIR`: fits many lenses (each zoom position is a lens).
-//! Resumable: a table whose header matches the lens and config hashes is skipped. A lens
-//! that fails is reported, the rest go on, and the command fails at the end.
+//! Resumable: a table whose header matches the lens and config hashes is skipped, and its
+//! JSON sidecar is rewritten from it when missing or stale (a table and its sidecar are one
+//! unit). Tables are named `<lens name>[-position].fft` inside `--out-dir`, never outside
+//! it. A lens that fails is reported, the rest go on, and the command fails at the end.
 
 use std::path::PathBuf;
 
@@ -9,9 +11,11 @@ use clap::Args;
 use flarefit_schemas::codec::content_hash;
 use flarefit_schemas::coefficient_table::CoefficientTable;
 
-use super::fit_command::{fit_and_write, FitOptions};
+use super::fit_command::{default_table_path_in, fit_and_write, fit_inputs, FitOptions};
+use flarefit_schemas::coefficient_table::{sidecar_path, SidecarState};
 use crate::fitting::lens_fit::lens_content_hash;
-use crate::lens_argument::resolve_lens_argument;
+use crate::lens_argument::{resolve_lens_argument, resolve_lens_argument_quietly};
+use crate::output_guard::refuse_output_over_inputs;
 
 /// Arguments of `flarefit batch`.
 #[derive(Debug, Args)]
@@ -35,7 +39,7 @@ fn expand_lenses(names: &[String]) -> Vec<String> {
         let positions = if name.contains('@') {
             Vec::new()
         } else {
-            resolve_lens_argument(name)
+            resolve_lens_argument_quietly(name)
                 .map(|resolved| {
                     resolved
                         .file
@@ -66,14 +70,23 @@ pub fn run(arguments: &BatchArguments) -> Result<()> {
     for lens in expand_lenses(&arguments.lenses) {
         let outcome = (|| -> Result<bool> {
             let resolved = resolve_lens_argument(&lens)?;
-            let out = arguments
-                .out_dir
-                .join(format!("{}.fft", resolved.system.name.replace('@', "-")));
+            let out = default_table_path_in(&arguments.out_dir, &resolved)?;
+            let inputs = fit_inputs(&lens, arguments.options.config.as_deref());
+            refuse_output_over_inputs("table", &out, &inputs)?;
+            refuse_output_over_inputs("sidecar", &sidecar_path(&out), &inputs)?;
             let lens_hash = lens_content_hash(&resolved.file, resolved.position.as_deref());
             if let Ok(existing) = CoefficientTable::load(&out) {
                 if existing.header.lens_hash == lens_hash
                     && existing.header.fit_config_hash == config_hash
                 {
+                    let state = existing.refresh_sidecar(&out)?;
+                    if state != SidecarState::UpToDate && !arguments.options.quiet {
+                        println!(
+                            "{lens}: sidecar {} was {}; rewritten from the table",
+                            sidecar_path(&out).display(),
+                            if state == SidecarState::WasMissing { "missing" } else { "stale" }
+                        );
+                    }
                     return Ok(false);
                 }
             }

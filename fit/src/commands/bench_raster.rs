@@ -21,7 +21,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::Args;
 use flarefit_runtime::gpu::{
     best_hdr_format, create_hdr_target, request_headless_gpu, GpuFlareRenderer, GpuRendererConfig,
@@ -90,7 +90,7 @@ pub fn run(arguments: &BenchRasterArguments) -> Result<()> {
     let loaded: Vec<FlareTable> = arguments
         .tables
         .iter()
-        .map(|p| FlareTable::load(p).with_context(|| format!("table `{}`", p.display())))
+        .map(|p| FlareTable::load(p).map_err(anyhow::Error::from))
         .collect::<Result<_>>()?;
     let lenses: Vec<String> = if arguments.lenses.is_empty() {
         BENCH_RASTER_LENSES.iter().map(|s| s.to_string()).collect()

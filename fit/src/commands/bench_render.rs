@@ -12,7 +12,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use flarefit_runtime::gpu::{
     best_hdr_format, create_hdr_target, request_headless_gpu, GpuFlareRenderer, GpuRendererConfig,
     HeadlessGpu,
@@ -81,7 +81,7 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
     let frames = frames.max(1);
     let loaded: Vec<FlareTable> = tables
         .iter()
-        .map(|p| FlareTable::load(p).with_context(|| format!("table `{}`", p.display())))
+        .map(|p| FlareTable::load(p).map_err(anyhow::Error::from))
         .collect::<Result<_>>()?;
     let gpu = pollster::block_on(request_headless_gpu())?;
     match &gpu {

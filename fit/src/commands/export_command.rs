@@ -14,7 +14,9 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::export::{export_asset, ExportOptions};
 use crate::fitting::lens_fit::lens_content_hash;
+use super::fit_command::fit_inputs;
 use crate::lens_argument::resolve_lens_argument;
+use crate::output_guard::refuse_output_over_inputs;
 
 /// Arguments of `flarefit export`.
 #[derive(Debug, Args)]
@@ -66,6 +68,20 @@ pub fn run(arguments: &ExportArguments) -> Result<()> {
             bail!("{name} = {value}: must be 2 to 256");
         }
     }
+    let report_path = arguments
+        .report
+        .clone()
+        .unwrap_or_else(|| default_report_path(&arguments.out));
+    let mut inputs: Vec<(&str, &Path)> = vec![
+        ("table", arguments.table.as_path()),
+        ("scene file", arguments.scene.as_path()),
+    ];
+    if let Some(lens) = &arguments.lens {
+        inputs.extend(fit_inputs(lens, None));
+    }
+    refuse_output_over_inputs("--out", &arguments.out, &inputs)?;
+    inputs.push(("asset", arguments.out.as_path()));
+    refuse_output_over_inputs("--report", &report_path, &inputs)?;
     let table = CoefficientTable::load(&arguments.table)?;
     let scene = load_scene_file(&arguments.scene)?;
     let resolved = match &arguments.lens {
@@ -114,10 +130,6 @@ pub fn run(arguments: &ExportArguments) -> Result<()> {
     )?;
     progress.finish_and_clear();
     asset.save(&arguments.out)?;
-    let report_path = arguments
-        .report
-        .clone()
-        .unwrap_or_else(|| default_report_path(&arguments.out));
     report.write_json(&report_path)?;
     if !arguments.quiet {
         for line in report.summary_lines() {

@@ -4,12 +4,20 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Result};
 use clap::{Args, ValueEnum};
+use flarefit_lenses::{enumerate_ghosts, GhostRule};
+use flarefit_schemas::coefficient_table::sidecar_path;
+use flarefit_schemas::error_text::echo_value;
+use flarefit_schemas::file_name_rule::{path_in_directory, table_file_name};
 use flarefit_schemas::fit_config::FitConfig;
+use flarefit_schemas::input_limits::MAX_GHOSTS_PER_FIT;
+use flarefit_schemas::lens::LensReference;
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 
+use crate::cli::command_line_error;
 use crate::fitting::{fit_lens, FitProgress, LensFitReport};
+use crate::output_guard::refuse_output_over_inputs;
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
 
 /// The lens `flarefit fit` uses when none is named.
@@ -62,12 +70,9 @@ pub struct FitOptions {
 impl FitOptions {
     /// The effective config: file or preset, then flags.
     pub fn resolve(&self, lens_given: bool) -> Result<FitConfig> {
+        self.check_wavelength_flags()?;
         let mut config = match &self.config {
-            Some(path) => {
-                let text = std::fs::read_to_string(path)
-                    .with_context(|| format!("reading fit config {}", path.display()))?;
-                FitConfig::from_toml_str(&text, &path.display().to_string())?
-            }
+            Some(path) => FitConfig::load(path)?,
             None => match self.preset.unwrap_or(if lens_given {
                 Preset::Reference
             } else {
@@ -98,10 +103,47 @@ impl FitOptions {
         if let Some(v) = self.seed {
             config.seed = v;
         }
-        config.validate().map_err(|v| {
-            anyhow::anyhow!("fit options: {} = {}: {}", v.field, v.value, v.problem)
-        })?;
+        if let Err(violation) = config.validate() {
+            let field = violation.field.split('[').next().unwrap_or_default();
+            let flag = match field {
+                "search.max_terms" if self.max_terms.is_some() => Some("--max-terms"),
+                "search.max_exponent" if self.max_exponent.is_some() => Some("--max-exponent"),
+                "zones.count" if self.zones.is_some() => Some("--zones"),
+                "zones.max_deg" if self.max_angle.is_some() => Some("--max-angle"),
+                "wavelengths_nm" if !self.wavelengths.is_empty() => Some("--wavelengths"),
+                "grid" if self.grid.is_some() => Some("--grid"),
+                _ => None,
+            };
+            let message = format!(
+                "{} = {}: {}",
+                violation.field,
+                echo_value(&violation.value),
+                violation.problem
+            );
+            return match flag {
+                Some(flag) => command_line_error(format!("{flag}: {message}")),
+                None => Err(anyhow::anyhow!("fit options: {message}")),
+            };
+        }
         Ok(config)
+    }
+
+    /// `--wavelengths`: each value finite and given once (a repeat is a command-line
+    /// error, not a table error later).
+    fn check_wavelength_flags(&self) -> Result<()> {
+        for (index, wavelength) in self.wavelengths.iter().enumerate() {
+            if let Some(first) = self.wavelengths[..index]
+                .iter()
+                .position(|earlier| *earlier as f32 == *wavelength as f32)
+            {
+                return command_line_error(format!(
+                    "--wavelengths: {wavelength} nm is given twice (values {} and {}); give each wavelength once",
+                    first + 1,
+                    index + 1
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// Progress bars for one lens, or hidden ones when quiet or not on a terminal.
@@ -142,12 +184,36 @@ pub struct FitArguments {
     pub options: FitOptions,
 }
 
-/// The default table path of a lens: `<name>[@position].fft`.
-pub fn default_table_path(resolved: &ResolvedLens) -> PathBuf {
-    PathBuf::from(format!("{}.fft", resolved.system.name.replace('@', "-")))
+/// The default table file name of a lens: `<name>[-position].fft`.
+pub fn default_table_file_name(resolved: &ResolvedLens) -> String {
+    table_file_name(&resolved.file.name, resolved.position.as_deref())
 }
 
-/// Fits `resolved` with `config` and writes the table and its JSON sidecar atomically.
+/// The default table path of a lens: [`default_table_file_name`] in `directory`, refused
+/// when the name would leave it (names are validated when read; this holds regardless).
+pub fn default_table_path_in(directory: &Path, resolved: &ResolvedLens) -> Result<PathBuf> {
+    path_in_directory(directory, &default_table_file_name(resolved)).map_err(anyhow::Error::msg)
+}
+
+/// `Err` when the fit would trace more than [`MAX_GHOSTS_PER_FIT`] ghosts.
+pub fn check_ghost_count(resolved: &ResolvedLens, config: &FitConfig) -> Result<()> {
+    let rule = if config.all_pairs {
+        GhostRule::AllPairs
+    } else {
+        GhostRule::SameSideOfStop
+    };
+    let ghosts = enumerate_ghosts(&resolved.system, rule).len();
+    if ghosts > MAX_GHOSTS_PER_FIT {
+        bail!(
+            "lens `{}` has {ghosts} ghosts, more than the {MAX_GHOSTS_PER_FIT} one fit may trace",
+            resolved.system.name
+        );
+    }
+    Ok(())
+}
+
+/// Fits `resolved` with `config` and writes the table and its JSON sidecar atomically, as
+/// one unit (`CoefficientTable::save_with_sidecar`).
 pub fn fit_and_write(
     resolved: &ResolvedLens,
     config: &FitConfig,
@@ -155,6 +221,7 @@ pub fn fit_and_write(
     dataset: Option<&Path>,
     options: &FitOptions,
 ) -> Result<LensFitReport> {
+    check_ghost_count(resolved, config)?;
     let progress = options.progress(&resolved.system.name);
     let (table, report) = fit_lens(
         &resolved.file,
@@ -164,8 +231,7 @@ pub fn fit_and_write(
         dataset,
         &progress,
     )?;
-    table.save(out)?;
-    table.write_sidecar(out)?;
+    table.save_with_sidecar(out)?;
     Ok(report)
 }
 
@@ -216,15 +282,40 @@ pub fn print_report(
     Ok(())
 }
 
+/// The files a fit reads: the lens file (when `lens` names a path) and the config file.
+pub fn fit_inputs<'a>(lens: &'a str, config: Option<&'a Path>) -> Vec<(&'static str, &'a Path)> {
+    let mut inputs = Vec::new();
+    let text = lens.trim();
+    let path_part = text.rsplit_once('@').map_or(text, |(name, _)| name);
+    let is_path = LensReference::parse(lens).is_ok_and(|reference| reference.is_path());
+    if is_path || Path::new(path_part).is_file() {
+        inputs.push(("lens file", Path::new(path_part)));
+    }
+    if let Some(config) = config {
+        inputs.push(("fit config", config));
+    }
+    inputs
+}
+
 /// Runs `flarefit fit`.
 pub fn run(arguments: &FitArguments) -> Result<()> {
     let lens = arguments.lens.as_deref().unwrap_or(DEFAULT_LENS);
     let resolved = resolve_lens_argument(lens)?;
     let config = arguments.options.resolve(arguments.lens.is_some())?;
-    let out = arguments
-        .out
-        .clone()
-        .unwrap_or_else(|| default_table_path(&resolved));
+    let out = match &arguments.out {
+        Some(out) => out.clone(),
+        None => default_table_path_in(Path::new(""), &resolved)?,
+    };
+    refuse_output_over_inputs(
+        "--out",
+        &out,
+        &fit_inputs(lens, arguments.options.config.as_deref()),
+    )?;
+    refuse_output_over_inputs(
+        "--out",
+        &sidecar_path(&out),
+        &fit_inputs(lens, arguments.options.config.as_deref()),
+    )?;
     let report = fit_and_write(
         &resolved,
         &config,

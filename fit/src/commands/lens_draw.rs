@@ -4,6 +4,8 @@
 use std::fmt::Write;
 use std::path::PathBuf;
 
+use super::fit_command::fit_inputs;
+use crate::output_guard::refuse_output_over_inputs;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use flarefit_lenses::collimated_beam::beam_ray;
@@ -264,6 +266,7 @@ pub fn run(arguments: &DrawArguments) -> Result<()> {
         arguments.wavelength,
         &title,
     );
+    refuse_output_over_inputs("--out", &arguments.out, &fit_inputs(&arguments.lens, None))?;
     write_atomically(&arguments.out, svg.as_bytes())
         .with_context(|| format!("writing {}", arguments.out.display()))?;
     println!("wrote {}", arguments.out.display());

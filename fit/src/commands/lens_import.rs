@@ -4,6 +4,7 @@
 
 use std::path::PathBuf;
 
+use crate::output_guard::refuse_output_over_inputs;
 use anyhow::{bail, Context, Result};
 use clap::{Args, ValueEnum};
 use flarefit_lenses::import::{import_lens, merge_zoom_positions, ImportFormat};
@@ -56,6 +57,14 @@ pub struct ImportArguments {
 
 /// Converts and writes the lens.
 pub fn run(arguments: &ImportArguments) -> Result<()> {
+    if let Some(out) = &arguments.out {
+        let inputs: Vec<(&str, &std::path::Path)> = arguments
+            .files
+            .iter()
+            .map(|file| ("file to import", file.as_path()))
+            .collect();
+        refuse_output_over_inputs("--out", out, &inputs)?;
+    }
     let format = ImportFormat::from(arguments.format);
     let mut lenses = Vec::with_capacity(arguments.files.len());
     for file in &arguments.files {

@@ -34,7 +34,11 @@ use flarefit_schemas::coefficient_table::SamplingDomain;
 use flarefit_schemas::fit_config::FitConfig;
 use rayon::prelude::*;
 
+use super::fit_command::fit_inputs;
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+use crate::output_guard::refuse_output_over_inputs;
+use flarefit_schemas::error_text::echo_value;
+use flarefit_schemas::input_limits::MAX_SHEET_FRAMES;
 use crate::training::GhostTracer;
 
 /// Arguments of `flarefit render`.
@@ -46,10 +50,10 @@ pub struct RenderArguments {
     #[arg(long)]
     pub traced: Option<String>,
     /// Incidence angle of the light, degrees (not needed with --sheet).
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_negative_numbers = true, value_parser = parse_finite)]
     pub angle: Option<f64>,
     /// Azimuth of the light about the axis, degrees.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true, value_parser = parse_finite)]
     pub azimuth: f64,
     /// Output size, WIDTHxHEIGHT pixels.
     #[arg(long, default_value = "1920x1080", value_parser = parse_resolution)]
@@ -69,11 +73,11 @@ pub struct RenderArguments {
     /// A contact sheet over a sweep of angles (the table's zone range, or 0 to --angle).
     #[arg(long)]
     pub sheet: bool,
-    /// Number of angles of the sheet.
-    #[arg(long, default_value_t = 9)]
+    /// Number of angles of the sheet (1 to 256).
+    #[arg(long, default_value_t = 9, value_parser = parse_sheet_count)]
     pub sheet_count: usize,
-    /// Linear exposure of the PNG (default: automatic).
-    #[arg(long)]
+    /// Linear exposure of the PNG, finite and > 0 (default: automatic).
+    #[arg(long, value_parser = parse_exposure)]
     pub exposure: Option<f32>,
     /// Iris: `round`, or `BLADES[,ROTATION_DEG[,ROUNDNESS]]` for a polygon.
     #[arg(long, default_value = "round")]
@@ -81,8 +85,8 @@ pub struct RenderArguments {
     /// Blend coefficients between zones with Catmull-Rom instead of linearly.
     #[arg(long)]
     pub cubic: bool,
-    /// Light intensity (irradiance normal to the beam, per mm²).
-    #[arg(long, default_value_t = 1.0)]
+    /// Light intensity (irradiance normal to the beam, per mm²), finite and ≥ 0.
+    #[arg(long, default_value_t = 1.0, value_parser = parse_intensity)]
     pub intensity: f32,
     /// Rasterizer: `per-ghost` (each quad of each ghost drawn on its own) or `tiled` (every
     /// ghost in one pass over screen tiles; CPU mirror).
@@ -128,6 +132,47 @@ pub fn parse_resolution(text: &str) -> Result<[u32; 2], String> {
     Ok([parse(w)?, parse(h)?])
 }
 
+/// Parses a finite number (`nan` and `inf` are refused).
+pub fn parse_finite(text: &str) -> Result<f64, String> {
+    match text.trim().parse::<f64>() {
+        Ok(value) if value.is_finite() => Ok(value),
+        _ => Err(format!("`{}`: expected a finite number", echo_value(text))),
+    }
+}
+
+/// Parses `--exposure`: a finite f32 greater than 0.
+pub fn parse_exposure(text: &str) -> Result<f32, String> {
+    match text.trim().parse::<f32>() {
+        Ok(value) if value.is_finite() && value > 0.0 => Ok(value),
+        _ => Err(format!(
+            "`{}`: the exposure must be a finite number greater than 0",
+            echo_value(text)
+        )),
+    }
+}
+
+/// Parses `--intensity`: a finite f32 of at least 0.
+pub fn parse_intensity(text: &str) -> Result<f32, String> {
+    match text.trim().parse::<f32>() {
+        Ok(value) if value.is_finite() && value >= 0.0 => Ok(value),
+        _ => Err(format!(
+            "`{}`: the intensity must be a finite number ≥ 0",
+            echo_value(text)
+        )),
+    }
+}
+
+/// Parses `--sheet-count`: 1 to [`MAX_SHEET_FRAMES`] frames.
+pub fn parse_sheet_count(text: &str) -> Result<usize, String> {
+    match text.trim().parse::<usize>() {
+        Ok(count) if (1..=MAX_SHEET_FRAMES).contains(&count) => Ok(count),
+        _ => Err(format!(
+            "`{}`: a sheet has 1 to {MAX_SHEET_FRAMES} frames",
+            echo_value(text)
+        )),
+    }
+}
+
 /// Parses the `--iris` value.
 pub fn parse_iris(text: &str) -> Result<Iris> {
     if text.eq_ignore_ascii_case("round") {
@@ -171,9 +216,7 @@ impl GhostSource {
     /// The source the arguments name.
     pub fn from_arguments(table: Option<&Path>, traced: Option<&str>) -> Result<GhostSource> {
         let table = table
-            .map(|path| {
-                FlareTable::load(path).with_context(|| format!("table `{}`", path.display()))
-            })
+            .map(FlareTable::load)
             .transpose()?;
         match (traced, table) {
             (None, None) => bail!("give a TABLE, or --traced LENS"),
@@ -224,6 +267,11 @@ impl GhostSource {
             wavelengths_nm,
             table,
         })
+    }
+
+    /// True when a table gives the zones (a clamp to them is then worth reporting).
+    fn has_zones(&self) -> bool {
+        !matches!(self, GhostSource::Traced { table: None, .. })
     }
 
     /// Zone angles the lights are clamped to (a single zone at the light's own angle for an
@@ -531,6 +579,14 @@ impl GpuFrameRenderer {
 pub fn run(arguments: &RenderArguments) -> Result<()> {
     let start = Instant::now();
     output_kind(&arguments.out)?;
+    let mut inputs: Vec<(&str, &Path)> = Vec::new();
+    if let Some(table) = &arguments.table {
+        inputs.push(("table", table.as_path()));
+    }
+    if let Some(lens) = &arguments.traced {
+        inputs.extend(fit_inputs(lens, None));
+    }
+    refuse_output_over_inputs("--out", &arguments.out, &inputs)?;
     let source =
         GhostSource::from_arguments(arguments.table.as_deref(), arguments.traced.as_deref())?;
     let mode = if arguments.cubic {
@@ -539,7 +595,7 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
         InterpolationMode::Linear
     };
     let angles: Vec<f64> = if arguments.sheet {
-        let count = arguments.sheet_count.max(1);
+        let count = arguments.sheet_count;
         let [first, last] = source.sweep_range_deg(arguments.angle);
         (0..count)
             .map(|i| {
@@ -578,7 +634,7 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
             Some(gpu) => gpu.render(&light, &settings)?,
             None => render_on_cpu_with(&source, &light, mode, arguments.grid, &settings, &method)?,
         };
-        if let Some(clamp) = frame.light.clamp {
+        if let Some(clamp) = frame.light.clamp.filter(|_| source.has_zones()) {
             eprintln!("flarefit render: angle {:.3}° is outside the table's zones {:.3}–{:.3}°; clamped to {:.3}°", clamp.requested_deg, clamp.range_deg[0], clamp.range_deg[1], clamp.used_deg);
         }
         let s = frame.stats;

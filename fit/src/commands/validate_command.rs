@@ -170,8 +170,7 @@ fn validate_table(
     table_path: &Path,
 ) -> Result<ValidationReport> {
     let lens = resolve_lens_argument(lens_name)?;
-    let flare = FlareTable::load(table_path)
-        .with_context(|| format!("table `{}`", table_path.display()))?;
+    let flare = FlareTable::load(table_path)?;
     let table = flare.table().clone();
     if table.header.lens_name != lens.file.name || table.header.lens_position != lens.position {
         bail!(
