@@ -197,6 +197,24 @@ fn lenses_beyond_the_limits_are_refused_quickly_with_a_clear_error() {
 }
 
 #[test]
+fn a_fit_with_more_ghosts_than_the_limit_is_refused_before_tracing() {
+    let directory = tempfile::tempdir().unwrap();
+    let mut source = library_lens_source("brendel-tessar").unwrap().to_string();
+    for index in 0..110 {
+        let glass = if index % 2 == 0 { "n_d = 1.5\n" } else { "" };
+        source.push_str(&format!(
+            "\n[[interface]]\nradius_mm = 0.0\nthickness_mm = 1.0\nsemi_aperture_mm = 30.0\n{glass}"
+        ));
+    }
+    write(&directory.path().join("many-ghosts.toml"), &source);
+    let started = std::time::Instant::now();
+    let line = single_error_line(&flarefit(directory.path(), &["fit", "many-ghosts.toml", "-q"]), 1);
+    assert!(line.contains("more than the 2000 one fit may trace"), "{line}");
+    assert!(started.elapsed().as_secs() < 30);
+    assert!(!directory.path().join("brendel-tessar.fft").exists());
+}
+
+#[test]
 fn non_regular_files_and_lying_headers_are_refused() {
     let directory = tempfile::tempdir().unwrap();
     let line = single_error_line(&flarefit(directory.path(), &["table", "info", "."]), 1);
