@@ -312,6 +312,10 @@ fn error_text_is_escaped_cut_and_short() {
     );
     let line = single_error_line(&flarefit(directory.path(), &["lens", "info", "evil.toml"]), 1);
     assert!(line.contains("\\u{1b}[2J"), "{line}");
+    let output = flarefit(directory.path(), &["batch", "evil.toml", "--out-dir", "out", "-q"]);
+    assert_eq!(output.status.code(), Some(1));
+    assert!(!stderr(&output).contains('\u{1b}'), "{:?}", stderr(&output));
+    assert!(stderr(&output).contains("\\u{1b}[2J"), "{}", stderr(&output));
     let long = "n".repeat(500_000);
     write(
         &directory.path().join("long.toml"),

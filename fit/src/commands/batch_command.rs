@@ -9,6 +9,7 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use flarefit_schemas::codec::content_hash;
+use flarefit_schemas::error_text::escape_control_characters;
 use flarefit_schemas::coefficient_table::CoefficientTable;
 
 use super::fit_command::{default_table_path_in, fit_and_write, fit_inputs, FitOptions};
@@ -110,7 +111,8 @@ pub fn run(arguments: &BatchArguments) -> Result<()> {
                 }
             }
             Err(error) => {
-                eprintln!("flarefit: {lens}: {error:#}");
+                let message = escape_control_characters(&format!("{lens}: {error:#}"));
+                eprintln!("flarefit: {message}");
                 failures.push(lens);
             }
         }
