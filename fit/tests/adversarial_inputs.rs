@@ -215,6 +215,17 @@ fn a_fit_with_more_ghosts_than_the_limit_is_refused_before_tracing() {
 }
 
 #[test]
+fn a_dataset_larger_than_the_limit_is_refused_before_tracing() {
+    let directory = tempfile::tempdir().unwrap();
+    let arguments = [
+        "dataset", "heliar-tronnier", "--out", "d", "--zones", "10000", "--grid", "512", "--wavelengths", "450,550",
+    ];
+    let line = single_error_line(&flarefit(directory.path(), &arguments), 1);
+    assert!(line.contains("more than the 33554432 a dataset may hold"), "{line}");
+    assert!(!directory.path().join("d").exists());
+}
+
+#[test]
 fn non_regular_files_and_lying_headers_are_refused() {
     let directory = tempfile::tempdir().unwrap();
     let line = single_error_line(&flarefit(directory.path(), &["table", "info", "."]), 1);

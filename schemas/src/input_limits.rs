@@ -48,5 +48,10 @@ pub const MAX_GHOSTS_PER_FIT: usize = 2000;
 /// 13 × 3 × 80² ≈ 250 k).
 pub const MAX_SELECTION_SAMPLES_PER_GHOST: usize = 1 << 24;
 
+/// Most training samples of one ghost's full dataset (`flarefit dataset`, held in memory
+/// one ghost at a time): zones × wavelengths × grid² (2²⁵ ≈ 33.6 M samples, about 4 GB at
+/// 120 B each; the reference defaults need 241 × 3 × 80² ≈ 4.6 M).
+pub const MAX_DATASET_SAMPLES_PER_GHOST: usize = 1 << 25;
+
 /// Most frames of a `flarefit render --sheet` contact sheet.
 pub const MAX_SHEET_FRAMES: usize = 256;

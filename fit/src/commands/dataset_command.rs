@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 use clap::Args;
 use flarefit_lenses::{enumerate_ghosts, GhostRule};
 use flarefit_schemas::dataset::{DatasetManifest, GhostDataset};
@@ -14,7 +14,9 @@ use super::fit_command::FitOptions;
 use crate::fitting::block_source::BlockSource;
 use crate::fitting::lens_fit::table_header;
 use crate::fitting::FitProgress;
+use super::fit_command::check_ghost_count;
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+use flarefit_schemas::input_limits::MAX_DATASET_SAMPLES_PER_GHOST;
 use crate::training::GhostTracer;
 
 /// Arguments of `flarefit dataset`.
@@ -34,6 +36,16 @@ pub struct DatasetArguments {
 pub fn run(arguments: &DatasetArguments) -> Result<()> {
     let resolved = resolve_lens_argument(&arguments.lens)?;
     let config = arguments.options.resolve(true)?;
+    check_ghost_count(&resolved, &config)?;
+    let samples = (config.zones.count as u128)
+        * (config.wavelengths_nm.len() as u128)
+        * (config.grid as u128)
+        * (config.grid as u128);
+    if samples > MAX_DATASET_SAMPLES_PER_GHOST as u128 {
+        bail!(
+            "zones × wavelengths × grid² = {samples} samples per ghost, more than the {MAX_DATASET_SAMPLES_PER_GHOST} a dataset may hold"
+        );
+    }
     let progress = arguments.options.progress(&resolved.system.name);
     let manifest = write_dataset(&resolved, &config, &arguments.out, &progress)?;
     if !arguments.options.quiet {
