@@ -9,7 +9,11 @@ use anyhow::{bail, Result};
 /// `Err` when `output` (the `--out`-like `flag`) names the same file as one of `inputs`
 /// (each with a label for the error), after resolving links. An output that does not exist
 /// yet is compared through its resolved directory.
-pub fn refuse_output_over_inputs(flag: &str, output: &Path, inputs: &[(&str, &Path)]) -> Result<()> {
+pub fn refuse_output_over_inputs(
+    flag: &str,
+    output: &Path,
+    inputs: &[(&str, &Path)],
+) -> Result<()> {
     let resolved_output = resolved(output);
     for (label, input) in inputs {
         let same = match (&resolved_output, resolved(input)) {

@@ -29,7 +29,10 @@ fn stdout(output: &Output) -> String {
 fn single_error_line(output: &Output, status: i32) -> String {
     assert_eq!(output.status.code(), Some(status), "{}", stderr(output));
     let text = stderr(output);
-    let lines: Vec<&str> = text.lines().filter(|l| !l.starts_with("flarefit: warning")).collect();
+    let lines: Vec<&str> = text
+        .lines()
+        .filter(|l| !l.starts_with("flarefit: warning"))
+        .collect();
     assert_eq!(lines.len(), 1, "{text}");
     assert!(lines[0].starts_with("flarefit: "), "{text}");
     assert!(!lines[0].chars().any(char::is_control), "{text:?}");
@@ -77,11 +80,22 @@ fn a_lens_name_with_a_path_writes_nothing_outside_the_out_dir() {
     let config = write(&directory.path().join("fit.toml"), TINY_CONFIG);
     let output = flarefit(
         directory.path(),
-        &["batch", lens.to_str().unwrap(), "--out-dir", "a/b/out", "--config", config.to_str().unwrap(), "-q"],
+        &[
+            "batch",
+            lens.to_str().unwrap(),
+            "--out-dir",
+            "a/b/out",
+            "--config",
+            config.to_str().unwrap(),
+            "-q",
+        ],
     );
     assert_eq!(output.status.code(), Some(1));
     let text = stderr(&output);
-    assert!(text.contains("line 6: name = \"../../escaped-lens\""), "{text}");
+    assert!(
+        text.contains("line 6: name = \"../../escaped-lens\""),
+        "{text}"
+    );
     assert!(!directory.path().join("a/escaped-lens.fft").exists());
     assert!(!directory.path().join("escaped-lens.fft").exists());
     for name in ["/tmp/absolute-lens-13", "../up"] {
@@ -105,7 +119,14 @@ fn batch_resume_rewrites_a_missing_or_stale_sidecar_and_removes_orphans() {
     let run = || {
         flarefit(
             directory.path(),
-            &["batch", "heliar-tronnier", "--out-dir", "out", "--config", config.to_str().unwrap()],
+            &[
+                "batch",
+                "heliar-tronnier",
+                "--out-dir",
+                "out",
+                "--config",
+                config.to_str().unwrap(),
+            ],
         )
     };
     let first = run();
@@ -120,19 +141,39 @@ fn batch_resume_rewrites_a_missing_or_stale_sidecar_and_removes_orphans() {
     std::fs::write(&orphan, b"{ half").unwrap();
     let second = run();
     assert!(second.status.success(), "{}", stderr(&second));
-    assert!(stdout(&second).contains("was missing; rewritten from the table"), "{}", stdout(&second));
+    assert!(
+        stdout(&second).contains("was missing; rewritten from the table"),
+        "{}",
+        stdout(&second)
+    );
     assert_eq!(std::fs::read_to_string(&sidecar).unwrap(), expected);
-    assert_eq!(std::fs::read(&table).unwrap(), table_bytes, "the table is not refitted");
+    assert_eq!(
+        std::fs::read(&table).unwrap(),
+        table_bytes,
+        "the table is not refitted"
+    );
     #[cfg(target_os = "linux")]
     assert!(!orphan.exists(), "the orphaned temporary is removed");
     // A stale sidecar (another table's, or damaged).
     std::fs::write(&sidecar, "{}\n").unwrap();
     let third = run();
-    assert!(stdout(&third).contains("was stale; rewritten from the table"), "{}", stdout(&third));
+    assert!(
+        stdout(&third).contains("was stale; rewritten from the table"),
+        "{}",
+        stdout(&third)
+    );
     assert_eq!(std::fs::read_to_string(&sidecar).unwrap(), expected);
     let fourth = run();
-    assert!(stdout(&fourth).contains("up to date, skipped"), "{}", stdout(&fourth));
-    assert!(!stdout(&fourth).contains("rewritten"), "{}", stdout(&fourth));
+    assert!(
+        stdout(&fourth).contains("up to date, skipped"),
+        "{}",
+        stdout(&fourth)
+    );
+    assert!(
+        !stdout(&fourth).contains("rewritten"),
+        "{}",
+        stdout(&fourth)
+    );
 }
 
 #[test]
@@ -140,31 +181,70 @@ fn outputs_over_inputs_are_refused() {
     let directory = tempfile::tempdir().unwrap();
     let source = library_lens_source("brendel-tessar").unwrap();
     let lens = write(&directory.path().join("LENS.toml"), source);
-    let line = single_error_line(&flarefit(directory.path(), &["fit", "LENS.toml", "--out", "LENS.toml", "-q"]), 1);
+    let line = single_error_line(
+        &flarefit(
+            directory.path(),
+            &["fit", "LENS.toml", "--out", "LENS.toml", "-q"],
+        ),
+        1,
+    );
     assert!(line.contains("refusing to overwrite an input"), "{line}");
     assert_eq!(std::fs::read_to_string(&lens).unwrap(), source);
     #[cfg(unix)]
     {
         std::os::unix::fs::symlink(&lens, directory.path().join("link.fft")).unwrap();
-        let line = single_error_line(&flarefit(directory.path(), &["fit", "LENS.toml", "--out", "link.fft", "-q"]), 1);
+        let line = single_error_line(
+            &flarefit(
+                directory.path(),
+                &["fit", "LENS.toml", "--out", "link.fft", "-q"],
+            ),
+            1,
+        );
         assert!(line.contains("refusing to overwrite an input"), "{line}");
         assert_eq!(std::fs::read_to_string(&lens).unwrap(), source);
     }
     write(&directory.path().join("in.fft"), "not a table");
     write(&directory.path().join("scene.toml"), "not a scene");
     for arguments in [
-        ["export", "in.fft", "--scene", "scene.toml", "--out", "in.fft"],
-        ["export", "in.fft", "--scene", "scene.toml", "--out", "./scene.toml"],
-        ["export", "in.fft", "--scene", "scene.toml", "--report", "in.fft"],
+        [
+            "export",
+            "in.fft",
+            "--scene",
+            "scene.toml",
+            "--out",
+            "in.fft",
+        ],
+        [
+            "export",
+            "in.fft",
+            "--scene",
+            "scene.toml",
+            "--out",
+            "./scene.toml",
+        ],
+        [
+            "export",
+            "in.fft",
+            "--scene",
+            "scene.toml",
+            "--report",
+            "in.fft",
+        ],
     ] {
         let mut arguments = arguments.to_vec();
         if !arguments.contains(&"--out") {
             arguments.extend(["--out", "asset.fft"]);
         }
         let line = single_error_line(&flarefit(directory.path(), &arguments), 1);
-        assert!(line.contains("refusing to overwrite an input"), "{arguments:?}: {line}");
+        assert!(
+            line.contains("refusing to overwrite an input"),
+            "{arguments:?}: {line}"
+        );
     }
-    assert_eq!(std::fs::read_to_string(directory.path().join("in.fft")).unwrap(), "not a table");
+    assert_eq!(
+        std::fs::read_to_string(directory.path().join("in.fft")).unwrap(),
+        "not a table"
+    );
 }
 
 #[test]
@@ -173,24 +253,41 @@ fn lenses_beyond_the_limits_are_refused_quickly_with_a_clear_error() {
     let with_interfaces = |count: usize| {
         let mut source = library_lens_source("brendel-tessar").unwrap().to_string();
         for _ in 0..count {
-            source.push_str("\n[[interface]]\nradius_mm = 0.0\nthickness_mm = 1.0\nsemi_aperture_mm = 9.0\n");
+            source.push_str(
+                "\n[[interface]]\nradius_mm = 0.0\nthickness_mm = 1.0\nsemi_aperture_mm = 9.0\n",
+            );
         }
         source
     };
-    write(&directory.path().join("huge.toml"), &with_interfaces(50_000));
+    write(
+        &directory.path().join("huge.toml"),
+        &with_interfaces(50_000),
+    );
     let started = std::time::Instant::now();
-    let line = single_error_line(&flarefit(directory.path(), &["lens", "info", "huge.toml"]), 1);
+    let line = single_error_line(
+        &flarefit(directory.path(), &["lens", "info", "huge.toml"]),
+        1,
+    );
     assert!(line.contains("more than the 1048576-byte limit"), "{line}");
     write(&directory.path().join("many.toml"), &with_interfaces(5_000));
-    let line = single_error_line(&flarefit(directory.path(), &["lens", "info", "many.toml"]), 1);
+    let line = single_error_line(
+        &flarefit(directory.path(), &["lens", "info", "many.toml"]),
+        1,
+    );
     assert!(line.contains("a lens has at most 128 interfaces"), "{line}");
     assert!(started.elapsed().as_secs() < 60);
     for (from, to, value) in [
         ("thickness_mm = 9.8", "thickness_mm = 1e308", "1e308"),
         ("width_mm = 36.0", "width_mm = 1e-300", "1e-300"),
     ] {
-        write(&directory.path().join("extreme.toml"), &tessar_with(from, to));
-        let line = single_error_line(&flarefit(directory.path(), &["fit", "extreme.toml", "-q"]), 1);
+        write(
+            &directory.path().join("extreme.toml"),
+            &tessar_with(from, to),
+        );
+        let line = single_error_line(
+            &flarefit(directory.path(), &["fit", "extreme.toml", "-q"]),
+            1,
+        );
         assert!(line.contains("lens file `extreme.toml`, line"), "{line}");
         assert!(line.contains(&format!(" = {value}: ")), "{line}");
     }
@@ -208,8 +305,14 @@ fn a_fit_with_more_ghosts_than_the_limit_is_refused_before_tracing() {
     }
     write(&directory.path().join("many-ghosts.toml"), &source);
     let started = std::time::Instant::now();
-    let line = single_error_line(&flarefit(directory.path(), &["fit", "many-ghosts.toml", "-q"]), 1);
-    assert!(line.contains("more than the 2000 one fit may trace"), "{line}");
+    let line = single_error_line(
+        &flarefit(directory.path(), &["fit", "many-ghosts.toml", "-q"]),
+        1,
+    );
+    assert!(
+        line.contains("more than the 2000 one fit may trace"),
+        "{line}"
+    );
     assert!(started.elapsed().as_secs() < 30);
     assert!(!directory.path().join("brendel-tessar.fft").exists());
 }
@@ -218,10 +321,22 @@ fn a_fit_with_more_ghosts_than_the_limit_is_refused_before_tracing() {
 fn a_dataset_larger_than_the_limit_is_refused_before_tracing() {
     let directory = tempfile::tempdir().unwrap();
     let arguments = [
-        "dataset", "heliar-tronnier", "--out", "d", "--zones", "10000", "--grid", "512", "--wavelengths", "450,550",
+        "dataset",
+        "heliar-tronnier",
+        "--out",
+        "d",
+        "--zones",
+        "10000",
+        "--grid",
+        "512",
+        "--wavelengths",
+        "450,550",
     ];
     let line = single_error_line(&flarefit(directory.path(), &arguments), 1);
-    assert!(line.contains("more than the 33554432 a dataset may hold"), "{line}");
+    assert!(
+        line.contains("more than the 33554432 a dataset may hold"),
+        "{line}"
+    );
     assert!(!directory.path().join("d").exists());
 }
 
@@ -231,8 +346,15 @@ fn non_regular_files_and_lying_headers_are_refused() {
     let line = single_error_line(&flarefit(directory.path(), &["table", "info", "."]), 1);
     assert!(line.contains("not a regular file"), "{line}");
     #[cfg(unix)]
-    if Command::new("mkfifo").arg(directory.path().join("pipe.fft")).status().is_ok_and(|s| s.success()) {
-        let line = single_error_line(&flarefit(directory.path(), &["table", "info", "pipe.fft"]), 1);
+    if Command::new("mkfifo")
+        .arg(directory.path().join("pipe.fft"))
+        .status()
+        .is_ok_and(|s| s.success())
+    {
+        let line = single_error_line(
+            &flarefit(directory.path(), &["table", "info", "pipe.fft"]),
+            1,
+        );
         assert!(line.contains("not a regular file"), "{line}");
     }
     let mut header = b"FLRFTBL\0".to_vec();
@@ -240,10 +362,19 @@ fn non_regular_files_and_lying_headers_are_refused() {
     header.extend_from_slice(&(1u64 << 30).to_le_bytes());
     header.extend_from_slice(&[0u8; 100]);
     std::fs::write(directory.path().join("claims.fft"), &header).unwrap();
-    let line = single_error_line(&flarefit(directory.path(), &["table", "info", "claims.fft"]), 1);
-    assert!(line.contains("truncated: header says 1073741824 payload bytes"), "{line}");
     let line = single_error_line(
-        &flarefit(directory.path(), &["render", "missing.fft", "--angle", "1", "--out", "x.png"]),
+        &flarefit(directory.path(), &["table", "info", "claims.fft"]),
+        1,
+    );
+    assert!(
+        line.contains("truncated: header says 1073741824 payload bytes"),
+        "{line}"
+    );
+    let line = single_error_line(
+        &flarefit(
+            directory.path(),
+            &["render", "missing.fft", "--angle", "1", "--out", "x.png"],
+        ),
         1,
     );
     assert_eq!(line.matches("table `missing.fft`").count(), 1, "{line}");
@@ -253,12 +384,18 @@ fn non_regular_files_and_lying_headers_are_refused() {
 fn bad_command_line_values_are_command_line_errors() {
     let directory = tempfile::tempdir().unwrap();
     let line = single_error_line(
-        &flarefit(directory.path(), &["fit", "heliar-tronnier", "--wavelengths", "550,550", "-q"]),
+        &flarefit(
+            directory.path(),
+            &["fit", "heliar-tronnier", "--wavelengths", "550,550", "-q"],
+        ),
         2,
     );
     assert!(line.contains("--wavelengths"), "{line}");
     assert!(!line.contains("header."), "{line}");
-    let output = flarefit(directory.path(), &["fit", "heliar-tronnier", "--grid", "2", "-q"]);
+    let output = flarefit(
+        directory.path(),
+        &["fit", "heliar-tronnier", "--grid", "2", "-q"],
+    );
     assert_eq!(output.status.code(), Some(2), "{}", stderr(&output));
     assert!(stderr(&output).contains("--grid"), "{}", stderr(&output));
     for (flag, value) in [
@@ -273,9 +410,24 @@ fn bad_command_line_values_are_command_line_errors() {
     ] {
         let output = flarefit(
             directory.path(),
-            &["render", "--traced", "heliar-tronnier", "--angle", "1", flag, value, "--out", "x.png"],
+            &[
+                "render",
+                "--traced",
+                "heliar-tronnier",
+                "--angle",
+                "1",
+                flag,
+                value,
+                "--out",
+                "x.png",
+            ],
         );
-        assert_eq!(output.status.code(), Some(2), "{flag} {value}: {}", stderr(&output));
+        assert_eq!(
+            output.status.code(),
+            Some(2),
+            "{flag} {value}: {}",
+            stderr(&output)
+        );
         assert!(!directory.path().join("x.png").exists());
     }
 }
@@ -285,7 +437,19 @@ fn an_untabled_trace_reports_no_clamp() {
     let directory = tempfile::tempdir().unwrap();
     let output = flarefit(
         directory.path(),
-        &["render", "--traced", "heliar-tronnier", "--angle", "12.3", "--resolution", "64x36", "--grid", "8", "--out", "t.png"],
+        &[
+            "render",
+            "--traced",
+            "heliar-tronnier",
+            "--angle",
+            "12.3",
+            "--resolution",
+            "64x36",
+            "--grid",
+            "8",
+            "--out",
+            "t.png",
+        ],
     );
     assert!(output.status.success(), "{}", stderr(&output));
     assert!(!stderr(&output).contains("clamped"), "{}", stderr(&output));
@@ -300,7 +464,10 @@ fn crossing_surfaces_are_warned_about_with_the_interface_and_rim_gap() {
         .lines()
         .find(|line| line.starts_with("thickness_mm"))
         .unwrap();
-    write(&directory.path().join("thin.toml"), &source.replacen(first_thickness, "thickness_mm = 0.5", 1));
+    write(
+        &directory.path().join("thin.toml"),
+        &source.replacen(first_thickness, "thickness_mm = 0.5", 1),
+    );
     let output = flarefit(directory.path(), &["lens", "info", "thin.toml"]);
     assert!(output.status.success(), "{}", stderr(&output));
     let text = stderr(&output);
@@ -310,8 +477,15 @@ fn crossing_surfaces_are_warned_about_with_the_interface_and_rim_gap() {
     assert!(output.status.success());
     assert!(!stderr(&output).contains("warning"), "{}", stderr(&output));
     let output = flarefit(directory.path(), &["lens", "info", "nikon-28-75"]);
-    assert!(output.status.success(), "library lenses with crossings still load");
-    assert!(stderr(&output).contains("interface[3] and interface[4] cross"), "{}", stderr(&output));
+    assert!(
+        output.status.success(),
+        "library lenses with crossings still load"
+    );
+    assert!(
+        stderr(&output).contains("interface[3] and interface[4] cross"),
+        "{}",
+        stderr(&output)
+    );
 }
 
 #[test]
@@ -319,29 +493,58 @@ fn error_text_is_escaped_cut_and_short() {
     let directory = tempfile::tempdir().unwrap();
     write(
         &directory.path().join("evil.toml"),
-        &tessar_with("name = \"brendel-tessar\"", "name = \"evil\\u001b[2J/name\""),
+        &tessar_with(
+            "name = \"brendel-tessar\"",
+            "name = \"evil\\u001b[2J/name\"",
+        ),
     );
-    let line = single_error_line(&flarefit(directory.path(), &["lens", "info", "evil.toml"]), 1);
+    let line = single_error_line(
+        &flarefit(directory.path(), &["lens", "info", "evil.toml"]),
+        1,
+    );
     assert!(line.contains("\\u{1b}[2J"), "{line}");
-    let output = flarefit(directory.path(), &["batch", "evil.toml", "--out-dir", "out", "-q"]);
+    let output = flarefit(
+        directory.path(),
+        &["batch", "evil.toml", "--out-dir", "out", "-q"],
+    );
     assert_eq!(output.status.code(), Some(1));
     assert!(!stderr(&output).contains('\u{1b}'), "{:?}", stderr(&output));
-    assert!(stderr(&output).contains("\\u{1b}[2J"), "{}", stderr(&output));
+    assert!(
+        stderr(&output).contains("\\u{1b}[2J"),
+        "{}",
+        stderr(&output)
+    );
     let long = "n".repeat(500_000);
     write(
         &directory.path().join("long.toml"),
         &tessar_with("name = \"brendel-tessar\"", &format!("name = \"{long}\"")),
     );
-    let line = single_error_line(&flarefit(directory.path(), &["lens", "info", "long.toml"]), 1);
-    assert!(line.chars().count() < 400, "{} characters", line.chars().count());
+    let line = single_error_line(
+        &flarefit(directory.path(), &["lens", "info", "long.toml"]),
+        1,
+    );
+    assert!(
+        line.chars().count() < 400,
+        "{} characters",
+        line.chars().count()
+    );
     assert!(line.contains('…'), "{line}");
-    write(&directory.path().join("broken.toml"), "[interface\nradius_mm = 1.0\n");
-    single_error_line(&flarefit(directory.path(), &["lens", "info", "broken.toml"]), 1);
+    write(
+        &directory.path().join("broken.toml"),
+        "[interface\nradius_mm = 1.0\n",
+    );
+    single_error_line(
+        &flarefit(directory.path(), &["lens", "info", "broken.toml"]),
+        1,
+    );
     write(
         &directory.path().join("deep.toml"),
         &format!("x = {}{}\n", "[".repeat(300), "]".repeat(300)),
     );
-    single_error_line(&flarefit(directory.path(), &["lens", "info", "deep.toml"]), 1);
+    single_error_line(
+        &flarefit(directory.path(), &["lens", "info", "deep.toml"]),
+        1,
+    );
 }
 
 #[cfg(unix)]
@@ -351,12 +554,17 @@ fn a_write_past_the_file_size_limit_prints_an_error_instead_of_dying_by_signal()
     let binary = env!("CARGO_BIN_EXE_flarefit");
     let output = Command::new("sh")
         .arg("-c")
-        .arg(format!("ulimit -f 1 && exec '{binary}' lens draw heliar-tronnier --out lens.svg"))
+        .arg(format!(
+            "ulimit -f 1 && exec '{binary}' lens draw heliar-tronnier --out lens.svg"
+        ))
         .current_dir(directory.path())
         .output()
         .unwrap();
     let line = single_error_line(&output, 1);
     assert!(line.contains("lens.svg"), "{line}");
-    let left: Vec<_> = std::fs::read_dir(directory.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    let left: Vec<_> = std::fs::read_dir(directory.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
     assert!(left.is_empty(), "{left:?}");
 }

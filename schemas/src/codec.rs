@@ -404,7 +404,10 @@ pub fn read_framed_file(
     let (file, bytes) = open_regular_file(path).map_err(FramedReadError::Read)?;
     let limit = max_payload_bytes.saturating_add(FRAME_OVERHEAD_BYTES as u64);
     if bytes > limit {
-        return Err(FramedReadError::Read(BoundedReadError::TooLarge { bytes, limit }));
+        return Err(FramedReadError::Read(BoundedReadError::TooLarge {
+            bytes,
+            limit,
+        }));
     }
     let mut file = file.take(limit + 1);
     let mut header = vec![0u8; FRAME_HEADER_BYTES.min(bytes as usize)];

@@ -12,7 +12,10 @@ pub const MAX_EXPLANATION_CHARS: usize = 400;
 /// in its shortest form (`1e308`, not 309 digits), control characters escaped (`\u{1b}`),
 /// and cut to [`MAX_ECHOED_CHARS`] characters plus "…".
 pub fn echo_value(text: &str) -> String {
-    cut(&escape_control_characters(&short_number(text)), MAX_ECHOED_CHARS)
+    cut(
+        &escape_control_characters(&short_number(text)),
+        MAX_ECHOED_CHARS,
+    )
 }
 
 /// `text` as one line of an error message: line breaks become "; ", other control

@@ -84,7 +84,12 @@ mod tests {
             assert!(check_name_for_file(bad).is_err(), "{bad:?}");
         }
         assert!(check_name_for_file(&"n".repeat(MAX_NAME_CHARS + 1)).is_err());
-        for good in ["heliar-tronnier", "my-lens.v2", "Lens 1", "n".repeat(MAX_NAME_CHARS).as_str()] {
+        for good in [
+            "heliar-tronnier",
+            "my-lens.v2",
+            "Lens 1",
+            "n".repeat(MAX_NAME_CHARS).as_str(),
+        ] {
             assert_eq!(check_name_for_file(good), Ok(()), "{good:?}");
         }
     }
@@ -98,7 +103,10 @@ mod tests {
         );
         for bad in ["../x.fft", "/abs.fft", "..", ".", "", "sub/x.fft"] {
             let error = path_in_directory(directory, bad).unwrap_err();
-            assert!(error.contains("refusing to write outside"), "{bad:?}: {error}");
+            assert!(
+                error.contains("refusing to write outside"),
+                "{bad:?}: {error}"
+            );
         }
     }
 }

@@ -230,15 +230,14 @@ impl FitConfig {
     /// parses and validates the config file at `path`.
     pub fn load(path: &std::path::Path) -> Result<FitConfig, FitConfigError> {
         let file = path.display().to_string();
-        let source = crate::validated_toml::read_toml_source(path).map_err(|problem| {
-            FitConfigError {
+        let source =
+            crate::validated_toml::read_toml_source(path).map_err(|problem| FitConfigError {
                 file: file.clone(),
                 line: None,
                 field: "(file)".to_string(),
                 value: String::new(),
                 problem: problem.problem,
-            }
-        })?;
+            })?;
         FitConfig::from_toml_str(&source, &file)
     }
 
@@ -382,9 +381,10 @@ impl FitConfig {
                 "must be at least 1",
             ));
         }
-        let selection_samples =
-            (s.selection_zones.min(z.count) as u128) * (self.wavelengths_nm.len() as u128)
-                * (self.grid as u128) * (self.grid as u128);
+        let selection_samples = (s.selection_zones.min(z.count) as u128)
+            * (self.wavelengths_nm.len() as u128)
+            * (self.grid as u128)
+            * (self.grid as u128);
         if selection_samples > MAX_SELECTION_SAMPLES_PER_GHOST as u128 {
             return Err(RuleViolation::new(
                 "search.selection_zones",
@@ -451,15 +451,27 @@ mod tests {
         )
         .unwrap_err();
         assert_eq!(error.line, Some(2), "{error}");
-        assert!(error.problem.contains("expected an array of 6 values, found 8"), "{error}");
+        assert!(
+            error
+                .problem
+                .contains("expected an array of 6 values, found 8"),
+            "{error}"
+        );
     }
 
     #[test]
     fn repeated_wavelengths_are_refused() {
-        check_error("wavelengths_nm = [475.0, 550.0, 550.0]\n", "wavelengths_nm[2]", 1);
-        let error = FitConfig::from_toml_str("wavelengths_nm = [550.0, 550.0]\n", "fit.toml")
-            .unwrap_err();
-        assert!(error.problem.contains("repeats wavelengths_nm[0]"), "{error}");
+        check_error(
+            "wavelengths_nm = [475.0, 550.0, 550.0]\n",
+            "wavelengths_nm[2]",
+            1,
+        );
+        let error =
+            FitConfig::from_toml_str("wavelengths_nm = [550.0, 550.0]\n", "fit.toml").unwrap_err();
+        assert!(
+            error.problem.contains("repeats wavelengths_nm[0]"),
+            "{error}"
+        );
     }
 
     #[test]
@@ -469,7 +481,10 @@ mod tests {
         config.wavelengths_nm = (0..64).map(|i| 400.0 + 5.0 * i as f64).collect();
         let violation = config.validate().unwrap_err();
         assert_eq!(violation.field, "search.selection_zones", "{violation:?}");
-        assert!(violation.problem.contains("more than the limit"), "{violation:?}");
+        assert!(
+            violation.problem.contains("more than the limit"),
+            "{violation:?}"
+        );
     }
 
     #[test]

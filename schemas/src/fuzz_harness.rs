@@ -56,7 +56,11 @@ fn check_message(message: &str) -> Result<(), TestCaseError> {
         !message.chars().any(char::is_control),
         "control character in {message:?}"
     );
-    prop_assert!(message.chars().count() <= 1200, "{} characters", message.chars().count());
+    prop_assert!(
+        message.chars().count() <= 1200,
+        "{} characters",
+        message.chars().count()
+    );
     Ok(())
 }
 
@@ -175,7 +179,14 @@ fn fuzz_table_decoder_single_byte_flips_are_always_caught() {
 fn fuzz_table_decoder_reframed_payload_edits_never_panic() {
     let table = small_table();
     let payload = crate::codec::encode(&table).unwrap();
-    let edits = prop::collection::vec((0.0..1.0f64, 0usize..9, prop::collection::vec(any::<u8>(), 0..9)), 1..4);
+    let edits = prop::collection::vec(
+        (
+            0.0..1.0f64,
+            0usize..9,
+            prop::collection::vec(any::<u8>(), 0..9),
+        ),
+        1..4,
+    );
     let ran = run_target("table payload edits", edits, |edits| {
         let mut edited = payload.clone();
         for (at, delete, insert) in edits {
@@ -187,7 +198,10 @@ fn fuzz_table_decoder_reframed_payload_edits_never_panic() {
         let framed = crate::codec::frame(TABLE_FRAME, &edited);
         match CoefficientTable::from_bytes(&framed, "fuzz.fft") {
             Ok(decoded) => {
-                prop_assert!(decoded.to_bytes().is_ok(), "a loaded table must encode again");
+                prop_assert!(
+                    decoded.to_bytes().is_ok(),
+                    "a loaded table must encode again"
+                );
             }
             Err(error) => check_message(&error.to_string())?,
         }
@@ -198,21 +212,29 @@ fn fuzz_table_decoder_reframed_payload_edits_never_panic() {
 
 #[test]
 fn fuzz_table_decoder_arbitrary_bytes_never_panic() {
-    let strategy = (any::<u64>(), prop::collection::vec(any::<u8>(), 0..256), any::<bool>());
-    let ran = run_target("table arbitrary bytes", strategy, |(claimed, body, with_magic)| {
-        let mut bytes = Vec::new();
-        if with_magic {
-            bytes.extend_from_slice(&TABLE_FRAME.magic);
-            bytes.extend_from_slice(&TABLE_FRAME.version.to_le_bytes());
-            bytes.extend_from_slice(&claimed.to_le_bytes());
-        }
-        bytes.extend_from_slice(&body);
-        match CoefficientTable::from_bytes(&bytes, "fuzz.fft") {
-            Ok(_) => prop_assert!(false, "random bytes decoded as a table"),
-            Err(error) => check_message(&error.to_string())?,
-        }
-        Ok(())
-    });
+    let strategy = (
+        any::<u64>(),
+        prop::collection::vec(any::<u8>(), 0..256),
+        any::<bool>(),
+    );
+    let ran = run_target(
+        "table arbitrary bytes",
+        strategy,
+        |(claimed, body, with_magic)| {
+            let mut bytes = Vec::new();
+            if with_magic {
+                bytes.extend_from_slice(&TABLE_FRAME.magic);
+                bytes.extend_from_slice(&TABLE_FRAME.version.to_le_bytes());
+                bytes.extend_from_slice(&claimed.to_le_bytes());
+            }
+            bytes.extend_from_slice(&body);
+            match CoefficientTable::from_bytes(&bytes, "fuzz.fft") {
+                Ok(_) => prop_assert!(false, "random bytes decoded as a table"),
+                Err(error) => check_message(&error.to_string())?,
+            }
+            Ok(())
+        },
+    );
     assert_eq!(ran, cases() as usize);
 }
 

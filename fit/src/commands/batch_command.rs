@@ -9,14 +9,14 @@ use std::path::PathBuf;
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use flarefit_schemas::codec::content_hash;
-use flarefit_schemas::error_text::escape_control_characters;
 use flarefit_schemas::coefficient_table::CoefficientTable;
+use flarefit_schemas::error_text::escape_control_characters;
 
 use super::fit_command::{default_table_path_in, fit_and_write, fit_inputs, FitOptions};
-use flarefit_schemas::coefficient_table::{sidecar_path, SidecarState};
 use crate::fitting::lens_fit::lens_content_hash;
 use crate::lens_argument::{resolve_lens_argument, resolve_lens_argument_quietly};
 use crate::output_guard::refuse_output_over_inputs;
+use flarefit_schemas::coefficient_table::{sidecar_path, SidecarState};
 
 /// Arguments of `flarefit batch`.
 #[derive(Debug, Args)]
@@ -85,7 +85,11 @@ pub fn run(arguments: &BatchArguments) -> Result<()> {
                         println!(
                             "{lens}: sidecar {} was {}; rewritten from the table",
                             sidecar_path(&out).display(),
-                            if state == SidecarState::WasMissing { "missing" } else { "stale" }
+                            if state == SidecarState::WasMissing {
+                                "missing"
+                            } else {
+                                "stale"
+                            }
                         );
                     }
                     return Ok(false);

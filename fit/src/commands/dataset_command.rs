@@ -10,14 +10,14 @@ use flarefit_schemas::dataset::{DatasetManifest, GhostDataset};
 use flarefit_schemas::fit_config::FitConfig;
 use rayon::prelude::*;
 
+use super::fit_command::check_ghost_count;
 use super::fit_command::FitOptions;
 use crate::fitting::block_source::BlockSource;
 use crate::fitting::lens_fit::table_header;
 use crate::fitting::FitProgress;
-use super::fit_command::check_ghost_count;
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
-use flarefit_schemas::input_limits::MAX_DATASET_SAMPLES_PER_GHOST;
 use crate::training::GhostTracer;
+use flarefit_schemas::input_limits::MAX_DATASET_SAMPLES_PER_GHOST;
 
 /// Arguments of `flarefit dataset`.
 #[derive(Debug, Args)]

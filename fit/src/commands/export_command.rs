@@ -12,9 +12,9 @@ use flarefit_schemas::coefficient_table::CoefficientTable;
 use flarefit_schemas::scene::load_scene_file;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
+use super::fit_command::fit_inputs;
 use crate::export::{export_asset, ExportOptions};
 use crate::fitting::lens_fit::lens_content_hash;
-use super::fit_command::fit_inputs;
 use crate::lens_argument::resolve_lens_argument;
 use crate::output_guard::refuse_output_over_inputs;
 

@@ -17,8 +17,8 @@ use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::cli::command_line_error;
 use crate::fitting::{fit_lens, FitProgress, LensFitReport};
-use crate::output_guard::refuse_output_over_inputs;
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+use crate::output_guard::refuse_output_over_inputs;
 
 /// The lens `flarefit fit` uses when none is named.
 pub const DEFAULT_LENS: &str = "heliar-tronnier";

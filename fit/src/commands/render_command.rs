@@ -37,9 +37,9 @@ use rayon::prelude::*;
 use super::fit_command::fit_inputs;
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
 use crate::output_guard::refuse_output_over_inputs;
+use crate::training::GhostTracer;
 use flarefit_schemas::error_text::echo_value;
 use flarefit_schemas::input_limits::MAX_SHEET_FRAMES;
-use crate::training::GhostTracer;
 
 /// Arguments of `flarefit render`.
 #[derive(Debug, Args, Clone)]
@@ -215,9 +215,7 @@ pub enum GhostSource {
 impl GhostSource {
     /// The source the arguments name.
     pub fn from_arguments(table: Option<&Path>, traced: Option<&str>) -> Result<GhostSource> {
-        let table = table
-            .map(FlareTable::load)
-            .transpose()?;
+        let table = table.map(FlareTable::load).transpose()?;
         match (traced, table) {
             (None, None) => bail!("give a TABLE, or --traced LENS"),
             (None, Some(table)) => Ok(GhostSource::Table(table)),

@@ -137,23 +137,22 @@ impl CoefficientTable {
 /// The file's bytes, refusing before reading a file that is not a regular file, is larger
 /// than any valid table, or is shorter than the payload its header claims.
 fn read_bounded(path: &Path, file_name: &str) -> Result<Vec<u8>, TableError> {
-    codec::read_framed_file(path, TABLE_FRAME, MAX_TABLE_PAYLOAD_BYTES).map_err(|error| {
-        match error {
-            FramedReadError::Read(BoundedReadError::Io(error)) => TableError::Read {
+    codec::read_framed_file(path, TABLE_FRAME, MAX_TABLE_PAYLOAD_BYTES).map_err(|error| match error
+    {
+        FramedReadError::Read(BoundedReadError::Io(error)) => TableError::Read {
+            file: file_name.to_string(),
+            error,
+        },
+        FramedReadError::Read(BoundedReadError::TooLarge { bytes, limit }) => {
+            TableError::FileTooLarge {
                 file: file_name.to_string(),
-                error,
-            },
-            FramedReadError::Read(BoundedReadError::TooLarge { bytes, limit }) => {
-                TableError::FileTooLarge {
-                    file: file_name.to_string(),
-                    bytes,
-                    limit,
-                }
+                bytes,
+                limit,
             }
-            FramedReadError::Frame(frame) => TableError::Frame {
-                file: file_name.to_string(),
-                frame,
-            },
         }
+        FramedReadError::Frame(frame) => TableError::Frame {
+            file: file_name.to_string(),
+            frame,
+        },
     })
 }

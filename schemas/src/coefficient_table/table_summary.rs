@@ -5,12 +5,12 @@ use std::path::{Path, PathBuf};
 
 use serde_json::{json, Map, Value};
 
+use super::coefficient_table_file::IN_MEMORY_TABLE_NAME;
 use super::coefficient_table_file::{CoefficientTable, TABLE_FRAME};
 use super::ghost_table::GhostTable;
 use super::outputs::{Output, OUTPUT_NAMES};
 use super::table_error::TableError;
 use crate::atomic_write::write_atomically;
-use super::coefficient_table_file::IN_MEMORY_TABLE_NAME;
 use crate::codec::{content_hash, hash_to_hex};
 
 impl CoefficientTable {

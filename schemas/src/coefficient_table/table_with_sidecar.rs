@@ -53,7 +53,10 @@ impl CoefficientTable {
 
     /// Compares the sidecar of `table_path` (which holds this table) with the one derived
     /// from this table, and rewrites it when it is missing or differs.
-    pub fn refresh_sidecar(&self, table_path: impl AsRef<Path>) -> Result<SidecarState, TableError> {
+    pub fn refresh_sidecar(
+        &self,
+        table_path: impl AsRef<Path>,
+    ) -> Result<SidecarState, TableError> {
         let table_path = table_path.as_ref();
         let sidecar = sidecar_path(table_path);
         let expected = self.sidecar_text(&sidecar.display().to_string())?;

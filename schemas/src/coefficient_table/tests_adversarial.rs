@@ -12,14 +12,22 @@ fn a_changed_fit_config_text_is_refused() {
     table.header.fit_config_toml.push_str("grid = 4\n");
     let error = table.to_bytes().unwrap_err().to_string();
     assert!(error.contains("header.fit_config_toml"), "{error}");
-    assert!(error.contains("differs from header.fit_config_hash"), "{error}");
+    assert!(
+        error.contains("differs from header.fit_config_hash"),
+        "{error}"
+    );
     // Re-frame a payload whose config text changed, so the checksum still passes.
     let mut changed = small_table();
     changed.header.fit_config_toml = changed.header.fit_config_toml.replace('5', "6");
     let payload = crate::codec::encode(&changed).unwrap();
     let bytes = crate::codec::frame(TABLE_FRAME, &payload);
-    let error = CoefficientTable::from_bytes(&bytes, "t.fft").unwrap_err().to_string();
-    assert!(error.starts_with("table `t.fft`: header.fit_config_toml"), "{error}");
+    let error = CoefficientTable::from_bytes(&bytes, "t.fft")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.starts_with("table `t.fft`: header.fit_config_toml"),
+        "{error}"
+    );
 }
 
 #[test]
@@ -51,7 +59,9 @@ fn a_header_claiming_more_payload_than_the_file_is_refused_before_reading_it() {
 #[test]
 fn a_directory_is_not_read_as_a_table() {
     let directory = tempfile::tempdir().unwrap();
-    let error = CoefficientTable::load(directory.path()).unwrap_err().to_string();
+    let error = CoefficientTable::load(directory.path())
+        .unwrap_err()
+        .to_string();
     assert!(error.contains("not a regular file"), "{error}");
 }
 
@@ -68,7 +78,11 @@ fn a_named_pipe_is_refused_without_blocking() {
     let (sender, receiver) = std::sync::mpsc::channel();
     let path = fifo.clone();
     std::thread::spawn(move || {
-        let _ = sender.send(CoefficientTable::load(&path).map(|_| ()).map_err(|e| e.to_string()));
+        let _ = sender.send(
+            CoefficientTable::load(&path)
+                .map(|_| ())
+                .map_err(|e| e.to_string()),
+        );
     });
     let outcome = receiver
         .recv_timeout(std::time::Duration::from_secs(10))
@@ -95,7 +109,10 @@ fn saving_over_an_old_table_never_keeps_the_old_sidecar() {
         table.sidecar_text("x").unwrap()
     );
     assert_eq!(CoefficientTable::load(&path).unwrap(), table);
-    assert_eq!(table.refresh_sidecar(&path).unwrap(), SidecarState::UpToDate);
+    assert_eq!(
+        table.refresh_sidecar(&path).unwrap(),
+        SidecarState::UpToDate
+    );
 }
 
 #[test]
@@ -121,16 +138,34 @@ fn a_missing_or_stale_sidecar_is_rewritten_from_the_table() {
     let table = small_table();
     // As if killed between the two writes: the table without its sidecar.
     table.save(&path).unwrap();
-    assert_eq!(table.refresh_sidecar(&path).unwrap(), SidecarState::WasMissing);
+    assert_eq!(
+        table.refresh_sidecar(&path).unwrap(),
+        SidecarState::WasMissing
+    );
     let expected = table.sidecar_text("x").unwrap();
-    assert_eq!(std::fs::read_to_string(sidecar_path(&path)).unwrap(), expected);
+    assert_eq!(
+        std::fs::read_to_string(sidecar_path(&path)).unwrap(),
+        expected
+    );
     // Another table's sidecar beside it, or a damaged one.
     other_table().write_sidecar(&path).unwrap();
-    assert_eq!(table.refresh_sidecar(&path).unwrap(), SidecarState::WasStale);
+    assert_eq!(
+        table.refresh_sidecar(&path).unwrap(),
+        SidecarState::WasStale
+    );
     std::fs::write(sidecar_path(&path), &expected.as_bytes()[..10]).unwrap();
-    assert_eq!(table.refresh_sidecar(&path).unwrap(), SidecarState::WasStale);
-    assert_eq!(std::fs::read_to_string(sidecar_path(&path)).unwrap(), expected);
-    assert_eq!(table.refresh_sidecar(&path).unwrap(), SidecarState::UpToDate);
+    assert_eq!(
+        table.refresh_sidecar(&path).unwrap(),
+        SidecarState::WasStale
+    );
+    assert_eq!(
+        std::fs::read_to_string(sidecar_path(&path)).unwrap(),
+        expected
+    );
+    assert_eq!(
+        table.refresh_sidecar(&path).unwrap(),
+        SidecarState::UpToDate
+    );
 }
 
 #[test]

@@ -56,8 +56,16 @@ fn validate_header(lens: &LensFile) -> Result<(), RuleViolation> {
             format!("a lens name {problem}"),
         ));
     }
-    require_within("sensor.width_mm", lens.sensor.width_mm, SENSOR_SIZE_RANGE_MM)?;
-    require_within("sensor.height_mm", lens.sensor.height_mm, SENSOR_SIZE_RANGE_MM)?;
+    require_within(
+        "sensor.width_mm",
+        lens.sensor.width_mm,
+        SENSOR_SIZE_RANGE_MM,
+    )?;
+    require_within(
+        "sensor.height_mm",
+        lens.sensor.height_mm,
+        SENSOR_SIZE_RANGE_MM,
+    )?;
     require_within(
         "default_coating.wavelength_nm",
         lens.default_coating.wavelength_nm,

@@ -72,7 +72,8 @@ pub fn find_sag_crossings(lens: &LensFile) -> Vec<SagCrossing> {
                 continue;
             };
             let reach = a.semi_aperture_mm.min(b.semi_aperture_mm);
-            let gap = |height: f64| thickness + sag_mm(b.radius_mm, height) - sag_mm(a.radius_mm, height);
+            let gap =
+                |height: f64| thickness + sag_mm(b.radius_mm, height) - sag_mm(a.radius_mm, height);
             let (mut min_gap_mm, mut at_height_mm) = (f64::INFINITY, 0.0);
             for sample in 0..SAMPLED_HEIGHTS {
                 let height = reach * sample as f64 / (SAMPLED_HEIGHTS - 1) as f64;

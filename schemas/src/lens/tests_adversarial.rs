@@ -48,7 +48,11 @@ fn error_of(source: &str) -> LensError {
 fn checked_text(error: &LensError) -> String {
     let text = error.to_string();
     assert!(!text.chars().any(char::is_control), "{text:?}");
-    assert!(text.chars().count() < 800, "{} characters", text.chars().count());
+    assert!(
+        text.chars().count() < 800,
+        "{} characters",
+        text.chars().count()
+    );
     text
 }
 
@@ -59,8 +63,18 @@ fn the_base_file_is_valid() {
 
 #[test]
 fn names_that_would_leave_the_output_directory_are_refused_where_they_are_read() {
-    for name in ["../../escaped-lens", "/tmp/absolute-lens", "a/b", ".hidden", "x@y", ""] {
-        let error = error_of(&edited("name = \"test-prime\"", &format!("name = {name:?}")));
+    for name in [
+        "../../escaped-lens",
+        "/tmp/absolute-lens",
+        "a/b",
+        ".hidden",
+        "x@y",
+        "",
+    ] {
+        let error = error_of(&edited(
+            "name = \"test-prime\"",
+            &format!("name = {name:?}"),
+        ));
         assert_eq!(error.field, "name", "{error}");
         assert_eq!(error.line, Some(3), "{error}");
         assert!(checked_text(&error).starts_with("lens file `hostile.toml`, line 3: name = "));
@@ -72,7 +86,9 @@ fn zoom_positions_with_path_characters_are_refused() {
     for position in ["a/b", "..", "../up", ".x", "a\\\\b"] {
         let source = edited(
             "[[interface]]",
-            &format!("[zoom]\npositions = [\"{position}\"]\ndefault = \"{position}\"\n\n[[interface]]"),
+            &format!(
+                "[zoom]\npositions = [\"{position}\"]\ndefault = \"{position}\"\n\n[[interface]]"
+            ),
         );
         let error = error_of(&source);
         assert_eq!(error.field, "zoom.positions[0]", "{error}");
@@ -83,7 +99,9 @@ fn zoom_positions_with_path_characters_are_refused() {
 fn with_interfaces(count: usize) -> String {
     let mut source = PRIME.to_string();
     for _ in 3..count {
-        source.push_str("\n[[interface]]\nradius_mm = 0.0\nthickness_mm = 1.0\nsemi_aperture_mm = 9.0\n");
+        source.push_str(
+            "\n[[interface]]\nradius_mm = 0.0\nthickness_mm = 1.0\nsemi_aperture_mm = 9.0\n",
+        );
     }
     source
 }
@@ -101,12 +119,48 @@ fn more_interfaces_than_the_limit_are_refused() {
 #[test]
 fn extreme_finite_values_are_refused_with_their_line_and_a_short_number() {
     let cases = [
-        ("thickness_mm = 5.0", "thickness_mm = 1e308", "interface[0].thickness_mm", 14, "1e308"),
-        ("semi_aperture_mm = 6.0", "semi_aperture_mm = 1e308", "interface[1].semi_aperture_mm", 22, "1e308"),
-        ("semi_aperture_mm = 6.0", "semi_aperture_mm = 1e-300", "interface[1].semi_aperture_mm", 22, "1e-300"),
-        ("width_mm = 36.0", "width_mm = 1e308", "sensor.width_mm", 9, "1e308"),
-        ("width_mm = 36.0", "width_mm = 1e-300", "sensor.width_mm", 9, "1e-300"),
-        ("radius_mm = 0.0", "radius_mm = 1e300", "interface[1].radius_mm", 20, "1e300"),
+        (
+            "thickness_mm = 5.0",
+            "thickness_mm = 1e308",
+            "interface[0].thickness_mm",
+            14,
+            "1e308",
+        ),
+        (
+            "semi_aperture_mm = 6.0",
+            "semi_aperture_mm = 1e308",
+            "interface[1].semi_aperture_mm",
+            22,
+            "1e308",
+        ),
+        (
+            "semi_aperture_mm = 6.0",
+            "semi_aperture_mm = 1e-300",
+            "interface[1].semi_aperture_mm",
+            22,
+            "1e-300",
+        ),
+        (
+            "width_mm = 36.0",
+            "width_mm = 1e308",
+            "sensor.width_mm",
+            9,
+            "1e308",
+        ),
+        (
+            "width_mm = 36.0",
+            "width_mm = 1e-300",
+            "sensor.width_mm",
+            9,
+            "1e-300",
+        ),
+        (
+            "radius_mm = 0.0",
+            "radius_mm = 1e300",
+            "interface[1].radius_mm",
+            20,
+            "1e300",
+        ),
         ("n_d = 1.5", "n_d = 1e300", "interface[0].n_d", 16, "1e300"),
     ];
     for (from, to, field, line, value) in cases {
@@ -151,11 +205,17 @@ fn fixed_size_arrays_take_exactly_their_length() {
 
 #[test]
 fn control_characters_and_huge_values_are_escaped_and_cut() {
-    let error = error_of(&edited("name = \"test-prime\"", "name = \"evil\\u001b[31m/x\""));
+    let error = error_of(&edited(
+        "name = \"test-prime\"",
+        "name = \"evil\\u001b[31m/x\"",
+    ));
     let text = checked_text(&error);
     assert!(text.contains("\\u{1b}[31m"), "{text}");
     let huge = "y".repeat(900_000);
-    let error = error_of(&edited("name = \"test-prime\"", &format!("name = \"{huge}/\"")));
+    let error = error_of(&edited(
+        "name = \"test-prime\"",
+        &format!("name = \"{huge}/\""),
+    ));
     let text = checked_text(&error);
     assert!(text.contains('…'), "{text}");
 }
@@ -176,16 +236,26 @@ fn surfaces_crossing_inside_the_clear_aperture_are_found_with_the_rim_gap() {
     assert!(find_sag_crossings(&parse_lens_file(PRIME, "x.toml").unwrap()).is_empty());
     // R = 50 mm in front of a flat stop of 6 mm: the front surface's sag at 6 mm is
     // 0.36 mm, so an axial gap of 0.3 mm goes negative before the stop's rim.
-    let lens = parse_lens_file(&edited("thickness_mm = 5.0", "thickness_mm = 0.3"), "x.toml").unwrap();
+    let lens = parse_lens_file(
+        &edited("thickness_mm = 5.0", "thickness_mm = 0.3"),
+        "x.toml",
+    )
+    .unwrap();
     let crossings = find_sag_crossings(&lens);
     assert_eq!(crossings.len(), 1, "{crossings:?}");
     let crossing = &crossings[0];
     assert_eq!(crossing.front, 0);
     let sag_at_rim = 50.0 - (50.0f64 * 50.0 - 36.0).sqrt();
-    assert!((crossing.rim_gap_mm - (0.3 - sag_at_rim)).abs() < 1e-12, "{crossing:?}");
+    assert!(
+        (crossing.rim_gap_mm - (0.3 - sag_at_rim)).abs() < 1e-12,
+        "{crossing:?}"
+    );
     assert!(crossing.min_gap_mm < 0.0);
     let text = crossing.to_string();
-    assert!(text.starts_with("interface[0] and interface[1] cross inside the clear aperture"), "{text}");
+    assert!(
+        text.starts_with("interface[0] and interface[1] cross inside the clear aperture"),
+        "{text}"
+    );
     assert!(text.contains("at the rim"), "{text}");
 }
 
@@ -195,7 +265,14 @@ fn lens_files_are_read_only_when_regular_and_small() {
     let error = load_lens_file(directory.path()).unwrap_err();
     assert!(error.problem.contains("not a regular file"), "{error}");
     let large = directory.path().join("large.toml");
-    std::fs::write(&large, vec![b'#'; (crate::input_limits::MAX_TEXT_FILE_BYTES + 1) as usize]).unwrap();
+    std::fs::write(
+        &large,
+        vec![b'#'; (crate::input_limits::MAX_TEXT_FILE_BYTES + 1) as usize],
+    )
+    .unwrap();
     let error = load_lens_file(&large).unwrap_err();
-    assert!(error.problem.contains("more than the 1048576-byte limit"), "{error}");
+    assert!(
+        error.problem.contains("more than the 1048576-byte limit"),
+        "{error}"
+    );
 }

@@ -177,9 +177,17 @@ fn a_missing_file_is_an_error_naming_it() {
 #[test]
 fn fixed_size_arrays_with_extra_elements_are_refused_on_their_line() {
     for (from, to, line) in [
-        ("resolution = [1920, 1080]", "resolution = [1920, 1080, 3]", 8),
+        (
+            "resolution = [1920, 1080]",
+            "resolution = [1920, 1080, 3]",
+            8,
+        ),
         ("resolution = [1920, 1080]", "resolution = [1920]", 8),
-        ("f_number_range = [2.8, 8.0]", "f_number_range = [2.8, 8.0, 11.0]", 17),
+        (
+            "f_number_range = [2.8, 8.0]",
+            "f_number_range = [2.8, 8.0, 11.0]",
+            17,
+        ),
         (
             "field_of_view_deg = 60.0\nmargin_deg = 5.0",
             "range_deg = [0.0, 10.0, 20.0]",
@@ -193,7 +201,10 @@ fn fixed_size_arrays_with_extra_elements_are_refused_on_their_line() {
         assert!(!text.contains('\n'), "{text}");
     }
     let scene = parse_scene_file(
-        &edited("field_of_view_deg = 60.0\nmargin_deg = 5.0", "range_deg = [0.0, 10.0]"),
+        &edited(
+            "field_of_view_deg = 60.0\nmargin_deg = 5.0",
+            "range_deg = [0.0, 10.0]",
+        ),
         "scene.toml",
     )
     .unwrap();
@@ -203,7 +214,9 @@ fn fixed_size_arrays_with_extra_elements_are_refused_on_their_line() {
 #[test]
 fn scene_errors_escape_control_characters_and_cut_long_values() {
     let source = edited("[camera]", "[camera\u{7}]");
-    let text = parse_scene_file(&source, "scene.toml").unwrap_err().to_string();
+    let text = parse_scene_file(&source, "scene.toml")
+        .unwrap_err()
+        .to_string();
     assert!(!text.chars().any(char::is_control), "{text:?}");
     let huge = format!("sensor_px = {}", "9".repeat(5000));
     let text = parse_scene_file(&edited("sensor_px = 0.5", &huge), "scene.toml")
