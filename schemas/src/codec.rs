@@ -413,7 +413,10 @@ pub fn read_framed_file(
     let mut header = vec![0u8; FRAME_HEADER_BYTES.min(bytes as usize)];
     file.read_exact(&mut header)
         .map_err(|error| FramedReadError::Read(error.into()))?;
-    if header.len() == FRAME_HEADER_BYTES && header[..8] == kind.magic {
+    let same_format = header.len() == FRAME_HEADER_BYTES
+        && header[..8] == kind.magic
+        && u32::from_le_bytes(take_array(&header, 8)) == kind.version;
+    if same_format {
         let claimed = u64::from_le_bytes(take_array(&header, 12));
         if claimed > max_payload_bytes {
             return Err(FramedReadError::Frame(FrameError::PayloadTooLarge {

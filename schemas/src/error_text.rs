@@ -8,8 +8,8 @@ pub const MAX_ECHOED_CHARS: usize = 80;
 /// Most characters of an echoed explanation (a rule's text, a parser's message).
 pub const MAX_EXPLANATION_CHARS: usize = 400;
 
-/// `text` as an error message shows a value: a number written with more than 17 characters
-/// in its shortest form (`1e308`, not 309 digits), control characters escaped (`\u{1b}`),
+/// `text` as an error message shows a value: a number written with more than 21 characters
+/// (longer than any 64-bit integer) in its shortest form (`1e308`, not 309 digits), control characters escaped (`\u{1b}`),
 /// and cut to [`MAX_ECHOED_CHARS`] characters plus "…".
 pub fn echo_value(text: &str) -> String {
     cut(
@@ -65,7 +65,7 @@ pub fn cut(text: &str, max_chars: usize) -> String {
 
 /// A long decimal number in its shortest scientific form; anything else unchanged.
 fn short_number(text: &str) -> String {
-    const SHORT_ENOUGH: usize = 17;
+    const SHORT_ENOUGH: usize = 21;
     if text.len() <= SHORT_ENOUGH {
         return text.to_string();
     }
@@ -114,6 +114,8 @@ mod tests {
         assert_eq!(echo_value(&(-2.5e200f64).to_string()), "-2.5e200");
         assert_eq!(echo_value("0.5"), "0.5");
         assert_eq!(echo_value("12345"), "12345");
+        assert_eq!(echo_value(&u64::MAX.to_string()), "18446744073709551615");
+        assert_eq!(echo_value(&i64::MIN.to_string()), "-9223372036854775808");
     }
 
     #[test]

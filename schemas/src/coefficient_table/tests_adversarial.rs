@@ -178,3 +178,24 @@ fn the_sidecar_names_the_table_file_it_describes() {
         crate::codec::hash_to_hex(&crate::codec::content_hash(&bytes))
     );
 }
+
+#[test]
+fn a_file_of_another_version_reports_its_version_before_its_length() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = directory.path().join("old.fft");
+    let mut bytes = small_table().to_bytes().unwrap();
+    bytes[8..12].copy_from_slice(&1u32.to_le_bytes());
+    bytes[12..20].copy_from_slice(&(1u64 << 40).to_le_bytes());
+    std::fs::write(&path, &bytes).unwrap();
+    let error = CoefficientTable::load(&path).unwrap_err();
+    assert!(
+        matches!(
+            &error,
+            TableError::Frame {
+                frame: crate::codec::FrameError::UnsupportedVersion { found: 1, .. },
+                ..
+            }
+        ),
+        "{error}"
+    );
+}
