@@ -194,27 +194,58 @@ fn fitting_from_a_written_dataset_equals_fitting_by_tracing() {
     assert!(traced.to_bytes().unwrap() == stored.to_bytes().unwrap());
 }
 
+/// Zones the ghost never reaches: the one next to the last lit zone continues the ghost's
+/// rays (its polynomials fitted on the clipped rays' unclipped outputs, so the blended ρ
+/// and stop outputs clip them), and zones further out copy that geometry, with its domain,
+/// and carry no energy (τ = 0).
 #[test]
 fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy() {
     use flarefit_schemas::coefficient_table::ZoneFlag;
     let table = fit_heliar(&small_config());
     let wavelengths = table.header.wavelength_count();
     let mut empty_zones = 0;
+    let mut continued_zones = 0;
     for ghost in &table.ghosts {
         for (zone, flag) in ghost.zone_flags.iter().enumerate() {
             let ZoneFlag::UsedNeighbour { zone: neighbour } = *flag else {
                 continue;
             };
             empty_zones += 1;
+            let neighbour = neighbour as usize;
             assert!(
                 (ghost.valid_fraction[zone] as f64)
                     < flarefit::fitting::ghost_fit::MIN_FITTED_VALID_FRACTION,
                 "{} zone {zone}",
                 ghost.label()
             );
+            let continued = neighbour.abs_diff(zone) == 1
+                && (0..wavelengths).any(|w| {
+                    ghost.coefficients_of(zone, w, 2) != ghost.coefficients_of(neighbour, w, 2)
+                });
+            if continued {
+                continued_zones += 1;
+                for wavelength in 0..wavelengths {
+                    for output in 0..6 {
+                        let c = ghost.coefficients_of(zone, wavelength, output).unwrap();
+                        assert!(c.iter().all(|v| v.is_finite()), "{} zone {zone}", ghost.label());
+                    }
+                }
+                continue;
+            }
+            // A copy: of the continued zone next to the lit one, or of the lit zone itself.
+            let source = if neighbour.abs_diff(zone) >= 2 {
+                let next = if zone > neighbour { neighbour + 1 } else { neighbour - 1 };
+                if ghost.domains[zone] == ghost.domains[next] {
+                    next
+                } else {
+                    neighbour
+                }
+            } else {
+                neighbour
+            };
             assert_eq!(
                 ghost.domains[zone],
-                ghost.domains[neighbour as usize],
+                ghost.domains[source],
                 "{} zone {zone}: the copied polynomials need their domain",
                 ghost.label()
             );
@@ -228,7 +259,7 @@ fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy(
                 for output in [0, 1, 2, 3, 5] {
                     assert_eq!(
                         ghost.coefficients_of(zone, wavelength, output),
-                        ghost.coefficients_of(neighbour as usize, wavelength, output),
+                        ghost.coefficients_of(source, wavelength, output),
                         "{} zone {zone} output {output}",
                         ghost.label()
                     );
@@ -236,6 +267,7 @@ fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy(
             }
         }
     }
+    assert!(continued_zones > 0, "no ghost's rays were continued into an empty zone");
     // Heliar's (3,1) ghost, among others, leaves the sensor below 12°.
     assert!(empty_zones > 0, "no ghost has a zone without valid rays");
 }

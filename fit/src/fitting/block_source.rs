@@ -107,7 +107,22 @@ impl<'a> BlockSource<'a> {
                 probes[zone] = retry;
             }
         }
-        let domains = domains_covering_neighbours(&probes);
+        let mut domains = domains_covering_neighbours(&probes);
+        // A zone the ghost has left, next to a lit one, is traced over the lit zone's domain:
+        // its block holds the ghost's continued (clipped) rays, which the fitter continues
+        // the lit zone's polynomials with (`zone_fit::fit_zone_continuation`).
+        let lit = |z: usize| probes[z].valid_probe_fraction > 0.0;
+        for zone in 0..zones {
+            if lit(zone) {
+                continue;
+            }
+            let neighbour = [zone.wrapping_sub(1), zone + 1]
+                .into_iter()
+                .find(|&n| n < zones && lit(n));
+            if let Some(neighbour) = neighbour {
+                domains[zone] = domains[neighbour];
+            }
+        }
         let probed_valid = probes
             .iter()
             .map(|p| p.valid_probe_fraction > 0.0)
@@ -159,32 +174,6 @@ impl<'a> BlockSource<'a> {
                         .any(|s| crate::training::sample_classification::is_valid_class(s.class))
                 })
             }),
-        }
-    }
-
-    /// The block of `zone` at `wavelength` traced over `domain` instead of the zone's own;
-    /// `None` for stored training data (which holds each zone's own domain only).
-    pub fn block_on_domain(
-        &self,
-        zone: usize,
-        wavelength: usize,
-        domain: SamplingDomain,
-    ) -> Option<DatasetBlock> {
-        match self {
-            BlockSource::Traced {
-                tracer,
-                thetas_rad,
-                grid,
-                ..
-            } => Some(trace_zone_block(
-                tracer,
-                zone,
-                *thetas_rad.get(zone)?,
-                wavelength,
-                domain,
-                *grid,
-            )),
-            BlockSource::Stored(_) => None,
         }
     }
 

@@ -216,6 +216,8 @@ pub fn fit_ghost(
     let with_data: Vec<usize> = (0..zone_count)
         .filter(|&z| fits[z].valid_fraction >= MIN_FITTED_VALID_FRACTION)
         .collect();
+    // Whose domain each zone's polynomials live on (its own unless copied).
+    let mut domain_of: Vec<usize> = (0..zone_count).collect();
     if !with_data.is_empty() {
         for zone in 0..zone_count {
             if fits[zone].valid_fraction >= MIN_FITTED_VALID_FRACTION {
@@ -232,10 +234,12 @@ pub fn fit_ghost(
             flags[zone] = ZoneFlag::UsedNeighbour {
                 zone: nearest as u16,
             };
+            domain_of[zone] = nearest;
         }
         // A zone next to a lit one is blended with it: give it the ghost's continued rays
-        // over the lit zone's domain, τ included; its ρ and stop outputs then clip them
-        // where the tracer does, instead of dimming the whole ghost.
+        // over its own block (traced over the lit zone's domain when its probe found
+        // nothing, see `BlockSource::traced`), τ included; its ρ and stop outputs then clip
+        // them where the tracer does, instead of dimming the whole ghost.
         let lit = |z: usize| fits[z].valid_fraction >= MIN_FITTED_VALID_FRACTION;
         let continued: Vec<(usize, usize)> = (0..zone_count)
             .filter(|&zone| !lit(zone))
@@ -250,16 +254,14 @@ pub fn fit_ghost(
             .collect();
         let continuations = continued
             .par_iter()
-            .map(|&(zone, nearest)| {
-                let domain = source.domain(nearest)?;
-                fit_zone_continuation(source, zone, domain, &sets, config, &solver)
-            })
+            .map(|&(zone, _)| fit_zone_continuation(source, zone, &sets, config, &solver))
             .collect::<Result<Vec<_>>>()?;
         let mut continued_zones = Vec::new();
         for (&(zone, _), continuation) in continued.iter().zip(continuations) {
             if let Some(coefficients) = continuation {
                 fits[zone].coefficients = coefficients;
                 continued_zones.push(zone);
+                domain_of[zone] = zone;
             }
         }
         // Zones further out take the continued geometry with τ = 0: between them and the
@@ -278,6 +280,7 @@ pub fn fit_ghost(
                 for per_output in &mut fits[zone].coefficients {
                     per_output[TAU_OUTPUT].iter_mut().for_each(|c| *c = 0.0);
                 }
+                domain_of[zone] = continued_zone;
             }
         }
     }
@@ -304,16 +307,11 @@ pub fn fit_ghost(
         .copied()
         .unwrap_or(0.0);
     let worst = sensor_rmse.last().copied().unwrap_or(0.0);
-    let mut domains = (0..zone_count)
-        .map(|z| source.domain(z))
+    // Copied coefficients are polynomials over the zone they came from: the zone takes that
+    // domain too, or blending towards it would evaluate them elsewhere.
+    let domains = (0..zone_count)
+        .map(|z| source.domain(domain_of[z]))
         .collect::<Result<Vec<_>>>()?;
-    // The copied coefficients are polynomials over the neighbour's normalized domain: the
-    // zone takes that domain too, or blending towards it would evaluate them elsewhere.
-    for zone in 0..zone_count {
-        if let ZoneFlag::UsedNeighbour { zone: neighbour } = flags[zone] {
-            domains[zone] = domains[neighbour as usize];
-        }
-    }
     let parts = GhostTableParts {
         interfaces,
         domains,

@@ -4,7 +4,6 @@
 use anyhow::Result;
 use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 use flarefit_schemas::dataset::DatasetBlock;
-use flarefit_schemas::coefficient_table::SamplingDomain;
 use flarefit_schemas::fit_config::{ClassWeights, FitConfig};
 
 use super::block_source::BlockSource;
@@ -127,25 +126,22 @@ const CONTINUATION_WEIGHTS: ClassWeights = ClassWeights {
 };
 
 /// The continuation of a ghost into `zone`, where (almost) none of its rays reach the
-/// sensor: every output fitted on the unclipped outputs of the zone's rays over `domain`
-/// (the neighbouring lit zone's). The runtime blends a lit zone towards this one as the
+/// sensor: every output fitted on the unclipped outputs of the zone's block (traced over
+/// the neighbouring lit zone's domain when the zone's own probe found nothing). The runtime blends a lit zone towards this one as the
 /// light turns; the ghost's rays then go where they really go and are clipped by the
 /// blended ρ and stop outputs, instead of staying frozen at the lit zone's geometry
-/// (heliar-tronnier's (4,2): 85 px halfway into its first empty zone) and dimming. `None` when the rays cannot be retraced (stored training data) or
-/// too few have outputs.
+/// (heliar-tronnier's (4,2): 85 px halfway into its first empty zone) and dimming. `None`
+/// when too few rays have outputs.
 pub fn fit_zone_continuation(
     source: &BlockSource<'_>,
     zone: usize,
-    domain: SamplingDomain,
     sets: &[Vec<Monomial>],
     config: &FitConfig,
     solver: &[GreedyConfig],
 ) -> Result<Option<Vec<Vec<Vec<f64>>>>> {
     let mut per_wavelength = Vec::with_capacity(config.wavelengths_nm.len());
     for wavelength in 0..config.wavelengths_nm.len() {
-        let Some(block) = source.block_on_domain(zone, wavelength, domain) else {
-            return Ok(None);
-        };
+        let block = source.block(zone, wavelength)?;
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
             let system = output_system(&block, output, &CONTINUATION_WEIGHTS, None);
