@@ -2,7 +2,8 @@
 //! the resolution of a user's lens reference (`canon-zoom@long`, `my/lens.toml`) to a lens
 //! file and a zoom position.
 //!
-//! The data files are generated from `../shared/reference/lenses` by
+//! The data files are generated from `lenses/reference` (the source prescriptions, with their
+//! licences and provenance) by
 //! [`crate::import::reference_library`]; see there for how to regenerate them.
 
 use std::path::Path;
@@ -199,6 +200,7 @@ fn resolve_position(
 mod tests {
     use super::*;
     use crate::import::reference_library::REFERENCE_LENSES;
+    use flarefit_schemas::atomic_write::write_atomically;
 
     /// Checks a library lens's interface count without the stop, and the split around it.
     fn check_interfaces(name: &str, non_stop: usize, in_front: usize, behind: usize) {
@@ -228,7 +230,7 @@ mod tests {
             assert!(
                 lens.provenance
                     .converted_from
-                    .contains("../shared/reference/lenses/"),
+                    .contains("lenses/reference/"),
                 "{name}"
             );
         }
@@ -338,9 +340,9 @@ mod tests {
             std::env::temp_dir().join(format!("flarefit-library-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let toml_path = dir.join("zoom.toml");
-        std::fs::write(&toml_path, library_lens_source("itoh-zoom").unwrap()).unwrap();
+        write_atomically(&toml_path, library_lens_source("itoh-zoom").unwrap().as_bytes()).unwrap();
         let dat_path = dir.join("simple.dat");
-        std::fs::write(&dat_path, "0 1 1 10\n50 40 1.5 10\n").unwrap();
+        write_atomically(&dat_path, b"0 1 1 10\n50 40 1.5 10\n").unwrap();
         let (lens, position) = resolve(&format!("{}@short", toml_path.display())).unwrap();
         let from_path = (lens.name.clone(), position);
         let (lens, position) = resolve(&dat_path.display().to_string()).unwrap();

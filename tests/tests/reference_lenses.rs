@@ -1,5 +1,5 @@
 //! Conformance of the lens library and the tracer with the facts measured on the reference
-//! prescriptions (../shared/reference/lenses/README.md): paraxial focal lengths and ghost
+//! prescriptions (`lenses/reference/README.md`): paraxial focal lengths and ghost
 //! counts, for every lens and zoom position.
 
 use flarefit_lenses::library::load_library_lens;

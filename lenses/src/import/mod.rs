@@ -2,12 +2,12 @@
 //! validated [`LensFile`] (write it with `flarefit_schemas::lens::lens_file_to_toml`):
 //!
 //! - [`lff_xml`]: the XML optical systems of the LensFlareFramework;
-//! - [`tsv`]: the tab-separated patent prescriptions of `../shared/reference/lenses/patents`;
+//! - [`tsv`]: the tab-separated patent prescriptions of `lenses/reference/patents`;
 //! - [`pbrt_dat`]: pbrt-v3/v4 `realistic` camera lens files.
 //!
 //! [`merge_zoom_positions`] folds the prescriptions of one zoom's positions into one file;
 //! [`export_lens`] writes a lens (at one zoom position) back in any of the three formats.
-//! [`reference_library`] converts `../shared/reference/lenses` into the built-in library.
+//! [`reference_library`] converts `lenses/reference` into the built-in library.
 
 pub mod import_error;
 pub mod interface_table;

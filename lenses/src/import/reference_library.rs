@@ -1,4 +1,4 @@
-//! The conversion of `../shared/reference/lenses` into the built-in lens library
+//! The conversion of `lenses/reference` into the built-in lens library
 //! (`lenses/data/NAME.toml`): which reference files make which library lens, with the
 //! provenance, attribution and facts of the reference README.
 //!
@@ -36,12 +36,15 @@ pub struct ReferenceLens {
     pub conversion_notes: &'static str,
 }
 
+/// The reference directory as the library files name it: relative to the repository root.
+pub const REFERENCE_DIR_IN_REPOSITORY: &str = "lenses/reference";
+
 /// The LensFlareFramework licence file, relative to the reference directory.
 pub const LFF_LICENSE_FILE: &str = "lensflareframework/LICENSE";
 
 /// The `#` lines at the top of every library file.
 pub const LIBRARY_FILE_HEADER: &[&str] = &[
-    "flarefit lens library file, generated from ../shared/reference/lenses by the flarefit-lenses importers.",
+    "flarefit lens library file, generated from lenses/reference by the flarefit-lenses importers.",
     "Do not edit: `cargo test --release -p flarefit-lenses -- --ignored regenerate_library` rewrites it,",
     "and the test `library_files_match_reference_conversion` fails when it differs from a fresh conversion.",
 ];
@@ -224,7 +227,7 @@ pub fn convert_reference_lens(
         let file_name = super::tsv::file_name_of(relative);
         lens.provenance.converted_from = lens.provenance.converted_from.replacen(
             file_name,
-            &format!("../shared/reference/lenses/{relative}"),
+            &format!("{REFERENCE_DIR_IN_REPOSITORY}/{relative}"),
             1,
         );
         positions.push((position.to_string(), lens));

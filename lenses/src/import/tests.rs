@@ -1,6 +1,6 @@
-//! Checks of the importers against the reference prescriptions of `../shared/reference/lenses`
-//! (beside the checkout, as in CI), the round trips through every format, and the committed
-//! library files against a fresh conversion.
+//! Checks of the importers against the reference prescriptions of `lenses/reference`, the
+//! round trips through every format, and the committed library files against a fresh
+//! conversion.
 
 use std::path::{Path, PathBuf};
 
@@ -11,12 +11,12 @@ use flarefit_schemas::lens::{lens_file_to_toml, parse_lens_file, CoatingChoice, 
 use super::reference_library::{convert_reference_lens, reference_library_files, REFERENCE_LENSES};
 use super::*;
 
-/// `../shared/reference/lenses`, located from this crate's manifest directory.
+/// `lenses/reference`, located from this crate's manifest directory.
 pub(crate) fn reference_dir() -> PathBuf {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/reference/lenses");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("reference");
     assert!(
         dir.join("README.md").is_file(),
-        "the reference lenses are expected at {} (../shared beside the checkout)",
+        "the reference lenses are expected at {}",
         dir.display()
     );
     dir
@@ -423,7 +423,7 @@ fn library_files_match_reference_conversion() {
             std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
             committed == *expected,
-            "{} differs from a fresh conversion of ../shared/reference/lenses; run \
+            "{} differs from a fresh conversion of lenses/reference; run \
              `cargo test --release -p flarefit-lenses -- --ignored regenerate_library`",
             path.display()
         );
@@ -442,8 +442,8 @@ fn library_files_match_reference_conversion() {
     );
 }
 
-/// Rewrites `lenses/data/*.toml` from `../shared/reference/lenses` (atomically, one file at
-/// a time). Run with `cargo test --release -p flarefit-lenses -- --ignored regenerate_library`.
+/// Rewrites `lenses/data/*.toml` from `lenses/reference` (atomically, one file at a
+/// time). Run with `cargo test --release -p flarefit-lenses -- --ignored regenerate_library`.
 #[test]
 #[ignore]
 fn regenerate_library() {

@@ -1,4 +1,4 @@
-//! The tab-separated prescription format of `../shared/reference/lenses/patents/*.tsv`.
+//! The tab-separated prescription format of `lenses/reference/patents/*.tsv`.
 //!
 //! One interface a row, front (object side) to back, six columns separated by tabs (any
 //! run of whitespace is accepted):
