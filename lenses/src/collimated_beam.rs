@@ -1,4 +1,4 @@
-//! The light of DESIGN.md: a point at infinity, i.e. a collimated beam at incidence angle θ,
+//! The light of DESIGN.md ("Light and pupil"): a point at infinity, i.e. a collimated beam at incidence angle θ,
 //! tilted in the y–z plane (azimuth 0). Rays start on the entrance plane.
 
 use crate::sequential_trace::Ray;

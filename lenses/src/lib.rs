@@ -4,7 +4,7 @@
 //! (the plain path or a ghost (a, b)); the tracer is a handful of small pure functions:
 //! [`surface_intersection`], [`fresnel`], and the loop in [`sequential_trace`]. Units are
 //! millimetres and nanometres; the frame has +z along the axis toward the sensor and z = 0 at
-//! the first vertex (see DESIGN.md).
+//! the first vertex (see DESIGN.md, "Frames").
 
 pub mod batch_trace;
 pub mod collimated_beam;

@@ -1,5 +1,5 @@
 //! Where a ray meets an interface: a sphere through the vertex, or a plane. The ray meets a
-//! sphere on the cap that contains the vertex (DESIGN.md), found with a cancellation-free
+//! sphere on the cap that contains the vertex (DESIGN.md, "Frames"), found with a cancellation-free
 //! quadratic so that near-flat surfaces (|R| → ∞) stay exact.
 
 use crate::vector3::Vector3;

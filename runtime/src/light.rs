@@ -1,6 +1,6 @@
 //! A light: a point at infinity seen by the camera, its direction, intensity and colour.
 //!
-//! Frame (DESIGN.md): lens frame, x right, y up, +z along the optical axis from the object
+//! Frame (DESIGN.md, "Frames"): lens frame, x right, y up, +z along the optical axis from the object
 //! side toward the sensor. The fitted beam at azimuth 0 travels along
 //! `(0, sin θ, cos θ)`; a light at azimuth φ is that beam rotated by φ about +z, so it
 //! travels along `(−sin φ sin θ, cos φ sin θ, cos θ)`.

@@ -1,4 +1,4 @@
-//! The validity class of a traced ray (DESIGN.md, per-sample classes).
+//! The validity class of a traced ray (DESIGN.md, "Sample classes").
 //!
 //! - Interior: reached the sensor, and every aperture ratio (ρ and the stop radius) is below
 //!   [`BOUNDARY_RATIO`].

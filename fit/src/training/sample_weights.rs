@@ -1,4 +1,4 @@
-//! The weight w(r) of every sample of a block, per output (DESIGN.md, Fitting):
+//! The weight w(r) of every sample of a block, per output (DESIGN.md, "Fitting"):
 //! w(r) = w_class if y_min ≤ y(r) ≤ y_max, else `outside_range`, where [y_min, y_max] is the
 //! range of the output over the block's valid rays. Rays without outputs weigh 0.
 

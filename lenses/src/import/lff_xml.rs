@@ -1,6 +1,6 @@
 //! The XML optical systems of the LensFlareFramework (the public reference implementation of
 //! the lens-flare papers this project follows), as in
-//! `../shared/reference/lenses/lensflareframework/*.xml`.
+//! `lenses/reference/lensflareframework/*.xml`.
 //!
 //! ```xml
 //! <opticalSystem>
@@ -28,7 +28,7 @@
 //!   "no dispersion".
 //! - `coatingLambda`, `coatingIor`: a quarter-wave single film. A wavelength of 0 means a film
 //!   of zero thickness (the framework computes the thickness as λ/4/n), that is uncoated.
-//!   Only air–glass interfaces carry coatings in flarefit (DESIGN.md): the most common
+//!   Only air–glass interfaces carry coatings in flarefit (DESIGN.md, "Glass and coatings"): the most common
 //!   coating of the air–glass interfaces becomes the file's `default_coating`, and the
 //!   air–glass interfaces that differ get their own `coating`. Coatings given on glass–glass
 //!   interfaces and on the stop are not carried (a note in the provenance says so).

@@ -14,7 +14,7 @@ pub enum InvalidReason {
     TotalInternalReflection,
 }
 
-/// Validity class of a ray, as the fitter's weights `w_r` use them (DESIGN.md, Fitting).
+/// Validity class of a ray, as the fitter's weights `w_r` use them (DESIGN.md, "Sample classes").
 /// The fit crate decides how rays are classified; this format stores the class.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum SampleClass {

@@ -150,7 +150,7 @@ pub struct CoatingFilm {
 }
 
 impl Default for CoatingFilm {
-    /// MgF₂, n = 1.38, quarter wave at 550 nm (DESIGN.md).
+    /// MgF₂, n = 1.38, quarter wave at 550 nm (DESIGN.md, "Glass and coatings").
     fn default() -> Self {
         CoatingFilm {
             wavelength_nm: 550.0,
