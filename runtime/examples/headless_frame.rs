@@ -5,8 +5,6 @@
 //! [AZIMUTH_DEG] [OUT.pfm]` prints the adapter, the quad counts and the image's flux, and
 //! writes the linear image as a PFM (portable float map) when OUT is given.
 
-use std::io::Write;
-
 use flarefit_runtime::gpu::{
     best_hdr_format, create_hdr_target, read_texture, request_headless_gpu, GpuFlareRenderer,
     GpuFrameReadback, GpuRendererConfig,
@@ -78,7 +76,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     Ok(())
 }
 
-/// Writes `image` as a little-endian colour PFM (rows bottom to top).
+/// Writes `image` as a little-endian colour PFM (rows bottom to top), atomically.
 fn write_pfm(image: &HdrImage, path: &str) -> std::io::Result<()> {
     let mut bytes = format!("PF\n{} {}\n-1.0\n", image.width, image.height).into_bytes();
     for row in (0..image.height).rev() {
@@ -88,5 +86,5 @@ fn write_pfm(image: &HdrImage, path: &str) -> std::io::Result<()> {
             }
         }
     }
-    std::fs::File::create(path)?.write_all(&bytes)
+    flarefit_schemas::atomic_write::write_atomically(path, &bytes)
 }

@@ -682,7 +682,7 @@ fn load_reports_missing_directory_and_oversized_files() {
     let error = CoefficientTable::load(&huge).unwrap_err();
     assert!(matches!(error, TableError::FileTooLarge { .. }), "{error}");
     let small = directory.path().join("small.fft");
-    std::fs::write(&small, &valid_bytes()[..100]).unwrap();
+    crate::atomic_write::write_atomically(&small, &valid_bytes()[..100]).unwrap();
     assert!(matches!(
         CoefficientTable::load(&small),
         Err(TableError::Frame {

@@ -2,6 +2,7 @@
 
 use super::test_datasets::{manifest_for_small_datasets, same_dataset, small_dataset};
 use super::*;
+use crate::atomic_write::write_atomically;
 use crate::coefficient_table::ValidationProblem;
 
 #[test]
@@ -117,13 +118,14 @@ fn ghost_files_that_disagree_with_the_manifest_are_refused() {
         matches!(&error, DatasetError::ManifestMismatch { problem, .. } if problem.starts_with("CRC-32")),
         "{error}"
     );
-    std::fs::copy(directory.path().join("ghost_005_002.ffd"), &first).unwrap();
+    let other = std::fs::read(directory.path().join("ghost_005_002.ffd")).unwrap();
+    write_atomically(&first, &other).unwrap();
     let error = manifest.load_ghost(directory.path(), [3, 1]).unwrap_err();
     assert!(
         matches!(&error, DatasetError::ManifestMismatch { problem, .. } if problem.starts_with("CRC-32")),
         "{error}"
     );
-    std::fs::write(&first, b"short").unwrap();
+    write_atomically(&first, b"short").unwrap();
     let error = manifest.load_ghost(directory.path(), [3, 1]).unwrap_err();
     assert!(
         matches!(&error, DatasetError::ManifestMismatch { problem, .. } if problem.contains("5 bytes")),
