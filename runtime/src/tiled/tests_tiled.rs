@@ -321,15 +321,46 @@ fn merging_a_curved_ghost_is_bounded_and_grows_with_gamma() {
     assert!(errors.iter().all(|&e| e < 0.05), "{errors:?}");
 }
 
+/// The tiled path writes each pixel once, where the per-ghost baseline blends once per
+/// covering triangle, so it writes fewer pixels on any frame. It tests fewer pixels only
+/// when its quads are large against the 8 px fine tiles: a baseline triangle tests its whole
+/// bounding box (about its quad's area), a tiled quad every pixel of each fine tile it
+/// overlaps. Measured on these three ghosts: at 300 × 200 with 24² grids (quads smaller than
+/// a tile) 523,648 quad–pixel tests against 109,601 triangle–pixel tests; at 1200 × 800 with
+/// 12² grids 1,352,960 against 1,800,043.
 #[test]
-fn the_tiled_path_tests_fewer_pixels_than_per_ghost_on_many_small_ghosts() {
+fn the_tiled_path_writes_fewer_pixels_than_per_ghost_and_tests_fewer_on_large_quads() {
     let table = three_ghosts();
     let (rays, lights, spectral) = frame(&table, 24);
     let (_, report) = tiled(&rays, &lights, &spectral, &TiledSettings::default());
     let work = per_ghost_work(&rays, &settings());
-    assert!(work.pixel_writes > 0 && report.shading.pixel_writes > 0);
+    eprintln!("300 × 200, 24²: per-ghost {work:?}, tiled {:?}", report.shading);
+    assert!(report.shading.pixel_writes > 0);
     assert!(report.shading.pixel_writes <= 300 * 200);
-    eprintln!("per-ghost {work:?}, tiled {:?}", report.shading);
+    assert!(report.shading.pixel_writes < work.pixel_writes);
+
+    let (rays, lights, spectral) = frame(&table, 12);
+    let mut large = RenderSettings::new(1200, 800, [36.0, 24.0]);
+    large.iris = settings().iris;
+    let mut image = HdrImage::black(large.width, large.height);
+    let report = rasterize_tiled(
+        &rays,
+        &lights,
+        &spectral,
+        &large,
+        &TiledSettings::default(),
+        &mut image,
+    )
+    .unwrap();
+    let work = per_ghost_work(&rays, &large);
+    eprintln!("1200 × 800, 12²: per-ghost {work:?}, tiled {:?}", report.shading);
+    assert!(report.shading.pixel_writes < work.pixel_writes);
+    assert!(
+        report.shading.quad_pixel_tests < work.quad_pixel_tests,
+        "tiled {} quad–pixel tests, per-ghost {} triangle–pixel tests",
+        report.shading.quad_pixel_tests,
+        work.quad_pixel_tests
+    );
 }
 
 #[test]
