@@ -16,6 +16,7 @@ use flarefit_runtime::{
     cull_ghosts, culled_table, evaluate_ray_grids, prepare_lights, CullRule, FlareTable,
     GhostEnergyTable, InterpolationMode, Light,
 };
+use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::coefficient_table::CoefficientTable;
 use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
 use flarefit_schemas::scene::{parse_scene_file, SceneFile};
@@ -219,7 +220,7 @@ fn the_command_is_deterministic_across_thread_counts_and_its_asset_loads_and_cul
     let table_path = dir.path().join("heliar.fft");
     table().save(&table_path).unwrap();
     let scene_path = dir.path().join("scene.toml");
-    std::fs::write(&scene_path, scene_text(0.5, 0.02, 0.01)).unwrap();
+    write_atomically(&scene_path, scene_text(0.5, 0.02, 0.01).as_bytes()).unwrap();
     export_with_the_binary(dir.path(), &table_path, &scene_path, "first.fft", "2");
     export_with_the_binary(dir.path(), &table_path, &scene_path, "second.fft", "1");
     let read = |name: &str| std::fs::read(dir.path().join(name)).unwrap();
@@ -262,7 +263,7 @@ fn a_bad_scene_file_names_its_field_through_the_binary() {
     let table_path = dir.path().join("heliar.fft");
     table().save(&table_path).unwrap();
     let scene_path = dir.path().join("bad.toml");
-    std::fs::write(&scene_path, scene_text(-2.0, 0.02, 0.01)).unwrap();
+    write_atomically(&scene_path, scene_text(-2.0, 0.02, 0.01).as_bytes()).unwrap();
     let output = flarefit()
         .arg("export")
         .arg(&table_path)
@@ -315,7 +316,7 @@ fn a_lens_other_than_the_tables_is_refused() {
     let table_path = dir.path().join("heliar.fft");
     table().save(&table_path).unwrap();
     let scene_path = dir.path().join("scene.toml");
-    std::fs::write(&scene_path, scene_text(0.5, 0.02, 0.01)).unwrap();
+    write_atomically(&scene_path, scene_text(0.5, 0.02, 0.01).as_bytes()).unwrap();
     let output = flarefit()
         .arg("export")
         .arg(&table_path)

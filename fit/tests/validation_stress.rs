@@ -1,6 +1,7 @@
-//! The stress suite of `flarefit validate --stress`: nothing non-finite anywhere, the cases
-//! that are documented as meeting their bounds meet them, the others carry a reason, and the
-//! sag-crossing check finds exactly the library lenses known to have crossing surfaces.
+//! The stress suite of `flarefit validate --stress`: nothing non-finite anywhere, every
+//! outcome has the status ARCHITECTURE.md's stress table documents for it (a case that
+//! starts to meet its bound, or stops meeting it, fails until the table is updated), and
+//! the sag-crossing check finds exactly the library lenses known to have crossing surfaces.
 
 use flarefit::lens_argument::resolve_lens_argument;
 use flarefit::validation::sag_crossing::find_sag_crossings;
@@ -8,8 +9,28 @@ use flarefit::validation::stress_cases::{run_stress_suite, STRESS_CASES};
 use flarefit_lenses::library::library_names;
 use indicatif::ProgressBar;
 
+/// The status column of ARCHITECTURE.md's stress table, per outcome: `true` meets its
+/// bound, `false` is flagged with a reason.
+const DOCUMENTED_STATUS: &[(&str, bool)] = &[
+    ("extreme_angles", true),
+    ("aperture_edges", false),
+    ("total_internal_reflection", true),
+    ("caustic", true),
+    ("focal_length_extremes: fisheye-nikon10-5", false),
+    ("focal_length_extremes: kreitzer-tele", true),
+    ("curvature_extremes", false),
+    ("f32_high_exponents", true),
+    ("few_valid_samples", true),
+    ("lens_file_edges: stop larger than its neighbours", true),
+    ("lens_file_edges: zero-thickness gap", true),
+    ("sag_crossings: fisheye-nikon10-5", false),
+    ("sag_crossings: nikon-28-75", false),
+    ("sag_crossings: wideangle-usp4310222", false),
+    ("sag_crossings: other library lenses", true),
+];
+
 #[test]
-fn the_stress_suite_stays_finite_and_meets_or_flags_every_bound() {
+fn the_stress_suite_stays_finite_and_every_case_has_its_documented_status() {
     let outcomes = run_stress_suite(&[], &ProgressBar::hidden()).unwrap();
     for case in STRESS_CASES {
         assert!(
@@ -20,21 +41,21 @@ fn the_stress_suite_stays_finite_and_meets_or_flags_every_bound() {
     for o in &outcomes {
         assert_eq!(o.non_finite_values, 0, "{o:?}");
         assert_eq!(o.passed, o.flag_reason.is_none(), "{o:?}");
+        let documented = DOCUMENTED_STATUS
+            .iter()
+            .find(|(name, _)| *name == o.name)
+            .unwrap_or_else(|| panic!("{} is not in ARCHITECTURE.md's stress table", o.name));
+        assert_eq!(
+            o.passed, documented.1,
+            "{} changed status: update ARCHITECTURE.md's stress table ({o:?})",
+            o.name
+        );
     }
-    let must_pass = [
-        "extreme_angles",
-        "total_internal_reflection",
-        "caustic",
-        "f32_high_exponents",
-        "few_valid_samples",
-        "lens_file_edges: stop larger than its neighbours",
-        "lens_file_edges: zero-thickness gap",
-        "focal_length_extremes: kreitzer-tele",
-        "sag_crossings: other library lenses",
-    ];
-    for name in must_pass {
-        let outcome = outcomes.iter().find(|o| o.name == name).unwrap();
-        assert!(outcome.passed, "{outcome:?}");
+    for (name, _) in DOCUMENTED_STATUS {
+        assert!(
+            outcomes.iter().any(|o| o.name == *name),
+            "documented outcome {name} missing"
+        );
     }
     assert!(run_stress_suite(&["no_such_case".into()], &ProgressBar::hidden()).is_err());
 }
