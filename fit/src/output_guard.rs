@@ -70,7 +70,7 @@ mod tests {
     fn the_same_file_by_any_name_is_refused() {
         let directory = tempfile::tempdir().unwrap();
         let input = directory.path().join("lens.toml");
-        std::fs::write(&input, b"x").unwrap();
+        flarefit_schemas::atomic_write::write_atomically(&input, b"x").unwrap();
         let dotted = directory.path().join(".").join("lens.toml");
         let error = refuse_output_over_inputs("--out", &dotted, &[("lens file", &input)])
             .unwrap_err()

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 use flarefit_lenses::library::library_lens_source;
+use flarefit_schemas::atomic_write::write_atomically;
 
 fn flarefit(directory: &Path, arguments: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_flarefit"))
@@ -65,7 +66,7 @@ selection_samples = 16
 "#;
 
 fn write(path: &Path, text: &str) -> PathBuf {
-    std::fs::write(path, text).unwrap();
+    write_atomically(path, text.as_bytes()).unwrap();
     path.to_path_buf()
 }
 
@@ -138,7 +139,7 @@ fn batch_resume_rewrites_a_missing_or_stale_sidecar_and_removes_orphans() {
     // As if killed between the two writes, with a temporary left by the killed process.
     std::fs::remove_file(&sidecar).unwrap();
     let orphan = out.join(".heliar-tronnier.fft.json.tmp-4294967294-0");
-    std::fs::write(&orphan, b"{ half").unwrap();
+    write_atomically(&orphan, b"{ half").unwrap();
     let second = run();
     assert!(second.status.success(), "{}", stderr(&second));
     assert!(
@@ -155,7 +156,7 @@ fn batch_resume_rewrites_a_missing_or_stale_sidecar_and_removes_orphans() {
     #[cfg(target_os = "linux")]
     assert!(!orphan.exists(), "the orphaned temporary is removed");
     // A stale sidecar (another table's, or damaged).
-    std::fs::write(&sidecar, "{}\n").unwrap();
+    write_atomically(&sidecar, b"{}\n").unwrap();
     let third = run();
     assert!(
         stdout(&third).contains("was stale; rewritten from the table"),
@@ -361,7 +362,7 @@ fn non_regular_files_and_lying_headers_are_refused() {
     header.extend_from_slice(&2u32.to_le_bytes());
     header.extend_from_slice(&(1u64 << 30).to_le_bytes());
     header.extend_from_slice(&[0u8; 100]);
-    std::fs::write(directory.path().join("claims.fft"), &header).unwrap();
+    write_atomically(directory.path().join("claims.fft"), &header).unwrap();
     let line = single_error_line(
         &flarefit(directory.path(), &["table", "info", "claims.fft"]),
         1,

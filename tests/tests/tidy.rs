@@ -48,11 +48,48 @@ const DIRECT_WRITES_ALLOWED: &[(&str, &str, &str)] = &[
 ];
 
 /// (file, path) pairs exempt from "nothing refers to a path outside the repository".
-const OUTSIDE_PATHS_ALLOWED: &[(&str, &str, &str)] = &[(
-    "schemas/src/dataset/tests_manifest.rs",
-    concat!("..", "/escape.ffd"),
-    "a manifest entry that tries to leave the dataset folder; the test checks it is rejected",
-)];
+const OUTSIDE_PATHS_ALLOWED: &[(&str, &str, &str)] = &[
+    (
+        "schemas/src/dataset/tests_manifest.rs",
+        concat!("..", "/escape.ffd"),
+        "a manifest entry that tries to leave the dataset folder; the test checks it is rejected",
+    ),
+    (
+        "schemas/src/file_name_rule.rs",
+        concat!("..", "/../escaped-lens"),
+        "a hostile lens name; the test checks the name rule refuses it",
+    ),
+    (
+        "fit/tests/adversarial_inputs.rs",
+        concat!("..", "/../escaped-lens"),
+        "a hostile lens name written into a lens file; the test checks batch refuses it",
+    ),
+    (
+        "fit/tests/adversarial_inputs.rs",
+        concat!("..", "/../escaped-lens"),
+        "the same name, expected in the located error message",
+    ),
+    (
+        "fit/tests/adversarial_inputs.rs",
+        concat!("..", "/up"),
+        "a hostile lens name; the test checks batch refuses it",
+    ),
+    (
+        "schemas/src/file_name_rule.rs",
+        concat!("..", "/x.fft"),
+        "a hostile output name; the test checks it cannot leave its directory",
+    ),
+    (
+        "schemas/src/lens/tests_adversarial.rs",
+        concat!("..", "/../escaped-lens"),
+        "a hostile lens name; the test checks lens validation refuses it",
+    ),
+    (
+        "schemas/src/lens/tests_adversarial.rs",
+        concat!("..", "/up"),
+        "a hostile lens name; the test checks lens validation refuses it",
+    ),
+];
 
 #[test]
 fn no_source_test_or_doc_names_a_path_outside_the_repository() {

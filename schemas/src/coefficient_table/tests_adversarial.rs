@@ -36,7 +36,7 @@ fn a_header_claiming_more_payload_than_the_file_is_refused_before_reading_it() {
     let path = directory.path().join("claims.fft");
     let mut bytes = small_table().to_bytes().unwrap();
     bytes[12..20].copy_from_slice(&(MAX_TABLE_PAYLOAD_BYTES).to_le_bytes());
-    std::fs::write(&path, &bytes).unwrap();
+    crate::atomic_write::write_atomically(&path, &bytes).unwrap();
     let error = CoefficientTable::load(&path).unwrap_err();
     assert!(
         matches!(
@@ -52,7 +52,7 @@ fn a_header_claiming_more_payload_than_the_file_is_refused_before_reading_it() {
     assert_eq!(text.matches("table `").count(), 1, "{text}");
     assert!(!text.contains('\n'), "{text}");
     // A file shorter than the frame header is still a plain truncation error.
-    std::fs::write(&path, &bytes[..FRAME_HEADER_BYTES - 3]).unwrap();
+    crate::atomic_write::write_atomically(&path, &bytes[..FRAME_HEADER_BYTES - 3]).unwrap();
     assert!(CoefficientTable::load(&path).is_err());
 }
 
@@ -153,7 +153,7 @@ fn a_missing_or_stale_sidecar_is_rewritten_from_the_table() {
         table.refresh_sidecar(&path).unwrap(),
         SidecarState::WasStale
     );
-    std::fs::write(sidecar_path(&path), &expected.as_bytes()[..10]).unwrap();
+    crate::atomic_write::write_atomically(sidecar_path(&path), &expected.as_bytes()[..10]).unwrap();
     assert_eq!(
         table.refresh_sidecar(&path).unwrap(),
         SidecarState::WasStale
@@ -186,7 +186,7 @@ fn a_file_of_another_version_reports_its_version_before_its_length() {
     let mut bytes = small_table().to_bytes().unwrap();
     bytes[8..12].copy_from_slice(&1u32.to_le_bytes());
     bytes[12..20].copy_from_slice(&(1u64 << 40).to_le_bytes());
-    std::fs::write(&path, &bytes).unwrap();
+    crate::atomic_write::write_atomically(&path, &bytes).unwrap();
     let error = CoefficientTable::load(&path).unwrap_err();
     assert!(
         matches!(

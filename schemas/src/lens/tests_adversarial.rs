@@ -265,9 +265,9 @@ fn lens_files_are_read_only_when_regular_and_small() {
     let error = load_lens_file(directory.path()).unwrap_err();
     assert!(error.problem.contains("not a regular file"), "{error}");
     let large = directory.path().join("large.toml");
-    std::fs::write(
+    crate::atomic_write::write_atomically(
         &large,
-        vec![b'#'; (crate::input_limits::MAX_TEXT_FILE_BYTES + 1) as usize],
+        &vec![b'#'; (crate::input_limits::MAX_TEXT_FILE_BYTES + 1) as usize],
     )
     .unwrap();
     let error = load_lens_file(&large).unwrap_err();
