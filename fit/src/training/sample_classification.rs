@@ -6,7 +6,7 @@
 //!   edge of the ghost's valid region is where one of these ratios reaches 1.
 //! - Exterior: clipped, but every ratio is at most [`EXTERIOR_RATIO`]: its unclipped outputs
 //!   continue the valid region smoothly, so the fit uses them. A ray that passes every
-//!   aperture but lands outside the sensor (beyond [`SENSOR_MARGIN`]) is exterior too: it
+//!   aperture but lands outside the sensor (beyond [`FITTED_SENSOR_MARGIN`]) is exterior too: it
 //!   lights nothing, so it must not spend the polynomial's terms.
 //! - Invalid: clipped beyond that, missed an interface, or totally reflected.
 
@@ -20,6 +20,18 @@ pub const EXTERIOR_RATIO: f64 = 1.5;
 /// Rays landing within this factor of the sensor's half width and half height still count
 /// as on the sensor (quads straddling the edge need their outer corners).
 pub const SENSOR_MARGIN: f64 = 1.1;
+/// Rays landing within this factor of the sensor's half size count as valid for fitting:
+/// a ghost that leaves the sensor as the light turns crosses [`SENSOR_MARGIN`] between two
+/// zone centres, and the polynomials of both zones must hold there, so the fit keeps full
+/// weight a little further out (itoh-zoom@mid and heliar-tronnier lost rays by hundreds of
+/// pixels right at the 1.1 margin when the fit ended there).
+pub const FITTED_SENSOR_MARGIN: f64 = 1.3;
+
+/// Whether a point on the sensor plane (mm) lies within [`SENSOR_MARGIN`] of the sensor.
+pub fn lands_on_sensor(sensor_mm: [f64; 2], sensor_half_mm: [f64; 2]) -> bool {
+    sensor_mm[0].abs() <= SENSOR_MARGIN * sensor_half_mm[0]
+        && sensor_mm[1].abs() <= SENSOR_MARGIN * sensor_half_mm[1]
+}
 
 /// The largest aperture ratio of a ray: max(ρ, stop radius).
 pub fn aperture_ratio(stop_normalized: [f64; 2], relative_radius: f64) -> f64 {
@@ -39,8 +51,8 @@ pub fn classify_trace(trace: &RayTrace, sensor_half_mm: [f64; 2]) -> SampleClass
         };
     };
     let ratio = aperture_ratio(outputs.stop_normalized, outputs.relative_radius);
-    let on_sensor = outputs.sensor_mm[0].abs() <= SENSOR_MARGIN * sensor_half_mm[0]
-        && outputs.sensor_mm[1].abs() <= SENSOR_MARGIN * sensor_half_mm[1];
+    let on_sensor = outputs.sensor_mm[0].abs() <= FITTED_SENSOR_MARGIN * sensor_half_mm[0]
+        && outputs.sensor_mm[1].abs() <= FITTED_SENSOR_MARGIN * sensor_half_mm[1];
     match trace.status {
         RayStatus::ReachedSensor if !on_sensor => SampleClass::Exterior,
         RayStatus::ReachedSensor if ratio < BOUNDARY_RATIO => SampleClass::Interior,

@@ -29,8 +29,8 @@ use serde::Serialize;
 use super::held_out_sampling::{jittered_pupil_samples, ring_pupil_samples, sample_seed};
 pub use super::output_error_statistics::OutputErrorStatistics;
 use super::validity_agreement::{predicted_valid, ValidityCounts};
-use crate::training::sample_classification::{is_valid_class, SENSOR_MARGIN};
-use crate::training::{classify_trace, GhostTracer};
+use crate::training::sample_classification::{lands_on_sensor, SENSOR_MARGIN};
+use crate::training::GhostTracer;
 
 /// What to hold out and at which image size to express pixel errors.
 #[derive(Debug, Clone, PartialEq)]
@@ -272,7 +272,9 @@ fn measure_ghost(
                 let [x_mm, y_mm] = domain.denormalize(x_p, y_p);
                 let trace = path.trace(beam_ray(theta, tracer.entrance_z_mm, x_mm, y_mm));
                 if let Some(outputs) = trace.outputs {
-                    if is_valid_class(classify_trace(&trace, tracer.sensor_half_mm)) {
+                    if trace.status == RayStatus::ReachedSensor
+                        && lands_on_sensor(outputs.sensor_mm, tracer.sensor_half_mm)
+                    {
                         flux.traced += outputs.transmittance * ring_area;
                         flux.lost_outside += outputs.transmittance * ring_area;
                     }
@@ -294,7 +296,8 @@ fn measure_ghost(
                 let Some(outputs) = trace.outputs else {
                     continue;
                 };
-                let on_sensor = is_valid_class(classify_trace(&trace, tracer.sensor_half_mm));
+                let on_sensor =
+                    traced_valid && lands_on_sensor(outputs.sensor_mm, tracer.sensor_half_mm);
                 if on_sensor {
                     flux.traced += outputs.transmittance * inside_area;
                     if !drawn {
