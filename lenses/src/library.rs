@@ -81,7 +81,7 @@ pub fn load_library_lens(name: &str) -> Result<LensFile, LensError> {
     parse_lens_file(source, &file)
 }
 
-/// Resolves what a user named: a path (a lens TOML, or an `.xml`/`.tsv`/`.dat` file to
+/// Resolves what a user named: a path (a lens TOML, or an `.xml`/`.tsv`/`.dat`/`.zmx` file to
 /// import) or a library name, and the zoom position to use: the one after `@`, or the
 /// default of a zoom, or `None` for a prime lens. Unknown names list the library; unknown or
 /// misplaced positions list the lens's positions.
@@ -100,7 +100,7 @@ pub fn resolve_lens_reference(
             field: String::new(),
             value: String::new(),
             problem: format!(
-                "not a library lens (a path needs a `/` or a .toml, .xml, .tsv or .dat extension); the library has: {}",
+                "not a library lens (a path needs a `/` or a .toml, .xml, .tsv, .dat or .zmx extension); the library has: {}",
                 library_names().join(", ")
             ),
         });
@@ -112,7 +112,9 @@ pub fn resolve_lens_reference(
 /// True for the extensions of the foreign formats the importers read.
 fn has_import_extension(name: &str) -> bool {
     let lower = name.to_ascii_lowercase();
-    [".xml", ".tsv", ".dat"].iter().any(|e| lower.ends_with(e))
+    [".xml", ".tsv", ".dat", ".zmx"]
+        .iter()
+        .any(|e| lower.ends_with(e))
 }
 
 /// Loads a lens TOML, or imports a foreign lens file by its extension.

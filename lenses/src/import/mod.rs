@@ -3,10 +3,12 @@
 //!
 //! - [`lff_xml`]: the XML optical systems of the LensFlareFramework;
 //! - [`tsv`]: the tab-separated patent prescriptions of `../shared/reference/lenses/patents`;
-//! - [`pbrt_dat`]: pbrt-v3/v4 `realistic` camera lens files.
+//! - [`pbrt_dat`]: pbrt-v3/v4 `realistic` camera lens files;
+//! - [`zmx`]: Zemax OpticStudio sequential `.zmx` files (UTF-16 or ASCII, see
+//!   [`text_encoding`]), written by [`zmx_writer`].
 //!
 //! [`merge_zoom_positions`] folds the prescriptions of one zoom's positions into one file;
-//! [`export_lens`] writes a lens (at one zoom position) back in any of the three formats.
+//! [`export_lens`] writes a lens (at one zoom position) back in any of the four formats.
 //! [`reference_library`] converts `../shared/reference/lenses` into the built-in library.
 
 pub mod import_error;
@@ -14,7 +16,10 @@ pub mod interface_table;
 pub mod lff_xml;
 pub mod pbrt_dat;
 pub mod reference_library;
+pub mod text_encoding;
 pub mod tsv;
+pub mod zmx;
+pub mod zmx_writer;
 pub mod zoom_merge;
 
 use std::path::Path;
@@ -27,7 +32,7 @@ pub use zoom_merge::merge_zoom_positions;
 /// The format of a file to import.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ImportFormat {
-    /// Decide by the file extension (`.xml`, `.tsv`, `.dat`), else by the content.
+    /// Decide by the file extension (`.xml`, `.tsv`, `.dat`, `.zmx`), else by the content.
     Auto,
     /// LensFlareFramework XML.
     LffXml,
@@ -35,6 +40,8 @@ pub enum ImportFormat {
     Tsv,
     /// pbrt realistic camera lens file.
     PbrtDat,
+    /// Zemax OpticStudio sequential file.
+    Zmx,
 }
 
 /// The format to export to.
@@ -46,16 +53,29 @@ pub enum ExportFormat {
     LffXml,
     /// pbrt realistic camera lens file.
     PbrtDat,
+    /// Zemax OpticStudio sequential file (ASCII).
+    Zmx,
 }
 
 /// Reads and converts the lens file at `path`. The lens is named by the file stem.
 pub fn import_lens(path: &Path, format: ImportFormat) -> Result<LensFile, ImportError> {
     let file = path.display().to_string();
-    let source = std::fs::read_to_string(path).map_err(|error| ImportError::Read {
+    let bytes = std::fs::read(path).map_err(|error| ImportError::Read {
         file: file.clone(),
         message: error.to_string(),
     })?;
-    import_lens_from_str(&source, &file, format)
+    import_lens_from_bytes(&bytes, &file, format)
+}
+
+/// Converts the lens file whose bytes are `bytes`: UTF-16 with a byte-order mark (as Zemax
+/// OpticStudio writes) or UTF-8/ASCII text; see [`import_lens_from_str`].
+pub fn import_lens_from_bytes(
+    bytes: &[u8],
+    file: &str,
+    format: ImportFormat,
+) -> Result<LensFile, ImportError> {
+    let source = text_encoding::decode_lens_text(bytes, file)?;
+    import_lens_from_str(&source, file, format)
 }
 
 /// Converts the lens file held in `source`; `file` names it in errors, and its stem names
@@ -73,6 +93,7 @@ pub fn import_lens_from_str(
     match format {
         ImportFormat::LffXml => lff_xml::parse_lff_xml_lens(source, file, &name),
         ImportFormat::Tsv => tsv::parse_tsv_lens(source, file, &name),
+        ImportFormat::Zmx => zmx::parse_zmx_lens(source, file, &name),
         ImportFormat::PbrtDat | ImportFormat::Auto => {
             pbrt_dat::parse_pbrt_lens(source, file, &name)
         }
@@ -89,7 +110,8 @@ fn lens_name_of(file: &str) -> String {
 }
 
 /// The format of `file`: by extension, else by content. Content rules: XML starts with `<`;
-/// a data row of six columns ending in a word is TSV; a data row of four numbers is pbrt.
+/// a first line of a `.zmx` keyword (`VERS`, `MODE`, `NAME`, `UNIT`, `SURF`) is Zemax; a
+/// data row of six columns ending in a word is TSV; a data row of four numbers is pbrt.
 pub fn detect_format(source: &str, file: &str) -> Result<ImportFormat, ImportError> {
     let extension = tsv::file_name_of(file)
         .rsplit_once('.')
@@ -98,11 +120,16 @@ pub fn detect_format(source: &str, file: &str) -> Result<ImportFormat, ImportErr
         Some("xml") => return Ok(ImportFormat::LffXml),
         Some("tsv") => return Ok(ImportFormat::Tsv),
         Some("dat") => return Ok(ImportFormat::PbrtDat),
+        Some("zmx") => return Ok(ImportFormat::Zmx),
         _ => {}
     }
     let text = source.trim_start_matches('\u{feff}').trim_start();
     if text.starts_with('<') {
         return Ok(ImportFormat::LffXml);
+    }
+    let first_word = text.split_whitespace().next().unwrap_or("");
+    if ["VERS", "MODE", "NAME", "UNIT", "SURF"].contains(&first_word) {
+        return Ok(ImportFormat::Zmx);
     }
     let first_row = text
         .lines()
@@ -123,8 +150,8 @@ pub fn detect_format(source: &str, file: &str) -> Result<ImportFormat, ImportErr
     }
     Err(ImportError::file(
         file,
-        "cannot tell the format: not .xml, .tsv or .dat, and the content is neither XML, \
-         six-column TSV rows nor four-number pbrt rows",
+        "cannot tell the format: not .xml, .tsv, .dat or .zmx, and the content is neither XML, \
+         Zemax keywords, six-column TSV rows nor four-number pbrt rows",
     ))
 }
 
@@ -140,6 +167,7 @@ pub fn export_lens(
         ExportFormat::Tsv => tsv::write_tsv_lens(lens, position),
         ExportFormat::LffXml => lff_xml::write_lff_xml_lens(lens, position),
         ExportFormat::PbrtDat => pbrt_dat::write_pbrt_lens(lens, position),
+        ExportFormat::Zmx => zmx_writer::write_zmx_lens(lens, position),
     }
 }
 
@@ -149,8 +177,12 @@ pub fn import_format_of(format: ExportFormat) -> ImportFormat {
         ExportFormat::Tsv => ImportFormat::Tsv,
         ExportFormat::LffXml => ImportFormat::LffXml,
         ExportFormat::PbrtDat => ImportFormat::PbrtDat,
+        ExportFormat::Zmx => ImportFormat::Zmx,
     }
 }
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod zmx_tests;

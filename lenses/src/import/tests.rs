@@ -474,7 +474,7 @@ proptest! {
             _ => { let keep = lines[at].char_indices().nth(cut).map_or(lines[at].len(), |(i, _)| i); lines[at].truncate(keep); }
         }
         let edited = lines.join("\n");
-        for format in [ImportFormat::Auto, ImportFormat::LffXml, ImportFormat::Tsv, ImportFormat::PbrtDat] {
+        for format in [ImportFormat::Auto, ImportFormat::LffXml, ImportFormat::Tsv, ImportFormat::PbrtDat, ImportFormat::Zmx] {
             let _ = import_lens_from_str(&edited, "edited", format);
         }
     }
@@ -482,7 +482,7 @@ proptest! {
     /// Arbitrary text never panics an importer.
     #[test]
     fn arbitrary_text_never_panics(text in "[ -~\t\n]{0,400}") {
-        for format in [ImportFormat::Auto, ImportFormat::LffXml, ImportFormat::Tsv, ImportFormat::PbrtDat] {
+        for format in [ImportFormat::Auto, ImportFormat::LffXml, ImportFormat::Tsv, ImportFormat::PbrtDat, ImportFormat::Zmx] {
             let _ = import_lens_from_str(&text, "random", format);
         }
     }
