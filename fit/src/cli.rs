@@ -74,6 +74,8 @@ pub enum LensCommand {
     Draw(commands::lens_draw::DrawArguments),
     /// Convert a lens from another format into flarefit's TOML.
     Import(commands::lens_import::ImportArguments),
+    /// Write a lens in another format (Zemax .zmx, LensFlareFramework XML, TSV, pbrt).
+    Export(commands::lens_export::ExportArguments),
     /// List the built-in lens library.
     List,
 }
@@ -138,6 +140,7 @@ pub fn run(cli: Cli) -> Result<()> {
             LensCommand::Ghosts(arguments) => commands::lens_ghosts::run(&arguments),
             LensCommand::Draw(arguments) => commands::lens_draw::run(&arguments),
             LensCommand::Import(arguments) => commands::lens_import::run(&arguments),
+            LensCommand::Export(arguments) => commands::lens_export::run(&arguments),
             LensCommand::List => commands::lens_info::list_library(),
         },
         Command::Fit(arguments) => commands::fit_command::run(&arguments),

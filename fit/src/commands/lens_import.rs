@@ -1,4 +1,4 @@
-//! `flarefit lens import FILE... [--format auto|lff-xml|tsv|pbrt] [--positions a,b,c]
+//! `flarefit lens import FILE... [--format auto|lff-xml|tsv|pbrt|zmx] [--positions a,b,c]
 //! [--name NAME] [--out LENS.toml]`: converts foreign prescriptions into flarefit's TOML.
 //! Several files with `--positions` fold the positions of one zoom into one lens file.
 
@@ -22,6 +22,8 @@ pub enum ImportFormatArgument {
     Tsv,
     /// pbrt realistic camera `.dat`.
     Pbrt,
+    /// Zemax OpticStudio sequential `.zmx` (UTF-16 or ASCII).
+    Zmx,
 }
 
 impl From<ImportFormatArgument> for ImportFormat {
@@ -31,6 +33,7 @@ impl From<ImportFormatArgument> for ImportFormat {
             ImportFormatArgument::LffXml => ImportFormat::LffXml,
             ImportFormatArgument::Tsv => ImportFormat::Tsv,
             ImportFormatArgument::Pbrt => ImportFormat::PbrtDat,
+            ImportFormatArgument::Zmx => ImportFormat::Zmx,
         }
     }
 }

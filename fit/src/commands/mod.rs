@@ -10,6 +10,7 @@ pub mod dataset_command;
 pub mod export_command;
 pub mod fit_command;
 pub mod lens_draw;
+pub mod lens_export;
 pub mod lens_ghosts;
 pub mod lens_import;
 pub mod lens_info;
