@@ -29,7 +29,7 @@ pub fn decode_lens_text(bytes: &[u8], file: &str) -> Result<String, ImportError>
 
 /// UTF-16 code units read by `unit_of` from pairs of bytes.
 fn decode_utf16(bytes: &[u8], unit_of: fn([u8; 2]) -> u16) -> Result<String, String> {
-    if bytes.len() % 2 != 0 {
+    if !bytes.len().is_multiple_of(2) {
         return Err(format!(
             "UTF-16 text (byte-order mark found) of an odd length, {} bytes after the mark",
             bytes.len()

@@ -33,7 +33,8 @@
 //! thicknesses (`CRVT`, `GLSS`, `CONN`, `PRAM`, `IGNR`). A glass name outside flarefit's
 //! catalogue is modelled by the n_d and V_d the file writes beside it, and the provenance
 //! notes say so; without them it is refused. Everything else (fields, wavelengths, coatings,
-//! tolerances, ...) is not lens geometry and is skipped. The file holds no sensor size:
+//! tolerances, ...) is not lens geometry and is skipped; so are surface apertures (`CLAP`,
+//! `SQAP`, ...): `DIAM` is taken as the clear semi-aperture. The file holds no sensor size:
 //! imported lenses sit on a 36 × 24 mm sensor with the default MgF₂ coating.
 
 use flarefit_schemas::lens::glass_catalogue::{find_glass, glass_names};
@@ -338,6 +339,15 @@ fn medium_of_glass_line(
     Ok(ZmxMedium::Model { n_d, v_d })
 }
 
+/// The medium as a `GLAS` value: the glass name, or `___BLANK n_d V_d`.
+fn medium_text(medium: &ZmxMedium) -> String {
+    match medium {
+        ZmxMedium::Air => "air".into(),
+        ZmxMedium::Catalogue(name) => name.clone(),
+        ZmxMedium::Model { n_d, v_d } => format!("{ZMX_MODEL_GLASS} {n_d} {v_d}"),
+    }
+}
+
 /// Surface types, conics, the object and image surfaces and the one stop.
 fn check_surfaces(content: &ZmxContent, file: &str) -> Result<(), ImportError> {
     let surfaces = &content.surfaces;
@@ -402,7 +412,7 @@ fn check_surfaces(content: &ZmxContent, file: &str) -> Result<(), ImportError> {
             file,
             SourcePlace::Line(surfaces[0].line),
             "GLAS",
-            format!("{:?}", surfaces[0].medium),
+            medium_text(&surfaces[0].medium),
             "the object space must be air",
         ));
     }
@@ -428,11 +438,10 @@ fn check_surfaces(content: &ZmxContent, file: &str) -> Result<(), ImportError> {
 /// The interfaces of lens surfaces 1 .. image − 1.
 fn interfaces_of(content: &mut ZmxContent, file: &str) -> Result<Vec<InterfaceSpec>, ImportError> {
     let surfaces = &content.surfaces;
-    match surfaces[0].thickness.and_then(|t| t.value) {
-        Some(distance) => content.notes.push(format!(
+    if let Some(distance) = surfaces[0].thickness.and_then(|t| t.value) {
+        content.notes.push(format!(
             "The object sits {distance} mm in front of the first surface in the source; flarefit's lights are at infinity, so it is not used."
-        )),
-        None => {}
+        ));
     }
     let image_number = surfaces.len() - 1;
     let mut interfaces = Vec::with_capacity(image_number - 1);

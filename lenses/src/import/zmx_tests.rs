@@ -131,7 +131,7 @@ fn catalogue_glass_and_unknown_glass() {
     );
     assert_eq!(lens.interfaces[1].radius_mm, 50.0);
     assert_eq!(lens.interfaces[2].radius_mm, -50.0);
-    assert_eq!(lens.interfaces[0].stop, true);
+    assert!(lens.interfaces[0].stop);
     let unknown = singlet(SURFACE_3).replace("GLAS N-BK7 0 0 1.5168", "GLAS SK16 0 0 1.62041");
     let lens = import_lens_from_str(&unknown, "s.zmx", ImportFormat::Auto).unwrap();
     assert_eq!(lens.interfaces[1].glass, None);
@@ -429,5 +429,45 @@ fn zmx_is_detected_by_extension_and_content() {
     assert_eq!(
         detect_format("SURF 0\n", "lens.txt").unwrap(),
         ImportFormat::Zmx
+    );
+}
+
+#[test]
+fn object_and_image_surfaces() {
+    let finite = singlet(SURFACE_3).replace("DISZ INFINITY", "DISZ 1000");
+    let lens = import_lens_from_str(&finite, "s.zmx", ImportFormat::Zmx).unwrap();
+    assert!(
+        lens.provenance
+            .notes
+            .contains("The object sits 1000 mm in front of the first surface"),
+        "{}",
+        lens.provenance.notes
+    );
+    let stop_on_object = singlet(SURFACE_3).replace("DISZ INFINITY", "DISZ INFINITY\n  STOP");
+    check_refused(
+        &stop_on_object,
+        9,
+        "STOP",
+        "0",
+        "the stop must be a lens surface",
+    );
+    let glass_object = singlet(SURFACE_3).replace(
+        "DISZ INFINITY",
+        "DISZ INFINITY\n  GLAS ___BLANK 1 0 1.33 55 0 0 0 0 0 0",
+    );
+    check_refused(
+        &glass_object,
+        5,
+        "GLAS",
+        "___BLANK 1.33 55",
+        "the object space must be air",
+    );
+    let line = singlet(SURFACE_3).lines().count() + 2;
+    check_refused(
+        &format!("{}MNUM 2 1\nTHIC 9 1 4\n", singlet(SURFACE_3)),
+        line,
+        "THIC",
+        "9",
+        "names surface 9, but the image is surface 4",
     );
 }
