@@ -24,6 +24,8 @@ pub mod zoom_merge;
 
 use std::path::Path;
 
+use flarefit_schemas::codec::read_file_at_most;
+use flarefit_schemas::input_limits::MAX_TEXT_FILE_BYTES;
 use flarefit_schemas::lens::LensFile;
 
 pub use import_error::{ImportError, SourcePlace};
@@ -57,13 +59,16 @@ pub enum ExportFormat {
     Zmx,
 }
 
-/// Reads and converts the lens file at `path`. The lens is named by the file stem.
+/// Reads and converts the lens file at `path`: a regular file of at most
+/// [`MAX_TEXT_FILE_BYTES`] (a pipe, a device or a larger file is refused before reading).
+/// The lens is named by the file stem.
 pub fn import_lens(path: &Path, format: ImportFormat) -> Result<LensFile, ImportError> {
     let file = path.display().to_string();
-    let bytes = std::fs::read(path).map_err(|error| ImportError::Read {
-        file: file.clone(),
-        message: error.to_string(),
-    })?;
+    let bytes =
+        read_file_at_most(path, MAX_TEXT_FILE_BYTES).map_err(|error| ImportError::Read {
+            file: file.clone(),
+            message: error.to_string(),
+        })?;
     import_lens_from_bytes(&bytes, &file, format)
 }
 

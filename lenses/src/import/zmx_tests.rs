@@ -471,3 +471,25 @@ fn object_and_image_surfaces() {
         "names surface 9, but the image is surface 4",
     );
 }
+
+#[test]
+fn oversized_and_non_regular_files_are_refused_before_reading() {
+    let directory = std::env::temp_dir().join(format!("flarefit-zmx-test-{}", std::process::id()));
+    std::fs::create_dir_all(&directory).unwrap();
+    let big = directory.join("big.zmx");
+    let mut text = std::fs::read_to_string(zmx_file("brendel-tessar.zmx")).unwrap();
+    while text.len() as u64 <= flarefit_schemas::input_limits::MAX_TEXT_FILE_BYTES {
+        text.push_str("NOTE 0 padding padding padding padding padding padding padding\n");
+    }
+    std::fs::write(&big, &text).unwrap();
+    let error = import_lens(&big, ImportFormat::Auto).unwrap_err();
+    assert!(
+        error
+            .to_string()
+            .contains("more than the 1048576-byte limit"),
+        "{error}"
+    );
+    let error = import_lens(&directory, ImportFormat::Zmx).unwrap_err();
+    std::fs::remove_dir_all(&directory).unwrap();
+    assert!(error.to_string().contains("not a regular file"), "{error}");
+}
