@@ -493,3 +493,21 @@ fn oversized_and_non_regular_files_are_refused_before_reading() {
     std::fs::remove_dir_all(&directory).unwrap();
     assert!(error.to_string().contains("not a regular file"), "{error}");
 }
+
+#[test]
+fn sellmeier_media_are_written_as_model_glass_and_noted() {
+    let mut lens = load_library_lens("brendel-tessar").unwrap();
+    let glass = flarefit_schemas::lens::glass_catalogue::find_glass("F2").unwrap();
+    lens.interfaces[4].n_d = None;
+    lens.interfaces[4].v_d = None;
+    lens.interfaces[4].sellmeier = Some(glass.sellmeier);
+    let written = export_lens(&lens, None, ExportFormat::Zmx).unwrap();
+    assert!(
+        written.contains("NOTE 0 surface 5: a Sellmeier medium, written as a model glass"),
+        "{written}"
+    );
+    let again = import_lens_from_str(&written, "s.zmx", ImportFormat::Zmx).unwrap();
+    let n_d = again.interfaces[4].n_d.unwrap();
+    assert!((n_d - 1.62004).abs() < 1e-4, "F2 n_d {n_d}");
+    assert_eq!(again.interfaces[4].sellmeier, None);
+}

@@ -8,7 +8,8 @@
 //! surface's semi-diameter is half the sensor diagonal. The system aperture is the paraxial
 //! entrance pupil diameter at the d line (`ENPD`), the wavelength the d line. A zoom is written
 //! at one position, plus `MNUM` and one `THIC` operand per position for every thickness that
-//! varies. Coatings have no counterpart and are not written.
+//! varies. Coatings have no counterpart and are not written; a `NOTE` line says so, and
+//! names each Sellmeier medium written as a model glass.
 
 use std::fmt::Write;
 
@@ -48,6 +49,19 @@ pub fn write_zmx_lens(lens: &LensFile, position: Option<&str>) -> Result<String,
         "NOTE 0 flarefit lens {} at position {}",
         ascii_line(&lens.name),
         position.as_deref().unwrap_or("(prime)")
+    );
+    for (index, interface) in lens.interfaces.iter().enumerate() {
+        if interface.sellmeier.is_some() {
+            let _ = writeln!(
+                out,
+                "NOTE 0 surface {}: a Sellmeier medium, written as a model glass of its n_d and V_d",
+                index + 1
+            );
+        }
+    }
+    let _ = writeln!(
+        out,
+        "NOTE 0 flarefit coatings have no counterpart here and are not written"
     );
     let _ = writeln!(out, "UNIT MM X W X CM MR CPMM");
     let _ = writeln!(out, "ENPD {pupil_diameter_mm}");
