@@ -5,6 +5,8 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+use flarefit_schemas::atomic_write::write_atomically;
+
 fn flarefit(directory: &Path, arguments: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_flarefit"))
         .args(arguments)
@@ -107,7 +109,7 @@ fn an_aspheric_surface_is_refused_on_one_line() {
         &source[..type_at],
         &source[type_at + "TYPE STANDARD".len()..]
     );
-    std::fs::write(dir.join("asphere.zmx"), edited).unwrap();
+    write_atomically(dir.join("asphere.zmx"), edited.as_bytes()).unwrap();
     let output = flarefit(dir, &["lens", "import", "asphere.zmx", "--out", "a.toml"]);
     assert_eq!(output.status.code(), Some(1));
     let error = String::from_utf8_lossy(&output.stderr).into_owned();
@@ -124,7 +126,11 @@ fn an_aspheric_surface_is_refused_on_one_line() {
 fn export_refuses_to_overwrite_its_input() {
     let directory = tempfile::tempdir().unwrap();
     let dir = directory.path();
-    std::fs::copy(test_file("brendel-tessar.zmx"), dir.join("t.zmx")).unwrap();
+    write_atomically(
+        dir.join("t.zmx"),
+        &std::fs::read(test_file("brendel-tessar.zmx")).unwrap(),
+    )
+    .unwrap();
     let before = std::fs::read(dir.join("t.zmx")).unwrap();
     let output = flarefit(
         dir,

@@ -481,7 +481,7 @@ fn oversized_and_non_regular_files_are_refused_before_reading() {
     while text.len() as u64 <= flarefit_schemas::input_limits::MAX_TEXT_FILE_BYTES {
         text.push_str("NOTE 0 padding padding padding padding padding padding padding\n");
     }
-    std::fs::write(&big, &text).unwrap();
+    flarefit_schemas::atomic_write::write_atomically(&big, text.as_bytes()).unwrap();
     let error = import_lens(&big, ImportFormat::Auto).unwrap_err();
     assert!(
         error
