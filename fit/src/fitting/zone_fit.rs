@@ -92,9 +92,20 @@ pub fn fit_zone(
             .iter()
             .map(|s| s.outputs[4])
             .fold(fit.peak_tau, f64::max);
+        // A wavelength with (almost) no valid rays in a kept zone (dispersion moves a
+        // sliver of a ghost off the sensor at one end of the spectrum) has nothing to fit
+        // under the class weights, which would leave its coefficients zero: the runtime
+        // then blends towards rays at the lens axis (itoh-zoom@mid (16,12) at 475 nm, half
+        // its sensor position halfway into such a zone). It gets the continuation of its
+        // rays instead, every sample with outputs weighted alike.
+        let weights = if valid.len() < MIN_VALID_SAMPLES_PER_WAVELENGTH {
+            &CONTINUATION_WEIGHTS
+        } else {
+            &config.weights
+        };
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
-            let system = output_system(&block, output, &config.weights, None);
+            let system = output_system(&block, output, weights, None);
             let result = fit_coefficients(std::slice::from_ref(&system), set, &solver[output])?;
             let coefficients = result
                 .coefficients
@@ -115,6 +126,9 @@ pub fn fit_zone(
     }
     Ok(fit)
 }
+
+/// Below this many valid rays a wavelength of a kept zone is fitted as a continuation.
+const MIN_VALID_SAMPLES_PER_WAVELENGTH: usize = 32;
 
 /// Every sample that has outputs weighs the same in a continuation fit: none of them
 /// reaches the sensor, and the unclipped outputs are the geometry to continue.
