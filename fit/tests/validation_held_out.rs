@@ -218,12 +218,20 @@ fn the_validate_command_writes_a_complete_report() {
     assert!(json["ghosts"][0]["sensor_px"]["samples"].as_u64().unwrap() > 0);
     // The headline: per-ghost energy shares add up to 1, and the centre measurement ran.
     let per_ghost = json["summary"]["per_ghost"].as_array().unwrap();
-    let energy: f64 = per_ghost.iter().map(|g| g["energy_share"].as_f64().unwrap()).sum();
+    let energy: f64 = per_ghost
+        .iter()
+        .map(|g| g["energy_share"].as_f64().unwrap())
+        .sum();
     assert!((energy - 1.0).abs() < 1e-9, "energy shares sum to {energy}");
     assert_eq!(json["centre_angles_deg"].as_array().unwrap().len(), 3);
-    assert!(per_ghost.iter().all(|g| g["centre_sensor_rmse_px"].is_number()));
+    assert!(per_ghost
+        .iter()
+        .all(|g| g["centre_sensor_rmse_px"].is_number()));
     let worst = &json["ghosts"][0]["worst_ray"];
-    assert!(worst["sensor_error_px"].as_f64().unwrap() >= json["ghosts"][0]["sensor_px"]["max"].as_f64().unwrap() - 1e-9);
+    assert!(
+        worst["sensor_error_px"].as_f64().unwrap()
+            >= json["ghosts"][0]["sensor_px"]["max"].as_f64().unwrap() - 1e-9
+    );
     assert_eq!(json["images"].as_array().unwrap().len(), 2);
     let sweeps = json["sweeps"].as_array().unwrap();
     assert_eq!(sweeps.len(), 3);

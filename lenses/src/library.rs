@@ -230,9 +230,7 @@ mod tests {
             assert_eq!(lens.name, name);
             assert!(!lens.provenance.source.is_empty(), "{name}: provenance");
             assert!(
-                lens.provenance
-                    .converted_from
-                    .contains("lenses/reference/"),
+                lens.provenance.converted_from.contains("lenses/reference/"),
                 "{name}"
             );
         }
@@ -342,7 +340,11 @@ mod tests {
             std::env::temp_dir().join(format!("flarefit-library-test-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         let toml_path = dir.join("zoom.toml");
-        write_atomically(&toml_path, library_lens_source("itoh-zoom").unwrap().as_bytes()).unwrap();
+        write_atomically(
+            &toml_path,
+            library_lens_source("itoh-zoom").unwrap().as_bytes(),
+        )
+        .unwrap();
         let dat_path = dir.join("simple.dat");
         write_atomically(&dat_path, b"0 1 1 10\n50 40 1.5 10\n").unwrap();
         let (lens, position) = resolve(&format!("{}@short", toml_path.display())).unwrap();

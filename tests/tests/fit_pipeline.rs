@@ -227,14 +227,22 @@ fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy(
                 for wavelength in 0..wavelengths {
                     for output in 0..6 {
                         let c = ghost.coefficients_of(zone, wavelength, output).unwrap();
-                        assert!(c.iter().all(|v| v.is_finite()), "{} zone {zone}", ghost.label());
+                        assert!(
+                            c.iter().all(|v| v.is_finite()),
+                            "{} zone {zone}",
+                            ghost.label()
+                        );
                     }
                 }
                 continue;
             }
             // A copy: of the continued zone next to the lit one, or of the lit zone itself.
             let source = if neighbour.abs_diff(zone) >= 2 {
-                let next = if zone > neighbour { neighbour + 1 } else { neighbour - 1 };
+                let next = if zone > neighbour {
+                    neighbour + 1
+                } else {
+                    neighbour - 1
+                };
                 if ghost.domains[zone] == ghost.domains[next] {
                     next
                 } else {
@@ -267,7 +275,10 @@ fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy(
             }
         }
     }
-    assert!(continued_zones > 0, "no ghost's rays were continued into an empty zone");
+    assert!(
+        continued_zones > 0,
+        "no ghost's rays were continued into an empty zone"
+    );
     // Heliar's (3,1) ghost, among others, leaves the sensor below 12°.
     assert!(empty_zones > 0, "no ghost has a zone without valid rays");
 }

@@ -139,7 +139,10 @@ fn bincode_is_called_only_in_the_codec() {
         .map(ToString::to_string)
         .collect();
     assert!(outside.is_empty(), "{}", outside.join("\n"));
-    assert!(!uses.is_empty(), "the codec uses bincode, so the search must see it");
+    assert!(
+        !uses.is_empty(),
+        "the codec uses bincode, so the search must see it"
+    );
 
     let crates = workspace_crates(&repository_root()).unwrap();
     let declaring: Vec<&str> = crates
@@ -154,9 +157,15 @@ fn bincode_is_called_only_in_the_codec() {
 fn runtime_never_depends_on_lenses_or_fit() {
     let crates = workspace_crates(&repository_root()).unwrap();
     let closure = dependency_closure(&crates, "flarefit-runtime");
-    assert!(closure.contains("flarefit-schemas") && closure.contains("wgpu"), "{closure:?}");
+    assert!(
+        closure.contains("flarefit-schemas") && closure.contains("wgpu"),
+        "{closure:?}"
+    );
     for forbidden in ["flarefit-lenses", "flarefit"] {
-        assert!(!closure.contains(forbidden), "runtime reaches {forbidden}: {closure:?}");
+        assert!(
+            !closure.contains(forbidden),
+            "runtime reaches {forbidden}: {closure:?}"
+        );
     }
 }
 
@@ -194,9 +203,18 @@ fn every_cited_design_section_exists() {
     let missing: Vec<String> = citations
         .iter()
         .filter(|c| !headings.contains(&c.section))
-        .map(|c| format!("{}:{}: no section \"{}\" in DESIGN.md", c.file, c.line, c.section))
+        .map(|c| {
+            format!(
+                "{}:{}: no section \"{}\" in DESIGN.md",
+                c.file, c.line, c.section
+            )
+        })
         .collect();
-    assert!(missing.is_empty(), "{}\nheadings: {headings:?}", missing.join("\n"));
+    assert!(
+        missing.is_empty(),
+        "{}\nheadings: {headings:?}",
+        missing.join("\n")
+    );
 }
 
 #[test]
@@ -211,7 +229,10 @@ fn a_skipped_gpu_test_fails_ci() {
         .iter()
         .find(|f| f.relative == ".ci/run")
         .expect(".ci/run");
-    assert!(ci_requires_gpu(&ci.text), ".ci/run must export FLAREFIT_REQUIRE_GPU=1 for the whole run");
+    assert!(
+        ci_requires_gpu(&ci.text),
+        ".ci/run must export FLAREFIT_REQUIRE_GPU=1 for the whole run"
+    );
 }
 
 /// Every command path of the `flarefit` binary ("lens list", "bench render", ...): the
@@ -233,17 +254,23 @@ fn the_readme_command_table_lists_every_command() {
     command_paths(&flarefit::cli::Cli::command(), "", &mut paths);
     assert!(paths.contains(&"bench render".to_string()), "{paths:?}");
     let readme = std::fs::read_to_string(repository_root().join("README.md")).unwrap();
-    let table: Vec<&str> = readme.lines().filter(|l| l.starts_with("| `flarefit ")).collect();
+    let table: Vec<&str> = readme
+        .lines()
+        .filter(|l| l.starts_with("| `flarefit "))
+        .collect();
     let missing: Vec<&String> = paths
         .iter()
         .filter(|path| {
             let written = format!("`flarefit {path}");
-            !table
-                .iter()
-                .any(|row| row.contains(&format!("{written} ")) || row.contains(&format!("{written}`")))
+            !table.iter().any(|row| {
+                row.contains(&format!("{written} ")) || row.contains(&format!("{written}`"))
+            })
         })
         .collect();
-    assert!(missing.is_empty(), "README's command table misses {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "README's command table misses {missing:?}"
+    );
 }
 
 #[test]
@@ -261,5 +288,8 @@ fn the_code_map_names_every_integration_test() {
         .iter()
         .filter(|n| !architecture.contains(&format!("`{n}`")))
         .collect();
-    assert!(missing.is_empty(), "ARCHITECTURE.md's code map misses tests/tests/{missing:?}");
+    assert!(
+        missing.is_empty(),
+        "ARCHITECTURE.md's code map misses tests/tests/{missing:?}"
+    );
 }

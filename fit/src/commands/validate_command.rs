@@ -26,13 +26,13 @@ use crate::validation::held_out_summary::HeldOutSummary;
 use crate::validation::held_out_validation::{
     spread, validate_held_out, HeldOutValidation, HeldOutValidationOptions,
 };
-use crate::validation::validation_report::write_headline;
 use crate::validation::image_comparison::render_and_compare;
 use crate::validation::stress_cases::run_stress_suite;
 use crate::validation::term_zone_sweep::{run_sweeps, SweepOptions};
 use crate::validation::validation_plots::{
     error_against_angle_svg, error_against_run_time_svg, side_by_side,
 };
+use crate::validation::validation_report::write_headline;
 use crate::validation::validation_report::{
     GhostEntry, ImageEntry, ValidationReport, POOR_GHOST_P99_PX,
 };
@@ -288,7 +288,11 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
     let mut headline = String::new();
     write_headline(&mut headline, summary, validation.centre_angles_deg.len());
     say!(arguments, "{}", headline.trim_end());
-    for figure in summary.per_ghost.iter().filter(|f| summary.bright_ghosts.contains(&f.ghost)) {
+    for figure in summary
+        .per_ghost
+        .iter()
+        .filter(|f| summary.bright_ghosts.contains(&f.ghost))
+    {
         let Some(worst) = validation
             .between
             .iter()
@@ -333,7 +337,11 @@ fn validate_table(
                 .unwrap_or_default()
         );
     }
-    let validation = validate_held_out(&lens.system, &table, &held_out_validation_options(arguments))?;
+    let validation = validate_held_out(
+        &lens.system,
+        &table,
+        &held_out_validation_options(arguments),
+    )?;
     let held_out = validation.between_options(&held_out_validation_options(arguments));
     let mut ghosts: Vec<GhostEntry> = validation
         .between
@@ -475,7 +483,6 @@ fn validate_table(
     })
 }
 
-
 /// One lens of `validate --lenses`.
 #[derive(serde::Serialize)]
 struct LensValidation {
@@ -523,9 +530,17 @@ fn validate_lenses(arguments: &ValidateArguments) -> Result<()> {
             &format!("{}.fft", lens.system.name.replace('@', "-")),
             &bytes,
         )?;
-        let validation =
-            validate_held_out(&lens.system, &table, &held_out_validation_options(arguments))?;
-        say!(arguments, "\n== {name}: {} ghosts, fitted in {:.1} s ==", table.ghosts.len(), report.seconds);
+        let validation = validate_held_out(
+            &lens.system,
+            &table,
+            &held_out_validation_options(arguments),
+        )?;
+        say!(
+            arguments,
+            "\n== {name}: {} ghosts, fitted in {:.1} s ==",
+            table.ghosts.len(),
+            report.seconds
+        );
         print_held_out(arguments, name, &validation);
         rows.push(LensValidation {
             lens: name.clone(),

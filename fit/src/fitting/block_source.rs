@@ -89,7 +89,10 @@ impl<'a> BlockSource<'a> {
                 window,
             )
         };
-        let mut probes: Vec<_> = thetas_rad.par_iter().map(|&theta| probe(theta, None)).collect();
+        let mut probes: Vec<_> = thetas_rad
+            .par_iter()
+            .map(|&theta| probe(theta, None))
+            .collect();
         // A ghost that narrows to a sliver as it fades out can fall between the full probe's
         // rays: probe an empty zone next to a lit one again, densely, around the lit zone's
         // domain, forwards then backwards so a run of slivers is followed.
@@ -99,10 +102,15 @@ impl<'a> BlockSource<'a> {
             .chain((0..zones.saturating_sub(1)).rev().map(|z| (z, z + 1)))
             .collect();
         for (zone, neighbour) in order {
-            if probes[zone].valid_probe_fraction > 0.0 || probes[neighbour].valid_probe_fraction == 0.0 {
+            if probes[zone].valid_probe_fraction > 0.0
+                || probes[neighbour].valid_probe_fraction == 0.0
+            {
                 continue;
             }
-            let retry = probe(thetas_rad[zone], Some(grown_window(&probes[neighbour].domain)));
+            let retry = probe(
+                thetas_rad[zone],
+                Some(grown_window(&probes[neighbour].domain)),
+            );
             if retry.valid_probe_fraction > 0.0 {
                 probes[zone] = retry;
             }

@@ -274,7 +274,11 @@ pub fn fit_ghost(
             if nearest.abs_diff(zone) < 2 {
                 continue;
             }
-            let continued_zone = if zone > nearest { nearest + 1 } else { nearest - 1 };
+            let continued_zone = if zone > nearest {
+                nearest + 1
+            } else {
+                nearest - 1
+            };
             if continued_zones.contains(&continued_zone) {
                 fits[zone].coefficients = fits[continued_zone].coefficients.clone();
                 for per_output in &mut fits[zone].coefficients {

@@ -75,7 +75,14 @@ impl BeamValidity<'_> {
     /// the front aperture ends): walks outward a probe step at a time until a ray fails,
     /// then bisects between the last valid and the first invalid point. Returns the
     /// coordinate along the axis.
-    fn farthest_valid(&self, start: [f64; 2], axis: usize, sign: f64, step: f64, limit: f64) -> f64 {
+    fn farthest_valid(
+        &self,
+        start: [f64; 2],
+        axis: usize,
+        sign: f64,
+        step: f64,
+        limit: f64,
+    ) -> f64 {
         let point = |t: f64| {
             let mut p = start;
             p[axis] = t;
@@ -142,7 +149,10 @@ pub fn probe_sampling_domain(
     // refinement may leave the window, never the reachable rectangle.
     let (probe_x, probe_y0, probe_y1) = match window {
         Some(w) => {
-            let x = (w.x_max_mm as f64).abs().max((w.x_min_mm as f64).abs()).min(half);
+            let x = (w.x_max_mm as f64)
+                .abs()
+                .max((w.x_min_mm as f64).abs())
+                .min(half);
             let y0 = (w.y_min_mm as f64).clamp(bottom, half);
             let y1 = (w.y_max_mm as f64).clamp(bottom, half);
             if x > 0.0 && y1 > y0 {
@@ -211,7 +221,12 @@ pub fn probe_sampling_domain(
         })
         .collect();
     let lowest_row = column_rows.iter().flatten().map(|r| r.0).min().unwrap_or(0);
-    let highest_row = column_rows.iter().flatten().map(|r| r.1).max().unwrap_or(n - 1);
+    let highest_row = column_rows
+        .iter()
+        .flatten()
+        .map(|r| r.1)
+        .max()
+        .unwrap_or(n - 1);
     let widest = row_reach
         .iter()
         .flatten()
@@ -294,7 +309,8 @@ mod tests {
         let mut largest_move: f64 = 0.0;
         for i in 0..=20 {
             let theta = (38.5 + 0.0125 * i as f64).to_radians();
-            let d = probe_sampling_domain(&paths, theta, z, half, depth, sensor, probe, None).domain;
+            let d =
+                probe_sampling_domain(&paths, theta, z, half, depth, sensor, probe, None).domain;
             if let Some(p) = previous {
                 for (a, b) in [
                     (p.x_max_mm, d.x_max_mm),

@@ -267,7 +267,8 @@ fn measure_ghost(
             let inside = jittered_pupil_samples(n, seed);
             let ring = ring_pupil_samples(n, DOMAIN_RING_SCALE, seed ^ 0x5249_4E47);
             let inside_area = half_area_mm2 * (2.0 / n as f64).powi(2);
-            let ring_area = half_area_mm2 * (2.0 * DOMAIN_RING_SCALE / ring.per_axis as f64).powi(2);
+            let ring_area =
+                half_area_mm2 * (2.0 * DOMAIN_RING_SCALE / ring.per_axis as f64).powi(2);
             for [x_p, y_p] in ring.samples {
                 let [x_mm, y_mm] = domain.denormalize(x_p, y_p);
                 let trace = path.trace(beam_ray(theta, tracer.entrance_z_mm, x_mm, y_mm));
@@ -337,7 +338,13 @@ fn measure_ghost(
         per_angle.push((angle_deg, OutputErrorStatistics::of(&angle_sensor_px)));
     }
     let pairs = (lights.len() * tracer.paths.len()).max(1) as f64;
-    let share = |value: f64| if flux.traced > 0.0 { value / flux.traced } else { 0.0 };
+    let share = |value: f64| {
+        if flux.traced > 0.0 {
+            value / flux.traced
+        } else {
+            0.0
+        }
+    };
     let sensor_validity = SensorValidity {
         traced_flux_mm2: flux.traced / pairs,
         lost_share: share(flux.lost_inside + flux.lost_outside),

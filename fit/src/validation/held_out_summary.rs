@@ -206,9 +206,8 @@ pub fn summarize(figures: Vec<GhostTargetFigures>, targets: HeldOutTargets) -> H
             shares[6] += f.energy_share;
         }
     }
-    let worst = |value: fn(&GhostTargetFigures) -> f64| {
-        bright.iter().map(value).fold(0.0, f64::max)
-    };
+    let worst =
+        |value: fn(&GhostTargetFigures) -> f64| bright.iter().map(value).fold(0.0, f64::max);
     let worst_bright = WorstOfBrightGhosts {
         sensor_rmse_px: worst(|f| f.sensor_rmse_px),
         sensor_p99_px: worst(|f| f.sensor_p99_px),

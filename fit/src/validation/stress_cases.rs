@@ -38,8 +38,8 @@ use flarefit_lenses::library::library_names;
 use flarefit_lenses::{Ghost, PreparedPath, RayPath, RayStatus};
 use flarefit_runtime::coefficient_interpolation::interpolate_domain;
 use flarefit_runtime::monomial_evaluation::EvaluationScratch;
-use flarefit_runtime::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, ZoneTerm};
 use flarefit_runtime::precision_bound::f32_error_bound;
+use flarefit_runtime::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, ZoneTerm};
 use flarefit_runtime::{
     evaluate_ray_grids, rasterize_ray_grids, FlareTable, GhostStructure, HdrImage,
     InterpolationMode, Light, PreparedLight, RenderSettings, SpectralWeights,

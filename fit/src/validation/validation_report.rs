@@ -265,13 +265,46 @@ pub fn write_headline(md: &mut String, summary: &HeldOutSummary, centre_angles: 
     let _ = writeln!(md, "## Headline\n");
     let _ = writeln!(md, "{} ghosts carry 90 % of the traced energy on the sensor; they {} every target. Energy-weighted median sensor RMSE {:.3} px.\n",
         summary.bright_ghosts.len(), if summary.bright_ghosts_meet_all { "meet" } else { "do not all meet" }, summary.energy_weighted_median_rmse_px);
-    let _ = writeln!(md, "| target | bound | share of energy in ghosts meeting it | worst of the 90 % ghosts |");
+    let _ = writeln!(
+        md,
+        "| target | bound | share of energy in ghosts meeting it | worst of the 90 % ghosts |"
+    );
     let _ = writeln!(md, "|---|---|---|---|");
-    let _ = writeln!(md, "| sensor RMSE | ≤ {} px | {:.1} % | {:.3} px |", t.sensor_rmse_px, 100.0 * e.sensor_rmse, w.sensor_rmse_px);
-    let _ = writeln!(md, "| sensor p99 | ≤ {} px | {:.1} % | {:.3} px |", t.sensor_p99_px, 100.0 * e.sensor_p99, w.sensor_p99_px);
-    let _ = writeln!(md, "| sensor max | ≤ {} px | {:.1} % | {:.3} px |", t.sensor_max_px, 100.0 * e.sensor_max, w.sensor_max_px);
-    let _ = writeln!(md, "| validity on the sensor (τ lost + spurious) | ≤ {} % | {:.1} % | {:.3} % |", 100.0 * t.validity_share, 100.0 * e.validity, 100.0 * w.validity_share);
-    let _ = writeln!(md, "| τ RMSE / peak τ | ≤ {} % | {:.1} % | {:.3} % |", 100.0 * t.tau_relative_rmse, 100.0 * e.tau, 100.0 * w.tau_relative_rmse);
+    let _ = writeln!(
+        md,
+        "| sensor RMSE | ≤ {} px | {:.1} % | {:.3} px |",
+        t.sensor_rmse_px,
+        100.0 * e.sensor_rmse,
+        w.sensor_rmse_px
+    );
+    let _ = writeln!(
+        md,
+        "| sensor p99 | ≤ {} px | {:.1} % | {:.3} px |",
+        t.sensor_p99_px,
+        100.0 * e.sensor_p99,
+        w.sensor_p99_px
+    );
+    let _ = writeln!(
+        md,
+        "| sensor max | ≤ {} px | {:.1} % | {:.3} px |",
+        t.sensor_max_px,
+        100.0 * e.sensor_max,
+        w.sensor_max_px
+    );
+    let _ = writeln!(
+        md,
+        "| validity on the sensor (τ lost + spurious) | ≤ {} % | {:.1} % | {:.3} % |",
+        100.0 * t.validity_share,
+        100.0 * e.validity,
+        100.0 * w.validity_share
+    );
+    let _ = writeln!(
+        md,
+        "| τ RMSE / peak τ | ≤ {} % | {:.1} % | {:.3} % |",
+        100.0 * t.tau_relative_rmse,
+        100.0 * e.tau,
+        100.0 * w.tau_relative_rmse
+    );
     if centre_angles > 0 {
         let _ = writeln!(md, "| between-centre RMSE / at-centre RMSE ({centre_angles} centres) | ≤ {} | {:.1} % | {:.2} |", t.between_over_centre, 100.0 * e.between_over_centre, w.between_over_centre);
     }

@@ -334,7 +334,10 @@ fn the_tiled_path_writes_fewer_pixels_than_per_ghost_and_tests_fewer_on_large_qu
     let (rays, lights, spectral) = frame(&table, 24);
     let (_, report) = tiled(&rays, &lights, &spectral, &TiledSettings::default());
     let work = per_ghost_work(&rays, &settings());
-    eprintln!("300 × 200, 24²: per-ghost {work:?}, tiled {:?}", report.shading);
+    eprintln!(
+        "300 × 200, 24²: per-ghost {work:?}, tiled {:?}",
+        report.shading
+    );
     assert!(report.shading.pixel_writes > 0);
     assert!(report.shading.pixel_writes <= 300 * 200);
     assert!(report.shading.pixel_writes < work.pixel_writes);
@@ -353,7 +356,10 @@ fn the_tiled_path_writes_fewer_pixels_than_per_ghost_and_tests_fewer_on_large_qu
     )
     .unwrap();
     let work = per_ghost_work(&rays, &large);
-    eprintln!("1200 × 800, 12²: per-ghost {work:?}, tiled {:?}", report.shading);
+    eprintln!(
+        "1200 × 800, 12²: per-ghost {work:?}, tiled {:?}",
+        report.shading
+    );
     assert!(report.shading.pixel_writes < work.pixel_writes);
     assert!(
         report.shading.quad_pixel_tests < work.quad_pixel_tests,

@@ -14,7 +14,10 @@ pub const FILE_WRITING_CALLS: &[&str] = &[
 ];
 
 /// Uses of the bincode crate in code.
-pub const BINCODE_USES: &[&str] = &[concat!("bincode", "::"), concat!("extern crate ", "bincode")];
+pub const BINCODE_USES: &[&str] = &[
+    concat!("bincode", "::"),
+    concat!("extern crate ", "bincode"),
+];
 
 /// The flare crates' folders; barytrack is independent and keeps its own rules.
 pub const FLARE_CRATE_FOLDERS: &[&str] = &["schemas", "lenses", "fit", "runtime", "tests"];
@@ -81,8 +84,14 @@ mod tests {
         let create = ["File", "::create"].concat();
         let write = ["fs", "::write"].concat();
         let files = [
-            file("runtime/examples/a.rs", &format!("//! uses {write}\n    std::{create}(p)?;")),
-            file("fit/src/b.rs", &format!("let x = 1; // {write}(p)\nstd::{write}(p, b)?;")),
+            file(
+                "runtime/examples/a.rs",
+                &format!("//! uses {write}\n    std::{create}(p)?;"),
+            ),
+            file(
+                "fit/src/b.rs",
+                &format!("let x = 1; // {write}(p)\nstd::{write}(p, b)?;"),
+            ),
             file("barytrack/src/c.rs", &format!("{create}(p)")),
             file("README.md", &format!("{create}")),
         ];

@@ -89,8 +89,7 @@ pub fn dependency_closure(crates: &[WorkspaceCrate], name: &str) -> BTreeSet<Str
 }
 
 fn read_manifest(path: &Path) -> Result<toml::Table, String> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     text.parse::<toml::Table>()
         .map_err(|e| format!("{}: {e}", path.display()))
 }
@@ -184,12 +183,19 @@ mod tests {
             "[package]\nname = \"b\"\n[dependencies]\nsee = { path = \"c\", package = \"c\" }\n\
              [dev-dependencies]\nd = { path = \"d\" }\n",
         );
-        write(root, "c/Cargo.toml", "[package]\nname = \"c\"\n[build-dependencies]\ncc = \"1\"\n");
+        write(
+            root,
+            "c/Cargo.toml",
+            "[package]\nname = \"c\"\n[build-dependencies]\ncc = \"1\"\n",
+        );
         write(root, "d/Cargo.toml", "[package]\nname = \"d\"\n");
         let crates = workspace_crates(root).unwrap();
         assert_eq!(crates.len(), 4);
         assert_eq!(crates[0].dependencies, BTreeSet::from(["b".to_string()]));
-        assert_eq!(crates[0].dev_dependencies, BTreeSet::from(["serde".to_string()]));
+        assert_eq!(
+            crates[0].dev_dependencies,
+            BTreeSet::from(["serde".to_string()])
+        );
         let closure: Vec<String> = dependency_closure(&crates, "a").into_iter().collect();
         // b's dev-dependency d is not part of a's graph.
         assert_eq!(closure, ["b", "c", "cc", "serde"]);

@@ -46,8 +46,7 @@ pub fn markdown_headings(markdown: &str) -> BTreeSet<String> {
         .filter_map(|line| {
             let title = line.trim_start_matches('#');
             let level = line.len() - title.len();
-            ((1..=6).contains(&level) && title.starts_with(' '))
-                .then(|| title.trim().to_string())
+            ((1..=6).contains(&level) && title.starts_with(' ')).then(|| title.trim().to_string())
         })
         .collect()
 }

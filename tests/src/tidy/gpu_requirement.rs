@@ -73,9 +73,15 @@ mod tests {
         let request = format!("let gpu = {ADAPTER_REQUEST}).await;");
         let files = [
             file("fit/tests/silent.rs", request.clone()),
-            file("runtime/src/gpu/tests_gpu.rs", format!("{request}\nvar(\"{REQUIRE_GPU_VARIABLE}\")")),
+            file(
+                "runtime/src/gpu/tests_gpu.rs",
+                format!("{request}\nvar(\"{REQUIRE_GPU_VARIABLE}\")"),
+            ),
             file("fit/src/commands/bench.rs", request.clone()),
-            file("runtime/src/light.rs", format!("fn a() {{}}\n#[cfg(test)]\nmod tests {{\n{request}\n}}")),
+            file(
+                "runtime/src/light.rs",
+                format!("fn a() {{}}\n#[cfg(test)]\nmod tests {{\n{request}\n}}"),
+            ),
         ];
         assert_eq!(
             adapter_requests_ignoring_the_requirement(&files),

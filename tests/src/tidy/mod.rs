@@ -3,9 +3,9 @@
 //! every violation it finds, naming the file and line; `tests/tests/tidy.rs` holds the
 //! policy (which files are exempt, and why) and asserts that nothing is left.
 
+pub mod code_search;
 pub mod crate_dependencies;
 pub mod design_sections;
 pub mod gpu_requirement;
-pub mod code_search;
 pub mod outside_paths;
 pub mod repository_files;

@@ -176,11 +176,26 @@ mod tests {
         let root = tempfile::tempdir().unwrap();
         let data = root.path().join("lenses/data");
         std::fs::create_dir_all(&data).unwrap();
-        flarefit_schemas::atomic_write::write_atomically(root.path().join("lenses/Cargo.toml"), b"")
-            .unwrap();
-        assert!(names_something_inside(root.path(), "lenses/src", &up(1, "data")));
-        assert!(!names_something_inside(root.path(), "lenses/src", &up(1, "missing")));
-        assert!(!names_something_inside(root.path(), "lenses", &up(2, "shared/x")));
+        flarefit_schemas::atomic_write::write_atomically(
+            root.path().join("lenses/Cargo.toml"),
+            b"",
+        )
+        .unwrap();
+        assert!(names_something_inside(
+            root.path(),
+            "lenses/src",
+            &up(1, "data")
+        ));
+        assert!(!names_something_inside(
+            root.path(),
+            "lenses/src",
+            &up(1, "missing")
+        ));
+        assert!(!names_something_inside(
+            root.path(),
+            "lenses",
+            &up(2, "shared/x")
+        ));
         assert!(!names_something_inside(root.path(), "", &up(1, "lenses")));
 
         let file = |relative: &str, text: String| RepositoryFile {
@@ -188,16 +203,29 @@ mod tests {
             text,
         };
         let files = [
-            file("lenses/src/lib.rs", format!("include_str!(\"{}\")", up(1, "data"))),
-            file("lenses/src/import/a.rs", format!("//! `{}`", up(1, "shared/reference"))),
-            file("lenses/src/b.rs", format!("join(\"{}\")", up(2, "shared/reference"))),
+            file(
+                "lenses/src/lib.rs",
+                format!("include_str!(\"{}\")", up(1, "data")),
+            ),
+            file(
+                "lenses/src/import/a.rs",
+                format!("//! `{}`", up(1, "shared/reference")),
+            ),
+            file(
+                "lenses/src/b.rs",
+                format!("join(\"{}\")", up(2, "shared/reference")),
+            ),
             file("README.md", format!("read {}", up(1, "shared/DESIGN.md"))),
         ];
         let found = outside_references(root.path(), &files);
         let places: Vec<(&str, usize)> = found.iter().map(|r| (r.file.as_str(), r.line)).collect();
         assert_eq!(
             places,
-            [("lenses/src/import/a.rs", 1), ("lenses/src/b.rs", 1), ("README.md", 1)]
+            [
+                ("lenses/src/import/a.rs", 1),
+                ("lenses/src/b.rs", 1),
+                ("README.md", 1)
+            ]
         );
         assert_eq!(found[2].path, up(1, "shared/DESIGN.md"));
     }

@@ -24,7 +24,9 @@ pub struct RepositoryFile {
 impl RepositoryFile {
     /// The folder holding the file, relative to the root (`""` at the root).
     pub fn folder(&self) -> &str {
-        self.relative.rsplit_once('/').map_or("", |(folder, _)| folder)
+        self.relative
+            .rsplit_once('/')
+            .map_or("", |(folder, _)| folder)
     }
 
     /// The file's lines, numbered from 1.
