@@ -180,7 +180,7 @@ fn the_f64_evaluator_matches_direct_summation() {
                         })
                         .sum();
                     assert!(
-                        (value - direct).abs() <= 1e-9 * (1.0 + direct.abs()),
+                        (value - direct).abs() <= 1e-12 * (1.0 + direct.abs()),
                         "{mode:?} output {output}: {value} vs {direct}"
                     );
                 }
