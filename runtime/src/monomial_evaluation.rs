@@ -34,7 +34,7 @@ pub fn polynomial_inputs<S: EvalScalar>(x_p: S, y_p: S) -> [S; 4] {
 }
 
 /// The outputs `x_a, y_a, x_s, y_s, tau, rho` at `inputs`, with `coefficients` in storage
-/// order (see `interpolate_coefficients`).
+/// order (one zone's, see `zone_blend_evaluation::zone_terms`).
 pub fn evaluate_outputs<S: EvalScalar>(
     structure: &GhostStructure,
     coefficients: &[S],
