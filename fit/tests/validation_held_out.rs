@@ -271,3 +271,46 @@ fn the_validate_command_writes_a_complete_report() {
         "{error}"
     );
 }
+
+#[test]
+fn validity_causes_add_up_and_follow_the_outputs_that_decide() {
+    let (lens, table) = small_heliar_table();
+    let held_out = options(&table, [1920, 1080], 11);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * a.abs().max(1.0);
+    for e in measure_held_out_error(&lens.system, &table, &held_out).unwrap() {
+        let v = e.sensor_validity;
+        let lost = v.lost_by_cause;
+        let spurious = v.spurious_by_cause;
+        assert!(
+            close(
+                lost.stop + lost.rims + lost.other,
+                v.lost_share - v.lost_outside_domain_share
+            ),
+            "{v:?}"
+        );
+        assert!(
+            close(
+                spurious.stop + spurious.rims + spurious.other,
+                v.spurious_share
+            ),
+            "{v:?}"
+        );
+    }
+    // With ρ and the stop position predicted as 0, the runtime passes every rim and the
+    // stop: nothing is lost to them, and light the tracer clips there is drawn.
+    let mut open = table.clone();
+    zero_outputs(&mut open, &[0, 1, 5]);
+    let errors = measure_held_out_error(&lens.system, &open, &held_out).unwrap();
+    for e in &errors {
+        let v = e.sensor_validity;
+        assert_eq!(v.lost_by_cause.stop, 0.0, "{v:?}");
+        assert_eq!(v.lost_by_cause.rims, 0.0, "{v:?}");
+    }
+    assert!(
+        errors.iter().any(|e| {
+            let s = e.sensor_validity.spurious_by_cause;
+            s.stop + s.rims > 0.0
+        }),
+        "{errors:?}"
+    );
+}

@@ -98,8 +98,10 @@ pub struct SearchConfig {
     /// output's units, in the order of [`crate::coefficient_table::OUTPUT_NAMES`]: stop
     /// positions in stop semi-apertures, sensor positions in mm, τ relative to the ghost's
     /// peak τ, ρ absolute. The defaults are what the product needs: 0.1 % of the iris,
-    /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.5 %, ρ to 1e-2
-    /// (it only drives the fade at the rim).
+    /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.5 %, ρ to
+    /// 2e-3 in the band around ρ = 1 where it decides which rays are drawn (a band of δρ at
+    /// the rim of a disk holds about 2 δρ of its light: 1e-2 lost or added 2.7 % of heliar
+    /// (3,0)'s light held out, 2e-3 1.0 %).
     #[serde(deserialize_with = "crate::fixed_array::exactly")]
     pub stop_rmse: [f64; 6],
     /// A move is accepted only when it lowers Ω by at least this fraction.
@@ -117,7 +119,7 @@ impl Default for SearchConfig {
         SearchConfig {
             max_terms: 12,
             max_exponent: 5,
-            stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 5e-3, 1e-2],
+            stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 5e-3, 2e-3],
             accept_margin: 1e-3,
             selection_zones: 13,
             selection_samples: 1600,

@@ -285,6 +285,40 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
         );
     }
     say!(arguments, "(* the ghosts carrying 90 % of the traced energy on the sensor; τ lost: traced flux on the sensor not drawn; τ spurious: drawn flux where the tracer clips; both as shares of the ghost's traced flux)");
+    say!(
+        arguments,
+        "validity on the sensor by cause, bright ghosts, % of the ghost's traced flux:\n{:<10} {:>9} {:>9} {:>9} {:>9} | {:>9} {:>9} {:>12}",
+        "ghost",
+        "lost:stop",
+        "rims",
+        "τ ≤ 0",
+        "off grid",
+        "spur:stop",
+        "rims",
+        "missed/TIR"
+    );
+    for figure in summary
+        .per_ghost
+        .iter()
+        .filter(|f| summary.bright_ghosts.contains(&f.ghost))
+    {
+        let Some(error) = validation.between.iter().find(|e| e.ghost == figure.ghost) else {
+            continue;
+        };
+        let validity = &error.sensor_validity;
+        say!(
+            arguments,
+            "{:<10} {:>8.3}% {:>8.3}% {:>8.3}% {:>8.3}% | {:>8.3}% {:>8.3}% {:>11.3}%",
+            format!("({},{})", figure.ghost.0, figure.ghost.1),
+            100.0 * validity.lost_by_cause.stop,
+            100.0 * validity.lost_by_cause.rims,
+            100.0 * validity.lost_by_cause.other,
+            100.0 * validity.lost_outside_domain_share,
+            100.0 * validity.spurious_by_cause.stop,
+            100.0 * validity.spurious_by_cause.rims,
+            100.0 * validity.spurious_by_cause.other
+        );
+    }
     let mut headline = String::new();
     write_headline(&mut headline, summary, validation.centre_angles_deg.len());
     say!(arguments, "{}", headline.trim_end());

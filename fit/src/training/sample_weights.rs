@@ -2,6 +2,7 @@
 //! w(r) = w_class if y_min ≤ y(r) ≤ y_max, else `outside_range`, where [y_min, y_max] is the
 //! range of the output over the block's valid rays. Rays without outputs weigh 0.
 
+use flarefit_schemas::coefficient_table::Output;
 use flarefit_schemas::dataset::{DatasetBlock, SampleClass};
 use flarefit_schemas::fit_config::ClassWeights;
 
@@ -32,6 +33,9 @@ pub fn block_weights(block: &DatasetBlock, output: usize, weights: &ClassWeights
             if w == 0.0 {
                 return 0.0;
             }
+            if output == Output::RelativeRadius.index() {
+                return relative_radius_weight(sample.outputs[output], w, weights);
+            }
             if is_valid_class(sample.class) || (low..=high).contains(&sample.outputs[output]) {
                 w
             } else {
@@ -39,4 +43,86 @@ pub fn block_weights(block: &DatasetBlock, output: usize, weights: &ClassWeights
             }
         })
         .collect()
+}
+
+/// Half-width of the band around ρ = 1 where the ρ fit decides what the runtime draws.
+pub const RELATIVE_RADIUS_BAND: f64 = 0.15;
+
+/// Share of the class weight kept by rays whose ρ lies below the band.
+pub const RELATIVE_RADIUS_INTERIOR_SHARE: f64 = 0.1;
+
+/// The weight of a sample of the ρ output. The runtime only compares ρ with 1, so the fit
+/// spends its terms on the band |ρ − 1| ≤ [`RELATIVE_RADIUS_BAND`]: rays in it weigh as
+/// boundary rays whichever side of 1 they lie (clipped rays included, so that the fit
+/// crosses 1 where the tracer does), rays further inside keep a share of their class
+/// weight, enough to hold ρ below 1 there, and clipped rays beyond the band weigh 0.
+fn relative_radius_weight(rho: f64, class_weight: f64, weights: &ClassWeights) -> f64 {
+    if (rho - 1.0).abs() <= RELATIVE_RADIUS_BAND {
+        weights.boundary
+    } else if rho < 1.0 {
+        class_weight * RELATIVE_RADIUS_INTERIOR_SHARE
+    } else {
+        0.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use flarefit_schemas::coefficient_table::SamplingDomain;
+    use flarefit_schemas::dataset::{DatasetSample, InvalidReason};
+
+    fn block_of(samples: &[(SampleClass, f64)]) -> DatasetBlock {
+        DatasetBlock {
+            samples: samples
+                .iter()
+                .map(|&(class, rho)| DatasetSample {
+                    entrance_mm: [0.0, 0.0],
+                    inputs: [0.0, 0.0, 0.0, 1.0],
+                    class,
+                    outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho],
+                })
+                .collect(),
+            zone: 0,
+            wavelength: 0,
+            domain: SamplingDomain {
+                x_min_mm: -1.0,
+                x_max_mm: 1.0,
+                y_min_mm: -1.0,
+                y_max_mm: 1.0,
+            },
+            grid: 0,
+        }
+    }
+
+    #[test]
+    fn rho_is_weighted_by_its_band_around_one_and_other_outputs_by_class() {
+        let weights = ClassWeights::default();
+        let block = block_of(&[
+            (SampleClass::Interior, 0.5),
+            (SampleClass::Interior, 0.9),
+            (SampleClass::Boundary, 0.97),
+            (SampleClass::Exterior, 1.1),
+            (SampleClass::Exterior, 1.4),
+            (SampleClass::Invalid(InvalidReason::Missed), 1.05),
+        ]);
+        let rho = block_weights(&block, Output::RelativeRadius.index(), &weights);
+        assert_eq!(
+            rho,
+            vec![
+                RELATIVE_RADIUS_INTERIOR_SHARE * weights.interior,
+                weights.boundary,
+                weights.boundary,
+                weights.boundary,
+                0.0,
+                0.0
+            ]
+        );
+        // τ is 0.5 on every ray, inside the valid range: exterior rays keep their class weight.
+        let tau = block_weights(&block, Output::Transmittance.index(), &weights);
+        assert_eq!(
+            tau,
+            vec![1.0, 1.0, 1.0, weights.exterior, weights.exterior, 0.0]
+        );
+    }
 }

@@ -97,6 +97,24 @@ pub struct SensorValidity {
     /// Drawn flux (predicted τ) landing on the sensor where the tracer clips, as a share of
     /// the traced flux.
     pub spurious_share: f64,
+    /// The lost share inside the domain, by the predicted output that hid the ray.
+    pub lost_by_cause: ValidityCauses,
+    /// The spurious share, by what the tracer did to the ray.
+    pub spurious_by_cause: ValidityCauses,
+}
+
+/// A validity disagreement split by cause, as shares of the ghost's traced flux on the
+/// sensor. For lost light the cause is the predicted output that hid a traced ray (checked
+/// in this order: stop, rims, τ); for spurious light it is where the tracer stopped the ray.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct ValidityCauses {
+    /// The aperture stop: predicted outside the unit disk (lost), or clipped there (spurious).
+    pub stop: f64,
+    /// A rim other than the stop: predicted ρ > 1 (lost), or clipped there (spurious).
+    pub rims: f64,
+    /// Lost: predicted τ ≤ 0 (a zone the ghost does not reach). Spurious: the traced ray
+    /// missed an interface or was totally reflected, which no output predicts.
+    pub other: f64,
 }
 
 impl SensorValidity {
@@ -292,7 +310,16 @@ fn measure_ghost(
                     <= SENSOR_MARGIN * tracer.sensor_half_mm[0]
                     && predicted[3].abs() <= SENSOR_MARGIN * tracer.sensor_half_mm[1];
                 if drawn && !traced_valid && predicted_on_sensor && predicted[4].is_finite() {
-                    flux.spurious += predicted[4].max(0.0) * inside_area;
+                    let drawn_flux = predicted[4].max(0.0) * inside_area;
+                    flux.spurious += drawn_flux;
+                    let cause = match trace.status {
+                        RayStatus::Clipped { interface } if interface == system.stop_index => {
+                            &mut flux.spurious_by_cause.stop
+                        }
+                        RayStatus::Clipped { .. } => &mut flux.spurious_by_cause.rims,
+                        _ => &mut flux.spurious_by_cause.other,
+                    };
+                    *cause += drawn_flux;
                 }
                 let Some(outputs) = trace.outputs else {
                     continue;
@@ -302,7 +329,16 @@ fn measure_ghost(
                 if on_sensor {
                     flux.traced += outputs.transmittance * inside_area;
                     if !drawn {
-                        flux.lost_inside += outputs.transmittance * inside_area;
+                        let lost_flux = outputs.transmittance * inside_area;
+                        flux.lost_inside += lost_flux;
+                        let cause = if predicted[0].hypot(predicted[1]) > 1.0 {
+                            &mut flux.lost_by_cause.stop
+                        } else if predicted[5] > 1.0 {
+                            &mut flux.lost_by_cause.rims
+                        } else {
+                            &mut flux.lost_by_cause.other
+                        };
+                        *cause += lost_flux;
                     }
                 }
                 // Output errors are over the rays the runtime draws and the tracer lights;
@@ -350,6 +386,8 @@ fn measure_ghost(
         lost_share: share(flux.lost_inside + flux.lost_outside),
         lost_outside_domain_share: share(flux.lost_outside),
         spurious_share: share(flux.spurious),
+        lost_by_cause: flux.lost_by_cause.scaled(share(1.0)),
+        spurious_by_cause: flux.spurious_by_cause.scaled(share(1.0)),
     };
     let peak_tau = if ghost.peak_tau.is_finite() && ghost.peak_tau > 0.0 {
         ghost.peak_tau as f64
@@ -387,4 +425,16 @@ struct FluxTally {
     lost_inside: f64,
     lost_outside: f64,
     spurious: f64,
+    lost_by_cause: ValidityCauses,
+    spurious_by_cause: ValidityCauses,
+}
+
+impl ValidityCauses {
+    fn scaled(self, factor: f64) -> ValidityCauses {
+        ValidityCauses {
+            stop: self.stop * factor,
+            rims: self.rims * factor,
+            other: self.other * factor,
+        }
+    }
 }
