@@ -27,7 +27,8 @@ pub enum Command {
     },
     /// Fit a lens: trace training data per ghost, run the greedy sparse search, write a table.
     Fit(commands::fit_command::FitArguments),
-    /// Fit many lenses into a directory of tables; skips tables already up to date.
+    /// Fit many lenses into a directory of tables, as one process or one shard of many; skips tables already up to date.
+    #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
     Batch(commands::batch_command::BatchArguments),
     /// Write a lens's training data (one file per ghost and a manifest).
     Dataset(commands::dataset_command::DatasetArguments),

@@ -1,6 +1,7 @@
 //! flarefit: training data generation, the greedy sparse polynomial fitter, and the commands
 //! of the `flarefit` binary.
 
+pub mod batch;
 pub mod cli;
 pub mod commands;
 pub mod export;

@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use anyhow::{bail, Result};
+use flarefit_schemas::lens::LensReference;
 
 /// `Err` when `output` (the `--out`-like `flag`) names the same file as one of `inputs`
 /// (each with a label for the error), after resolving links. An output that does not exist
@@ -60,6 +61,21 @@ fn same_file_on_disk(a: &Path, b: &Path) -> bool {
         let _ = (a, b);
         false
     }
+}
+
+/// The files a fit reads: the lens file (when `lens` names a path) and the config file.
+pub fn fit_inputs<'a>(lens: &'a str, config: Option<&'a Path>) -> Vec<(&'static str, &'a Path)> {
+    let mut inputs = Vec::new();
+    let text = lens.trim();
+    let path_part = text.rsplit_once('@').map_or(text, |(name, _)| name);
+    let is_path = LensReference::parse(lens).is_ok_and(|reference| reference.is_path());
+    if is_path || Path::new(path_part).is_file() {
+        inputs.push(("lens file", Path::new(path_part)));
+    }
+    if let Some(config) = config {
+        inputs.push(("fit config", config));
+    }
+    inputs
 }
 
 #[cfg(test)]

@@ -1,8 +1,9 @@
 //! Every on-disk format of flarefit as serde types: lens prescription, training dataset,
-//! coefficient table, fit config and scene. Each format is versioned and validated, and its
+//! coefficient table, fit config, scene and batch manifest. Each format is versioned and validated, and its
 //! errors name the file, the field and the value.
 
 pub mod atomic_write;
+pub mod batch_manifest;
 pub mod codec;
 pub mod coefficient_table;
 pub mod dataset;

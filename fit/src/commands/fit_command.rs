@@ -12,12 +12,12 @@ use flarefit_schemas::error_text::echo_value;
 use flarefit_schemas::file_name_rule::{path_in_directory, table_file_name};
 use flarefit_schemas::fit_config::FitConfig;
 use flarefit_schemas::input_limits::MAX_GHOSTS_PER_FIT;
-use flarefit_schemas::lens::LensReference;
 use indicatif::{MultiProgress, ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::cli::command_line_error;
 use crate::fitting::{fit_lens, FitProgress, LensFitReport};
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+pub use crate::output_guard::fit_inputs;
 use crate::output_guard::refuse_output_over_inputs;
 
 /// The lens `flarefit fit` uses when none is named.
@@ -280,21 +280,6 @@ pub fn print_report(
         bytes as f64 / ghosts as f64 / 1000.0
     );
     Ok(())
-}
-
-/// The files a fit reads: the lens file (when `lens` names a path) and the config file.
-pub fn fit_inputs<'a>(lens: &'a str, config: Option<&'a Path>) -> Vec<(&'static str, &'a Path)> {
-    let mut inputs = Vec::new();
-    let text = lens.trim();
-    let path_part = text.rsplit_once('@').map_or(text, |(name, _)| name);
-    let is_path = LensReference::parse(lens).is_ok_and(|reference| reference.is_path());
-    if is_path || Path::new(path_part).is_file() {
-        inputs.push(("lens file", Path::new(path_part)));
-    }
-    if let Some(config) = config {
-        inputs.push(("fit config", config));
-    }
-    inputs
 }
 
 /// Runs `flarefit fit`.

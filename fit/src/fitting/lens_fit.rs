@@ -1,11 +1,12 @@
 //! Fitting a whole lens: every ghost in turn (streamed: one ghost's data in memory at a
 //! time), into one coefficient table.
 
+use std::ops::Range;
 use std::path::Path;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
-use flarefit_lenses::{enumerate_ghosts, paraxial_properties, GhostRule, OpticalSystem};
+use anyhow::{bail, Context, Result};
+use flarefit_lenses::{enumerate_ghosts, paraxial_properties, Ghost, GhostRule, OpticalSystem};
 use flarefit_schemas::codec::content_hash;
 use flarefit_schemas::coefficient_table::{
     uniform_zone_angles_deg, CoefficientTable, GhostTable, TableHeader, OUTPUT_COUNT,
@@ -118,6 +119,16 @@ pub fn table_header(
     }
 }
 
+/// The ghosts a fit of `system` with `config` traces, in table order.
+pub fn fitted_ghosts(system: &OpticalSystem, config: &FitConfig) -> Vec<Ghost> {
+    let rule = if config.all_pairs {
+        GhostRule::AllPairs
+    } else {
+        GhostRule::SameSideOfStop
+    };
+    enumerate_ghosts(system, rule)
+}
+
 /// Fits every ghost of `system` (or reads the training data from `dataset_dir`).
 pub fn fit_lens(
     lens: &LensFile,
@@ -127,14 +138,44 @@ pub fn fit_lens(
     dataset_dir: Option<&Path>,
     progress: &FitProgress,
 ) -> Result<(CoefficientTable, LensFitReport)> {
+    let ghost_count = fitted_ghosts(system, config).len();
+    fit_lens_ghost_range(
+        lens,
+        position,
+        system,
+        config,
+        dataset_dir,
+        0..ghost_count,
+        progress,
+    )
+}
+
+/// Fits the ghosts `ghost_range` of [`fitted_ghosts`] (indices into that list, half open)
+/// into a table holding only them, with the header of the whole lens. Each ghost's fit
+/// depends on that ghost alone, so the tables of consecutive ranges, their ghosts
+/// concatenated in order, equal the table of the whole lens.
+pub fn fit_lens_ghost_range(
+    lens: &LensFile,
+    position: Option<&str>,
+    system: &OpticalSystem,
+    config: &FitConfig,
+    dataset_dir: Option<&Path>,
+    ghost_range: Range<usize>,
+    progress: &FitProgress,
+) -> Result<(CoefficientTable, LensFitReport)> {
     let start = Instant::now();
     let header = table_header(lens, position, system, config);
-    let rule = if config.all_pairs {
-        GhostRule::AllPairs
-    } else {
-        GhostRule::SameSideOfStop
+    let all_ghosts = fitted_ghosts(system, config);
+    let ghosts = match all_ghosts.get(ghost_range.clone()) {
+        Some(ghosts) if !ghosts.is_empty() => ghosts.to_vec(),
+        _ => bail!(
+            "{}: ghosts {}..{} is not a non-empty range of its {} ghosts",
+            system.name,
+            ghost_range.start,
+            ghost_range.end,
+            all_ghosts.len()
+        ),
     };
-    let ghosts = enumerate_ghosts(system, rule);
     let manifest = match dataset_dir {
         Some(dir) => Some(DatasetManifest::load(dir)?),
         None => None,

@@ -11,4 +11,4 @@ pub mod output_systems;
 pub mod zone_fit;
 
 pub use ghost_fit::{fit_ghost, GhostFitReport};
-pub use lens_fit::{fit_lens, FitProgress, LensFitReport};
+pub use lens_fit::{fit_lens, fit_lens_ghost_range, fitted_ghosts, FitProgress, LensFitReport};
