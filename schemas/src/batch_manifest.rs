@@ -140,6 +140,34 @@ impl BatchManifest {
             .map_err(|error| BatchManifestError::Write { file, error })
     }
 
+    /// [`BatchManifest::save_in`] for many writers at once (every shard of a batch writes the
+    /// same manifest): nothing is written when the file already holds these bytes, and a
+    /// failed write is retried (up to 5 tries, 20–100 ms apart) until the file holds them,
+    /// whoever wrote them. A write can fail this way on a shared file system: the orphan
+    /// clean-up of [`crate::atomic_write`] judges a temporary's process on the local node
+    /// only, so another node's shard may remove this one's temporary.
+    pub fn save_shared_in(&self, out_dir: &Path) -> Result<(), BatchManifestError> {
+        let path = batch_manifest_path(out_dir);
+        let text = self.to_json_text();
+        let holds_these_bytes = || {
+            read_file_at_most(&path, text.len() as u64 + 1)
+                .is_ok_and(|bytes| bytes == text.as_bytes())
+        };
+        let mut attempt = 0;
+        loop {
+            if holds_these_bytes() {
+                return Ok(());
+            }
+            match self.save_in(out_dir) {
+                Ok(()) => return Ok(()),
+                Err(error) if attempt >= 4 => return Err(error),
+                Err(_) => {}
+            }
+            attempt += 1;
+            std::thread::sleep(std::time::Duration::from_millis(20 * attempt));
+        }
+    }
+
     /// Reads and validates the manifest of the batch in `out_dir`.
     pub fn load_from(out_dir: &Path) -> Result<BatchManifest, BatchManifestError> {
         let path = batch_manifest_path(out_dir);
@@ -285,6 +313,24 @@ mod tests {
             BatchManifest::load_from(directory.path()).unwrap(),
             manifest
         );
+    }
+
+    #[test]
+    fn a_shared_save_leaves_a_manifest_with_the_same_bytes_alone() {
+        let directory = tempfile::tempdir().unwrap();
+        let manifest = BatchManifest::new("cd".repeat(32), vec![item("a", None)]);
+        manifest.save_shared_in(directory.path()).unwrap();
+        let path = batch_manifest_path(directory.path());
+        let written = std::fs::metadata(&path).unwrap().modified().unwrap();
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        manifest.save_shared_in(directory.path()).unwrap();
+        assert_eq!(
+            std::fs::metadata(&path).unwrap().modified().unwrap(),
+            written
+        );
+        let other = BatchManifest::new("cd".repeat(32), vec![item("b", None)]);
+        other.save_shared_in(directory.path()).unwrap();
+        assert_eq!(BatchManifest::load_from(directory.path()).unwrap(), other);
     }
 
     #[test]

@@ -24,6 +24,9 @@ pub enum MergeOutcome {
     /// The table was already there and finished; its sidecar was in this state (and
     /// rewritten when missing or stale).
     UpToDate(SidecarState),
+    /// Another shard merged the same table at the same time (this write failed, the table
+    /// is there and finished).
+    MergedByAnother,
     /// Some parts are not finished yet: their item ids.
     Incomplete(Vec<String>),
 }
@@ -115,7 +118,15 @@ pub fn merge_ghost_ranges(
         merged.ghosts.extend(piece.ghosts);
     }
     merged.validate(&out.display().to_string())?;
-    merged.save_with_sidecar(&out)?;
+    if let Err(error) = merged.save_with_sidecar(&out) {
+        // Shards finishing together may merge the same table at once, and on a shared file
+        // system one node's orphan clean-up can remove another's temporary (see
+        // `atomic_write`): the bytes are the same, so a finished table is success.
+        if finished_table(&out, first, config_hash).is_some() {
+            return Ok(MergeOutcome::MergedByAnother);
+        }
+        return Err(error.into());
+    }
     Ok(MergeOutcome::Merged {
         parts: parts.len(),
         ghosts: merged.ghosts.len(),

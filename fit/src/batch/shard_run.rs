@@ -102,7 +102,7 @@ impl ShardRun<'_> {
     ) -> Result<ShardSummary> {
         std::fs::create_dir_all(self.out_dir)
             .with_context(|| format!("creating {}", self.out_dir.display()))?;
-        self.plan.manifest.save_in(self.out_dir)?;
+        self.plan.manifest.save_shared_in(self.out_dir)?;
         let mut summary = ShardSummary::default();
         for index in shard_items(self.plan, self.shard) {
             let item = &self.plan.manifest.items[index];

@@ -257,7 +257,9 @@ fn run_merge(out_dir: &std::path::Path) -> Result<()> {
             MergeOutcome::Merged { parts, ghosts } => {
                 println!("{table}: merged {parts} ghost ranges ({ghosts} ghosts)")
             }
-            MergeOutcome::UpToDate(_) => println!("{table}: up to date"),
+            MergeOutcome::UpToDate(_) | MergeOutcome::MergedByAnother => {
+                println!("{table}: up to date")
+            }
             MergeOutcome::Incomplete(missing) => {
                 incomplete.push(format!("{table} (missing {})", missing.join(", ")))
             }
