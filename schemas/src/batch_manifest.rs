@@ -338,7 +338,7 @@ mod tests {
         for (items, field) in [
             (vec![item("a", Some([5, 5]))], "items[0].ghosts"),
             (vec![item("a", Some([0, 14]))], "items[0].ghosts"),
-            (vec![item("../a", None)], "items[0].id"),
+            (vec![item("a/b", None)], "items[0].id"),
             (vec![item("a", None), item("a", None)], "items[1].id"),
         ] {
             let manifest = BatchManifest::new("cd".repeat(32), items);
