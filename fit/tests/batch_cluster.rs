@@ -355,7 +355,9 @@ fn status_names_failed_items_with_the_reason_from_their_log() {
 #[test]
 fn bad_shard_values_are_refused_naming_the_variable_and_value() {
     let (directory, config) = workspace();
-    let cases: [(&[&str], &[(&str, &str)], &str); 4] = [
+    /// Extra arguments, the environment, and what the one error line must contain.
+    type Case<'a> = (&'a [&'a str], &'a [(&'a str, &'a str)], &'a str);
+    let cases: [Case; 4] = [
         (&["--shard", "3/3"], &[], "--shard `3/3`"),
         (
             &[],

@@ -69,7 +69,7 @@ pub fn select_shard(
         }
     }
     let from_flag = shard_flag
-        .map(|text| parse_shard_flag(text))
+        .map(parse_shard_flag)
         .transpose()?
         .map(|selection| SourcedShard {
             selection,
@@ -301,7 +301,14 @@ mod tests {
 
     #[test]
     fn bad_and_inconsistent_values_name_the_variable_and_value() {
-        let cases: Vec<(Option<&str>, Option<usize>, Vec<(&str, &str)>, &[&str])> = vec![
+        /// `--shard`, `--shards`, the environment, and what the message must contain.
+        type Case<'a> = (
+            Option<&'a str>,
+            Option<usize>,
+            Vec<(&'a str, &'a str)>,
+            &'a [&'a str],
+        );
+        let cases: Vec<Case> = vec![
             (
                 Some("3/3"),
                 None,
