@@ -206,6 +206,14 @@ fn a_killed_shard_resumes_cleanly() {
     }
     let orphan = out.join(".itoh-zoom-long.fft.tmp-4294967294-0");
     write_atomically(&orphan, b"half a table").unwrap();
+    // Killed while rewriting files a rerun finds finished: the manifest, a sidecar.
+    let finished_orphans = [
+        out.join(".batch-manifest.json.tmp-4294967294-1"),
+        out.join(".itoh-zoom-short.fft.json.tmp-4294967294-2"),
+    ];
+    for path in &finished_orphans {
+        write_atomically(path, b"{ half").unwrap();
+    }
     let status = succeeded(&run(
         directory.path(),
         &["batch", "status", "resumed", "--shards", "2"],
@@ -221,7 +229,12 @@ fn a_killed_shard_resumes_cleanly() {
     let rerun = succeeded(&run(directory.path(), &shard_zero));
     assert!(!rerun.contains(": 0 fitted"), "{rerun}");
     #[cfg(target_os = "linux")]
-    assert!(!orphan.exists(), "the killed write's temporary is removed");
+    for path in finished_orphans.iter().chain([&orphan]) {
+        assert!(
+            !path.exists(),
+            "the killed write's temporary {path:?} is removed"
+        );
+    }
     assert_same_trees(&whole, &out);
     // A rerun of the finished shard fits nothing.
     let again = succeeded(&run(directory.path(), &shard_one));

@@ -8,7 +8,8 @@ use std::path::Path;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
-use flarefit_schemas::batch_manifest::BatchManifestItem;
+use flarefit_schemas::atomic_write::remove_orphaned_temporaries;
+use flarefit_schemas::batch_manifest::{batch_manifest_path, BatchManifestItem};
 use flarefit_schemas::coefficient_table::{sidecar_path, SidecarState};
 use flarefit_schemas::fit_config::FitConfig;
 use flarefit_schemas::input_limits::MAX_GHOSTS_PER_FIT;
@@ -103,9 +104,11 @@ impl ShardRun<'_> {
         std::fs::create_dir_all(self.out_dir)
             .with_context(|| format!("creating {}", self.out_dir.display()))?;
         self.plan.manifest.save_shared_in(self.out_dir)?;
+        remove_orphans_of(&batch_manifest_path(self.out_dir));
         let mut summary = ShardSummary::default();
         for index in shard_items(self.plan, self.shard) {
             let item = &self.plan.manifest.items[index];
+            self.remove_item_orphans(item);
             let outcome = match self.run_item(index, progress) {
                 Ok(outcome) => {
                     remove_failure_log(self.out_dir, item)?;
@@ -132,6 +135,20 @@ impl ShardRun<'_> {
             }
         }
         Ok(summary)
+    }
+
+    /// Removes the temporaries a killed write of the item's files left (its table, sidecar
+    /// and part), which a rerun that finds the item finished would otherwise never replace.
+    fn remove_item_orphans(&self, item: &BatchManifestItem) {
+        if let Ok(Some(table)) = table_path(self.out_dir, item) {
+            remove_orphans_of(&table);
+            remove_orphans_of(&sidecar_path(&table));
+        }
+        if item.ghosts.is_some() && self.out_dir.join(PARTS_FOLDER).is_dir() {
+            if let Ok(part) = part_path(self.out_dir, item) {
+                remove_orphans_of(&part);
+            }
+        }
     }
 
     /// Fits item `index` unless it is finished.
@@ -216,4 +233,10 @@ impl ShardRun<'_> {
         )?;
         Ok(table)
     }
+}
+
+/// Best effort: a clean-up that fails must not stop the batch (the next write of the same
+/// file tries again).
+fn remove_orphans_of(path: &Path) {
+    let _ = remove_orphaned_temporaries(path);
 }
