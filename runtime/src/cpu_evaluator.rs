@@ -5,12 +5,14 @@
 
 use crate::coefficient_interpolation::interpolate_domain;
 use crate::flare_table::FlareTable;
+use crate::lane_batch_evaluation::{evaluate_zone_blend_lanes, LaneScratch};
 use crate::monomial_evaluation::EvaluationScratch;
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot, RaySample};
 use crate::runtime_error::RuntimeError;
 use crate::scalar::EvalScalar;
 use crate::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, DomainPlacement};
+use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 
 /// Smallest and largest grid size G.
 pub const GRID_SIZE_RANGE: std::ops::RangeInclusive<usize> = 2..=1024;
@@ -32,11 +34,32 @@ pub fn check_grid_size(grid_size: usize) -> Result<(), RuntimeError> {
     }
 }
 
+/// How the CPU evaluator walks a grid row. Both give the same bits; packets are faster.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RowEvaluation {
+    /// [`crate::lane_batch_evaluation::LANES`] rays at a time, structure of arrays.
+    #[default]
+    Packets,
+    /// One ray at a time ([`crate::zone_blend_evaluation::evaluate_zone_blend`]): the
+    /// reference the packets are measured and tested against.
+    OneRayAtATime,
+}
+
 /// Evaluates the ray grids of every light, ghost and wavelength of `table` in `S`.
 pub fn evaluate_ray_grids<S: EvalScalar>(
     table: &FlareTable,
     lights: &[PreparedLight],
     grid_size: usize,
+) -> Result<RayGrid<S>, RuntimeError> {
+    evaluate_ray_grids_by(table, lights, grid_size, RowEvaluation::Packets)
+}
+
+/// [`evaluate_ray_grids`], walking each grid row as `method` says.
+pub fn evaluate_ray_grids_by<S: EvalScalar>(
+    table: &FlareTable,
+    lights: &[PreparedLight],
+    grid_size: usize,
+    method: RowEvaluation,
 ) -> Result<RayGrid<S>, RuntimeError> {
     check_grid_size(grid_size)?;
     let wavelengths = table.wavelength_count();
@@ -51,7 +74,11 @@ pub fn evaluate_ray_grids<S: EvalScalar>(
         ),
     };
     let mut terms = Vec::new();
-    let mut scratch = EvaluationScratch::default();
+    let mut scratch = LaneScratch::default();
+    let mut one_ray_scratch = EvaluationScratch::default();
+    let mut row_x = vec![S::ZERO; grid_size];
+    let mut row_y = vec![S::ZERO; grid_size];
+    let mut row_outputs = vec![[S::ZERO; OUTPUT_COUNT]; grid_size];
     for (light_index, light) in lights.iter().enumerate() {
         let [cos, sin] = light.rotation().map(S::from_f64);
         for (ghost_index, (ghost, structure)) in
@@ -67,13 +94,39 @@ pub fn evaluate_ray_grids<S: EvalScalar>(
                     wavelength,
                     domain,
                 });
+                // One grid row at a time, in packets of rays (`lane_batch_evaluation`),
+                // with the one-ray evaluator's results bit for bit.
                 for &y_p in &coordinates {
-                    for &x_p in &coordinates {
-                        let entrance_mm = placement.entrance_mm(x_p, y_p);
-                        let outputs =
-                            evaluate_zone_blend(structure, &terms, entrance_mm, &mut scratch);
-                        grid.samples.push(rotated_sample(outputs, cos, sin));
+                    for ((x, y), &x_p) in row_x.iter_mut().zip(&mut row_y).zip(&coordinates) {
+                        [*x, *y] = placement.entrance_mm(x_p, y_p);
                     }
+                    match method {
+                        RowEvaluation::Packets => evaluate_zone_blend_lanes(
+                            structure,
+                            &terms,
+                            &row_x,
+                            &row_y,
+                            &mut row_outputs,
+                            &mut scratch,
+                        ),
+                        RowEvaluation::OneRayAtATime => {
+                            for ((outputs, &x), &y) in
+                                row_outputs.iter_mut().zip(&row_x).zip(&row_y)
+                            {
+                                *outputs = evaluate_zone_blend(
+                                    structure,
+                                    &terms,
+                                    [x, y],
+                                    &mut one_ray_scratch,
+                                );
+                            }
+                        }
+                    }
+                    grid.samples.extend(
+                        row_outputs
+                            .iter()
+                            .map(|&outputs| rotated_sample(outputs, cos, sin)),
+                    );
                 }
             }
         }
@@ -92,7 +145,7 @@ fn grid_coordinate_of<S: EvalScalar>(index: usize, grid_size: usize) -> S {
 
 /// The ray of outputs `[x_a, y_a, x_s, y_s, tau, rho]` with both positions rotated by the
 /// azimuth (cos φ, sin φ) about the axis.
-fn rotated_sample<S: EvalScalar>(outputs: [S; 6], cos: S, sin: S) -> RaySample<S> {
+fn rotated_sample<S: EvalScalar>(outputs: [S; OUTPUT_COUNT], cos: S, sin: S) -> RaySample<S> {
     let rotate = |x: S, y: S| [cos * x - sin * y, sin * x + cos * y];
     RaySample {
         stop: rotate(outputs[0], outputs[1]),

@@ -4,8 +4,9 @@
 //! - [`FlareTable`] loads a table through the schemas crate's validated loader.
 //! - [`PreparedLight`] resolves a [`Light`] against the table: incidence clamped to the
 //!   fitted zones (reported, never extrapolated), zone weights ([`InterpolationMode`]).
-//! - [`evaluate_ray_grids`] is the CPU evaluator (f32 or f64): coefficients blended between
-//!   zones, a G × G [`RayGrid`] per light, ghost and wavelength, positions rotated by φ.
+//! - [`evaluate_ray_grids`] is the CPU evaluator (f32 or f64): each blended zone evaluated
+//!   at the same entrance point and the outputs blended, packets of rays in SIMD lanes, a
+//!   G × G [`RayGrid`] per light, ghost and wavelength, positions rotated by φ.
 //! - [`rasterize_ray_grids`] is the CPU rasterizer: every 2 × 2 neighbourhood of a grid is
 //!   a quad drawn additively with flux-conserving irradiance, faded by ρ and the iris, in
 //!   colour through CIE matching.
@@ -28,6 +29,7 @@ pub mod ghost_culling;
 pub mod gpu;
 pub mod hdr_image;
 pub mod iris;
+pub mod lane_batch_evaluation;
 pub mod light;
 pub mod monomial_evaluation;
 pub mod precision_bound;
@@ -52,7 +54,9 @@ mod tests_rasterizer;
 /// The wgpu this crate is built against, for engines and tests to name its types.
 pub use wgpu;
 
-pub use cpu_evaluator::{evaluate_ray_grids, GRID_SIZE_RANGE};
+pub use cpu_evaluator::{
+    evaluate_ray_grids, evaluate_ray_grids_by, RowEvaluation, GRID_SIZE_RANGE,
+};
 pub use cpu_rasterizer::{rasterize_ray_grids, RasterStats};
 pub use flare_table::{FlareTable, GhostStructure};
 pub use ghost_culling::{cull_ghosts, culled_table, CullRule, GhostEnergyTable};

@@ -299,3 +299,38 @@ fn bad_grid_sizes_and_lights_are_errors() {
     .unwrap_err();
     assert!(error.to_string().contains("light.intensity"), "{error}");
 }
+
+/// The packet evaluator gives the one-ray evaluator's bits on whole grids: every light,
+/// ghost, wavelength and ray, odd grid sizes included (rows that are not a whole number of
+/// packets).
+#[test]
+fn packets_and_one_ray_at_a_time_give_the_same_bits() {
+    use crate::cpu_evaluator::{evaluate_ray_grids_by, RowEvaluation};
+    let table = random_table();
+    for mode in MODES {
+        let lights = lights(&table, &[(0.0, 0.0), (13.3, 40.0), (37.9, -120.0)], mode);
+        for grid in [2, 9, 16] {
+            let packets =
+                evaluate_ray_grids_by::<f32>(&table, &lights, grid, RowEvaluation::Packets)
+                    .unwrap();
+            let one_ray =
+                evaluate_ray_grids_by::<f32>(&table, &lights, grid, RowEvaluation::OneRayAtATime)
+                    .unwrap();
+            assert_eq!(packets.samples.len(), one_ray.samples.len());
+            for (p, o) in packets.samples.iter().zip(&one_ray.samples) {
+                let bits = |s: &RaySample<f32>| outputs_of(s).map(f32::to_bits);
+                assert_eq!(bits(p), bits(o), "{mode:?}, grid {grid}");
+            }
+            let packets =
+                evaluate_ray_grids_by::<f64>(&table, &lights, grid, RowEvaluation::Packets)
+                    .unwrap();
+            let one_ray =
+                evaluate_ray_grids_by::<f64>(&table, &lights, grid, RowEvaluation::OneRayAtATime)
+                    .unwrap();
+            for (p, o) in packets.samples.iter().zip(&one_ray.samples) {
+                let bits = |s: &RaySample<f64>| outputs_of(s).map(f64::to_bits);
+                assert_eq!(bits(p), bits(o), "{mode:?}, grid {grid}");
+            }
+        }
+    }
+}

@@ -215,6 +215,12 @@ fn bench_lens(
         "faster than the exact tracer",
     );
     row(
+        "eval: CPU f32, packets against one ray",
+        format!("{:.1} ns/ray", timing.cpu_f32_one_ray_ns),
+        timing.cpu_f32_one_ray_ns / timing.cpu_f32_ns,
+        "speedup of SIMD packets (same bits)",
+    );
+    row(
         "eval: CPU f32 against f64",
         format!("{:.1} ns/ray", timing.cpu_f32_ns),
         timing.cpu_f64_ns / timing.cpu_f32_ns,

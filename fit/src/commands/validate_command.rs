@@ -448,7 +448,7 @@ fn validate_table(
         .clamp(range[0], range[1]) as f64;
     let light = Light::white(timed_angle, 0.0, 1.0);
     let table_timing = time_evaluation(&lens, &flare, &light, arguments.grid, 3, gpu.as_ref())?;
-    say!(arguments, "run time at {timed_angle:.3}° (between zone centres): CPU f64 {:.1} ns/ray, CPU f32 {:.1} ns/ray, GPU {}, tracer {:.1} ns/ray (tracer / f32 = {:.1}×)", table_timing.cpu_f64_ns, table_timing.cpu_f32_ns, table_timing.gpu_ns.map_or("-".into(), |g| format!("{g:.2} ns/ray")), table_timing.tracer_ns, table_timing.tracer_over_f32());
+    say!(arguments, "run time at {timed_angle:.3}° (between zone centres): CPU f64 {:.1} ns/ray, CPU f32 {:.1} ns/ray ({:.1} one ray at a time), GPU {}, tracer {:.1} ns/ray (tracer / f32 = {:.1}×)", table_timing.cpu_f64_ns, table_timing.cpu_f32_ns, table_timing.cpu_f32_one_ray_ns, table_timing.gpu_ns.map_or("-".into(), |g| format!("{g:.2} ns/ray")), table_timing.tracer_ns, table_timing.tracer_over_f32());
     let sweep_ghosts: Vec<[u16; 2]> = ghosts
         .iter()
         .take(arguments.sweep_ghosts.max(1))

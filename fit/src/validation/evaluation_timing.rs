@@ -10,7 +10,8 @@ use anyhow::{anyhow, Result};
 use flarefit_runtime::gpu::{best_hdr_format, GpuFlareRenderer, GpuRendererConfig, HeadlessGpu};
 use flarefit_runtime::wgpu;
 use flarefit_runtime::{
-    evaluate_ray_grids, FlareTable, InterpolationMode, Light, PreparedLight, RenderSettings,
+    evaluate_ray_grids, evaluate_ray_grids_by, FlareTable, InterpolationMode, Light, PreparedLight,
+    RenderSettings, RowEvaluation,
 };
 use serde::Serialize;
 
@@ -24,6 +25,9 @@ pub struct EvaluationTiming {
     pub cpu_f64_ns: f64,
     /// CPU evaluator in f32, one thread.
     pub cpu_f32_ns: f64,
+    /// CPU evaluator in f32, one thread, one ray at a time (the reference the packets of
+    /// SIMD lanes are measured against; same bits).
+    pub cpu_f32_one_ray_ns: f64,
     /// GPU evaluation stages, when an adapter was found and the table fits it.
     pub gpu_ns: Option<f64>,
     /// The exact tracer over the same domains and grid, one thread.
@@ -70,6 +74,14 @@ pub fn time_evaluation(
     let lights = std::slice::from_ref(&prepared);
     let cpu_f64_ns = time(&|| Ok(drop(evaluate_ray_grids::<f64>(table, lights, grid)?)))?;
     let cpu_f32_ns = time(&|| Ok(drop(evaluate_ray_grids::<f32>(table, lights, grid)?)))?;
+    let cpu_f32_one_ray_ns = time(&|| {
+        Ok(drop(evaluate_ray_grids_by::<f32>(
+            table,
+            lights,
+            grid,
+            RowEvaluation::OneRayAtATime,
+        )?))
+    })?;
     let source = GhostSource::traced(
         ResolvedLens {
             file: lens.file.clone(),
@@ -88,6 +100,7 @@ pub fn time_evaluation(
     Ok(EvaluationTiming {
         cpu_f64_ns,
         cpu_f32_ns,
+        cpu_f32_one_ray_ns,
         gpu_ns,
         tracer_ns,
         gpu_skipped,

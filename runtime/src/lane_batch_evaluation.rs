@@ -1,0 +1,244 @@
+//! The zone blend of [`crate::zone_blend_evaluation`] evaluated for [`LANES`] rays at once,
+//! in structure-of-arrays form: every step (normalization, powers, monomials, terms, blend)
+//! runs over a fixed-size array of lanes, which the compiler turns into SIMD instructions.
+//!
+//! Every lane performs exactly the operations of [`evaluate_zone_blend`] for its ray, in the
+//! same order, with no fused multiply-adds, so the results are bit for bit those of the
+//! one-ray evaluator (tested). What changes is the cost: the per-ray bookkeeping (term and
+//! monomial indices, bounds checks, loop control) is paid once per [`LANES`] rays.
+//!
+//! [`evaluate_zone_blend`]: crate::zone_blend_evaluation::evaluate_zone_blend
+
+use flarefit_schemas::coefficient_table::{MAX_MONOMIAL_EXPONENT, OUTPUT_COUNT};
+
+use crate::flare_table::GhostStructure;
+use crate::scalar::EvalScalar;
+use crate::zone_blend_evaluation::ZoneTerm;
+
+/// Rays evaluated together: 8 f32 fill an AVX register, 8 f64 two.
+pub const LANES: usize = 8;
+
+/// Powers kept per input: exponents 0 to the format's largest.
+const POWER_SLOTS: usize = MAX_MONOMIAL_EXPONENT as usize + 1;
+
+/// One value per lane.
+type Lanes<S> = [S; LANES];
+
+/// Reusable storage of the lane evaluator: input powers and monomial values per lane.
+#[derive(Debug, Clone)]
+pub struct LaneScratch<S> {
+    powers: [[Lanes<S>; POWER_SLOTS]; 4],
+    monomial_values: Vec<Lanes<S>>,
+}
+
+impl<S: EvalScalar> Default for LaneScratch<S> {
+    fn default() -> Self {
+        LaneScratch {
+            powers: [[[S::ONE; LANES]; POWER_SLOTS]; 4],
+            monomial_values: Vec::new(),
+        }
+    }
+}
+
+/// The blended outputs of the rays entering at `x_mm[i], y_mm[i]` (entrance plane, mm,
+/// azimuth-0 lens frame), written to `out[i]`, for every `i` below `x_mm.len()`. The three
+/// slices must have the same length (shorter ones bound the rays evaluated).
+pub fn evaluate_zone_blend_lanes<S: EvalScalar>(
+    structure: &GhostStructure,
+    terms: &[ZoneTerm<S>],
+    x_mm: &[S],
+    y_mm: &[S],
+    out: &mut [[S; OUTPUT_COUNT]],
+    scratch: &mut LaneScratch<S>,
+) {
+    let count = x_mm.len().min(y_mm.len()).min(out.len());
+    let mut start = 0;
+    while start < count {
+        let end = (start + LANES).min(count);
+        let mut x = [S::ZERO; LANES];
+        let mut y = [S::ZERO; LANES];
+        for lane in 0..LANES {
+            // Lanes past the end repeat the last ray; their results are dropped.
+            let ray = (start + lane).min(end - 1);
+            x[lane] = x_mm[ray];
+            y[lane] = y_mm[ray];
+        }
+        let blended = blend_one_packet(structure, terms, x, y, scratch);
+        for (lane, slot) in out[start..end].iter_mut().enumerate() {
+            for (output, value) in slot.iter_mut().enumerate() {
+                *value = blended[output][lane];
+            }
+        }
+        start = end;
+    }
+}
+
+/// Σ_k w_k · f_k(N_k(p)) for one packet of [`LANES`] entrance points, per output and lane.
+fn blend_one_packet<S: EvalScalar>(
+    structure: &GhostStructure,
+    terms: &[ZoneTerm<S>],
+    x_mm: Lanes<S>,
+    y_mm: Lanes<S>,
+    scratch: &mut LaneScratch<S>,
+) -> [Lanes<S>; OUTPUT_COUNT] {
+    let mut blended = [[S::ZERO; LANES]; OUTPUT_COUNT];
+    for term in terms {
+        // The zone's normalized coordinates, and the inputs (x_p, y_p, r_p, 1 − r_p).
+        let mut inputs = [[S::ZERO; LANES]; 4];
+        for lane in 0..LANES {
+            let x_p = (x_mm[lane] - term.origin_mm[0]) * term.scale[0] - S::ONE;
+            let y_p = (y_mm[lane] - term.origin_mm[1]) * term.scale[1] - S::ONE;
+            let r_p = (x_p * x_p + y_p * y_p).sqrt();
+            inputs[0][lane] = x_p;
+            inputs[1][lane] = y_p;
+            inputs[2][lane] = r_p;
+            inputs[3][lane] = S::ONE - r_p;
+        }
+        let outputs = outputs_of_packet(structure, &term.coefficients, &inputs, scratch);
+        for (sum, value) in blended.iter_mut().zip(&outputs) {
+            for lane in 0..LANES {
+                sum[lane] = sum[lane] + term.weight * value[lane];
+            }
+        }
+    }
+    blended
+}
+
+/// One zone's outputs at one packet of inputs: powers once per input, each distinct
+/// monomial once, then every output's terms in storage order.
+fn outputs_of_packet<S: EvalScalar>(
+    structure: &GhostStructure,
+    coefficients: &[S],
+    inputs: &[Lanes<S>; 4],
+    scratch: &mut LaneScratch<S>,
+) -> [Lanes<S>; OUTPUT_COUNT] {
+    for (input, powers) in scratch.powers.iter_mut().enumerate() {
+        powers[0] = [S::ONE; LANES];
+        for exponent in 1..=structure.max_exponents[input] as usize {
+            let below = powers[exponent - 1];
+            for lane in 0..LANES {
+                powers[exponent][lane] = below[lane] * inputs[input][lane];
+            }
+        }
+    }
+    let [p0, p1, p2, p3] = &scratch.powers;
+    scratch.monomial_values.clear();
+    scratch
+        .monomial_values
+        .extend(structure.monomials.iter().map(|&[i, j, k, l]| {
+            let (a, b, c, d) = (
+                &p0[i as usize],
+                &p1[j as usize],
+                &p2[k as usize],
+                &p3[l as usize],
+            );
+            let mut value = [S::ZERO; LANES];
+            for lane in 0..LANES {
+                value[lane] = a[lane] * b[lane] * c[lane] * d[lane];
+            }
+            value
+        }));
+    let mut outputs = [[S::ZERO; LANES]; OUTPUT_COUNT];
+    for (output, value) in outputs.iter_mut().enumerate() {
+        let terms = structure.output_term_starts[output]..structure.output_term_starts[output + 1];
+        for term in terms {
+            let (Some(&coefficient), Some(monomial)) = (
+                coefficients.get(term),
+                structure
+                    .term_monomials
+                    .get(term)
+                    .and_then(|&m| scratch.monomial_values.get(m as usize)),
+            ) else {
+                continue;
+            };
+            for lane in 0..LANES {
+                value[lane] = value[lane] + coefficient * monomial[lane];
+            }
+        }
+    }
+    outputs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::monomial_evaluation::EvaluationScratch;
+    use crate::test_tables::ghost_table_with_moving_domains;
+    use crate::zone_blend_evaluation::{evaluate_zone_blend, zone_terms};
+    use crate::zone_interpolation::{zone_weights, InterpolationMode};
+
+    /// Checks the lane evaluator against the one-ray evaluator, bit for bit, for `rays`
+    /// entrance points spread over and beyond the domains, at angle `zone_position`.
+    fn check_bit_identical<S: EvalScalar + std::fmt::Debug>(rays: usize, zone_position: f64) {
+        let ghost = ghost_table_with_moving_domains();
+        let structure = GhostStructure::of(&ghost);
+        let angles: Vec<f32> = vec![0.0, 1.0, 2.0];
+        for mode in [InterpolationMode::Linear, InterpolationMode::CatmullRom] {
+            let weights = zone_weights(&angles, zone_position, mode);
+            let mut terms = Vec::new();
+            zone_terms::<S>(&ghost, &weights, 0, &mut terms);
+            let x: Vec<S> = (0..rays)
+                .map(|i| S::from_f64(-4.0 + 8.0 * i as f64 / rays.max(1) as f64))
+                .collect();
+            let y: Vec<S> = (0..rays)
+                .map(|i| S::from_f64(3.0 - 0.37 * (i % 7) as f64))
+                .collect();
+            let mut lanes = vec![[S::ZERO; OUTPUT_COUNT]; rays];
+            evaluate_zone_blend_lanes(
+                &structure,
+                &terms,
+                &x,
+                &y,
+                &mut lanes,
+                &mut LaneScratch::default(),
+            );
+            let mut scratch = EvaluationScratch::default();
+            for ray in 0..rays {
+                let one = evaluate_zone_blend(&structure, &terms, [x[ray], y[ray]], &mut scratch);
+                for output in 0..OUTPUT_COUNT {
+                    assert!(
+                        one[output].to_f64().to_bits() == lanes[ray][output].to_f64().to_bits(),
+                        "{mode:?}, {rays} rays, ray {ray}, output {output}: {:?} vs {:?}",
+                        one[output],
+                        lanes[ray][output]
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn lanes_match_the_one_ray_evaluator_bit_for_bit() {
+        for rays in [0, 1, 7, 8, 9, 23, 64] {
+            for position in [0.0, 0.4, 1.0, 1.75] {
+                check_bit_identical::<f32>(rays, position);
+                check_bit_identical::<f64>(rays, position);
+            }
+        }
+    }
+
+    #[test]
+    fn shorter_slices_bound_the_rays_evaluated() {
+        let ghost = ghost_table_with_moving_domains();
+        let structure = GhostStructure::of(&ghost);
+        let mut terms = Vec::new();
+        zone_terms::<f64>(
+            &ghost,
+            &zone_weights(&[0.0, 1.0, 2.0], 0.5, InterpolationMode::Linear),
+            0,
+            &mut terms,
+        );
+        let sentinel = [f64::NAN; OUTPUT_COUNT];
+        let mut out = vec![sentinel; 5];
+        evaluate_zone_blend_lanes(
+            &structure,
+            &terms,
+            &[0.1, 0.2, 0.3],
+            &[0.0; 5],
+            &mut out,
+            &mut LaneScratch::default(),
+        );
+        assert!(out[..3].iter().all(|o| o.iter().all(|v| v.is_finite())));
+        assert!(out[3..].iter().all(|o| o.iter().all(|v| v.is_nan())));
+    }
+}
