@@ -9,6 +9,7 @@
 use std::path::Path;
 
 use flarefit_schemas::lens::{load_lens_file, parse_lens_file, LensError, LensFile, LensReference};
+use flarefit_schemas::located_error::DocumentKind;
 
 use crate::import::{import_lens, ImportError, ImportFormat, SourcePlace};
 
@@ -70,6 +71,7 @@ pub fn library_file_name(name: &str) -> String {
 pub fn load_library_lens(name: &str) -> Result<LensFile, LensError> {
     let file = library_file_name(name);
     let source = library_lens_source(name).ok_or_else(|| LensError {
+        kind: DocumentKind::LensFile,
         file: file.clone(),
         line: None,
         field: String::new(),
@@ -96,6 +98,7 @@ pub fn resolve_lens_reference(
         (load_library_lens(name)?, library_file_name(name))
     } else {
         return Err(LensError {
+        kind: DocumentKind::LensFile,
             file: name.to_string(),
             line: None,
             field: String::new(),
@@ -138,6 +141,7 @@ fn import_error_to_lens_error(error: ImportError) -> LensError {
         ImportError::Field {
             file, field, value, ..
         } => LensError {
+            kind: DocumentKind::LensFile,
             file,
             line,
             field,
@@ -147,6 +151,7 @@ fn import_error_to_lens_error(error: ImportError) -> LensError {
         ImportError::Read { file, .. }
         | ImportError::Syntax { file, .. }
         | ImportError::File { file, .. } => LensError {
+            kind: DocumentKind::LensFile,
             file,
             line,
             field: String::new(),
@@ -154,6 +159,7 @@ fn import_error_to_lens_error(error: ImportError) -> LensError {
             problem: text,
         },
         ImportError::Zoom { name, .. } | ImportError::Export { name, .. } => LensError {
+            kind: DocumentKind::LensFile,
             file: name,
             line,
             field: String::new(),
@@ -170,6 +176,7 @@ fn resolve_position(
     label: &str,
 ) -> Result<Option<String>, LensError> {
     let error = |value: &str, problem: String| LensError {
+        kind: DocumentKind::LensFile,
         file: label.to_string(),
         line: None,
         field: "zoom.positions".to_string(),

@@ -4,9 +4,9 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error_text::{echo_explanation, echo_path, echo_value};
 use crate::input_limits::MAX_SELECTION_SAMPLES_PER_GHOST;
-use crate::lens::lens_error::RuleViolation;
+use crate::located_error::{DocumentKind, LocatedError};
+use crate::rule_violation::RuleViolation;
 use crate::source_location::locate_field;
 
 /// The value of `format` in a fit config file.
@@ -169,21 +169,8 @@ impl Default for FitConfig {
     }
 }
 
-/// A bad fit config.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("fit config `{}`{}: {}{}: {}", echo_path(file), line.map_or(String::new(), |l| format!(", line {l}")), echo_value(field), if value.is_empty() { String::new() } else { format!(" = {}", echo_value(value)) }, echo_explanation(problem))]
-pub struct FitConfigError {
-    /// The file.
-    pub file: String,
-    /// 1-based line, when known.
-    pub line: Option<usize>,
-    /// Field path.
-    pub field: String,
-    /// Offending value.
-    pub value: String,
-    /// The rule broken.
-    pub problem: String,
-}
+/// A bad fit config: a [`LocatedError`] of kind [`DocumentKind::FitConfig`].
+pub type FitConfigError = LocatedError;
 
 impl FitConfig {
     /// The quick preset of `flarefit fit` with no arguments: under two minutes on 2 cores.
@@ -207,7 +194,8 @@ impl FitConfig {
 
     /// Parses and validates a config held in `source`.
     pub fn from_toml_str(source: &str, file: &str) -> Result<FitConfig, FitConfigError> {
-        let config: FitConfig = toml::from_str(source).map_err(|e| FitConfigError {
+        let config: FitConfig = toml::from_str(source).map_err(|e| LocatedError {
+            kind: DocumentKind::FitConfig,
             file: file.to_string(),
             line: e
                 .span()
@@ -216,7 +204,8 @@ impl FitConfig {
             value: String::new(),
             problem: e.message().trim().to_string(),
         })?;
-        config.validate().map_err(|v| FitConfigError {
+        config.validate().map_err(|v| LocatedError {
+            kind: DocumentKind::FitConfig,
             file: file.to_string(),
             line: locate_field(source, &v.field).map(|l| l.line),
             field: v.field,
@@ -231,7 +220,8 @@ impl FitConfig {
     pub fn load(path: &std::path::Path) -> Result<FitConfig, FitConfigError> {
         let file = path.display().to_string();
         let source =
-            crate::validated_toml::read_toml_source(path).map_err(|problem| FitConfigError {
+            crate::validated_toml::read_toml_source(path).map_err(|problem| LocatedError {
+                kind: DocumentKind::FitConfig,
                 file: file.clone(),
                 line: None,
                 field: "(file)".to_string(),

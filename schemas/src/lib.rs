@@ -12,6 +12,8 @@ pub mod fit_config;
 pub mod fixed_array;
 pub mod input_limits;
 pub mod lens;
+pub mod located_error;
+pub mod rule_violation;
 pub mod scene;
 pub mod source_location;
 pub mod validated_toml;

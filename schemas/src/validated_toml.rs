@@ -1,6 +1,7 @@
 //! Reading a TOML file into its serde types and validating it, with every problem located:
 //! the parser's line, or the line of the field a validation rule names. Lens files and
-//! scene files share this; each wraps the [`LocatedProblem`] in its own error with its file.
+//! scene files share this; [`crate::located_error::LocatedError`] adds the file and the kind
+//! of document to the [`LocatedProblem`].
 
 use std::path::Path;
 
@@ -9,7 +10,7 @@ use serde::de::DeserializeOwned;
 use crate::codec::read_file_at_most;
 use crate::error_text::echo_explanation;
 use crate::input_limits::MAX_TEXT_FILE_BYTES;
-use crate::lens::lens_error::RuleViolation;
+use crate::rule_violation::RuleViolation;
 use crate::source_location::{line_column_of_offset, locate_field};
 
 /// A problem of a TOML file, without the file's name.

@@ -4,7 +4,7 @@
 
 use std::fmt;
 
-use flarefit_schemas::lens::lens_error::RuleViolation;
+use flarefit_schemas::rule_violation::RuleViolation;
 
 /// Where in a source file a problem sits.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -1,8 +1,10 @@
 //! The on-disk form of a [`GhostTable`]: the same fields, with the coefficients replaced by
 //! their count and the predictive byte stream of `coefficient_stream` (format version 2).
-//! Serde converts between the two, so the bincode payload holds this struct.
+//! A [`GhostTable`] is serialized by converting it into this struct and deserialized by
+//! converting back (what serde's `into` and `try_from` attributes would do), so the
+//! bincode payload holds this struct; encoding depends on the table, never the reverse.
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use super::coefficient_stream::{
     decode_coefficient_stream, encode_coefficient_stream, CoefficientLayout,
@@ -147,5 +149,18 @@ impl TryFrom<EncodedGhostTable> for GhostTable {
             energy_rank: encoded.energy_rank,
             valid_fraction: encoded.valid_fraction,
         })
+    }
+}
+
+impl Serialize for GhostTable {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        EncodedGhostTable::from(self.clone()).serialize(serializer)
+    }
+}
+
+impl<'de> Deserialize<'de> for GhostTable {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<GhostTable, D::Error> {
+        let encoded = EncodedGhostTable::deserialize(deserializer)?;
+        GhostTable::try_from(encoded).map_err(serde::de::Error::custom)
     }
 }

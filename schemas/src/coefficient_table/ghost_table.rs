@@ -3,10 +3,7 @@
 
 use std::collections::BTreeMap;
 
-use serde::{Deserialize, Serialize};
-
 use super::coefficient_quantization::{is_on_grid, MAX_QUANTIZED_MAGNITUDE};
-use super::encoded_ghost_table::EncodedGhostTable;
 use super::outputs::{OUTPUT_COUNT, OUTPUT_NAMES};
 use super::sampling_domain::SamplingDomain;
 use super::table_header::TableHeader;
@@ -29,8 +26,10 @@ pub const MAX_MONOMIALS: usize = 1 << 16;
 /// `Σ_t coefficients_of(z, w, o)[t] · v(monomials[output_terms[o][t]])`, where
 /// `v([i, j, k, l]) = x_p^i · y_p^j · r_p^k · (1 − r_p)^l` and the inputs are normalized over
 /// `domains[z]`.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(into = "EncodedGhostTable", try_from = "EncodedGhostTable")]
+///
+/// It is serialized as its encoded form (`encoded_ghost_table`), which builds on this type;
+/// this type knows nothing of the encoding.
+#[derive(Debug, Clone, PartialEq)]
 pub struct GhostTable {
     /// Reflecting interfaces `[a, b]`, `a > b`: 0-based indices into the lens file's
     /// interface list, the aperture stop counted. The ray reflects at `a`, then at `b`.

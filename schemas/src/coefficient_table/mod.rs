@@ -26,6 +26,7 @@ mod coefficient_table_file;
 mod encoded_ghost_table;
 mod ghost_table;
 mod ghost_table_parts;
+mod ghost_table_quantization;
 mod outputs;
 mod sampling_domain;
 mod table_error;

@@ -291,3 +291,28 @@ fn a_coefficient_off_its_grid_is_refused_naming_it() {
         "{message}"
     );
 }
+
+/// The SHA-256 of the file bytes of [`small_table`], lossless and quantized, as the table
+/// format 2 encoder wrote them when this test was added: the encoder may be reorganized,
+/// the bytes must not change.
+#[test]
+fn the_encoded_bytes_of_a_known_table_never_change() {
+    let lossless = small_table();
+    let mut quantized = lossless.clone();
+    for ghost in &mut quantized.ghosts {
+        ghost
+            .requantize(&[1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0])
+            .unwrap();
+    }
+    let hash = |table: &CoefficientTable| {
+        crate::codec::hash_to_hex(&crate::codec::content_hash(&table.to_bytes().unwrap()))
+    };
+    assert_eq!(
+        hash(&lossless),
+        "2c452e49d9e9666bacaff8dcc63de78773b50dc2070f48d6a5399e3be0a77d50"
+    );
+    assert_eq!(
+        hash(&quantized),
+        "ac0f5be0aea1fba8c71007cf5cb4b5d921669f3b244dbe102c487a4190ad959a"
+    );
+}

@@ -6,7 +6,6 @@
 use super::glass_catalogue::{
     cauchy_index, find_glass, glass_names, sellmeier_index, WAVELENGTH_D_NM,
 };
-use super::lens_error::RuleViolation;
 use super::lens_file::{
     CoatingChoice, InterfaceSpec, LensFile, PerPosition, LENS_FORMAT_NAME, LENS_FORMAT_VERSION,
 };
@@ -17,6 +16,7 @@ use crate::input_limits::{
     MAX_INTERFACES, MAX_REFRACTIVE_INDEX, MAX_THICKNESS_MM, MAX_ZOOM_POSITIONS,
     SEMI_APERTURE_RANGE_MM, SENSOR_SIZE_RANGE_MM,
 };
+use crate::rule_violation::RuleViolation;
 use crate::validated_toml::{require_finite, require_positive};
 
 /// The wavelengths over which indices must stay ≥ 1, nm (the visible range).

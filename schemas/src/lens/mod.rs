@@ -24,14 +24,12 @@
 //! See [`lens_file`] for every field.
 
 pub mod glass_catalogue;
-pub mod lens_error;
 pub mod lens_file;
 pub mod lens_reference;
 pub mod lens_toml_writer;
 pub mod lens_validation;
 pub mod sag_crossing_check;
 
-pub use lens_error::LensError;
 pub use lens_file::*;
 pub use lens_reference::LensReference;
 pub use lens_toml_writer::lens_file_to_toml;
@@ -39,18 +37,23 @@ pub use sag_crossing_check::{find_sag_crossings, SagCrossing};
 
 use std::path::Path;
 
+use crate::located_error::{DocumentKind, LocatedError};
 use crate::validated_toml::{parse_validated_toml, read_toml_source};
+
+/// What went wrong with a lens file: a [`LocatedError`] of kind [`DocumentKind::LensFile`].
+pub type LensError = LocatedError;
 
 /// Parses and validates a lens file held in `source`; `file` names it in errors.
 pub fn parse_lens_file(source: &str, file: &str) -> Result<LensFile, LensError> {
     parse_validated_toml(source, lens_validation::validate_lens_file)
-        .map_err(|problem| LensError::located(file, problem))
+        .map_err(|problem| LocatedError::located(DocumentKind::LensFile, file, problem))
 }
 
 /// Reads, parses and validates the lens file at `path`.
 pub fn load_lens_file(path: &Path) -> Result<LensFile, LensError> {
     let display = path.display().to_string();
-    let source = read_toml_source(path).map_err(|problem| LensError::located(&display, problem))?;
+    let source = read_toml_source(path)
+        .map_err(|problem| LocatedError::located(DocumentKind::LensFile, &display, problem))?;
     parse_lens_file(&source, &display)
 }
 

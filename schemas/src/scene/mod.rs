@@ -37,28 +37,30 @@
 //!
 //! Errors name the file, the line, the field and the value ([`SceneError`]).
 
-pub mod scene_error;
 pub mod scene_file;
 pub mod scene_validation;
 
-pub use scene_error::SceneError;
 pub use scene_file::*;
 
 use std::path::Path;
 
+use crate::located_error::{DocumentKind, LocatedError};
 use crate::validated_toml::{parse_validated_toml, read_toml_source};
+
+/// What went wrong with a scene file: a [`LocatedError`] of kind [`DocumentKind::SceneFile`].
+pub type SceneError = LocatedError;
 
 /// Parses and validates a scene file held in `source`; `file` names it in errors.
 pub fn parse_scene_file(source: &str, file: &str) -> Result<SceneFile, SceneError> {
     parse_validated_toml(source, scene_validation::validate_scene_file)
-        .map_err(|problem| SceneError::located(file, problem))
+        .map_err(|problem| LocatedError::located(DocumentKind::SceneFile, file, problem))
 }
 
 /// Reads, parses and validates the scene file at `path`.
 pub fn load_scene_file(path: &Path) -> Result<SceneFile, SceneError> {
     let display = path.display().to_string();
-    let source =
-        read_toml_source(path).map_err(|problem| SceneError::located(&display, problem))?;
+    let source = read_toml_source(path)
+        .map_err(|problem| LocatedError::located(DocumentKind::SceneFile, &display, problem))?;
     parse_scene_file(&source, &display)
 }
 

@@ -4,7 +4,7 @@
 use super::scene_file::{
     ColourMode, IrisShape, SceneFile, SCENE_FORMAT_NAME, SCENE_FORMAT_VERSION,
 };
-use crate::lens::lens_error::RuleViolation;
+use crate::rule_violation::RuleViolation;
 use crate::validated_toml::{require_finite, require_positive};
 
 /// Largest output resolution per axis, pixels.
