@@ -7,6 +7,7 @@ pub mod export;
 pub mod fitting;
 pub mod lens_argument;
 pub mod output_guard;
+pub mod rendering;
 pub mod solver;
 pub mod training;
 pub mod validation;

@@ -12,10 +12,10 @@ use std::sync::OnceLock;
 
 use flarefit::fitting::{fit_lens, FitProgress};
 use flarefit::lens_argument::resolve_lens_argument;
+use flarefit::rendering::RendererConfigBuilder;
 use flarefit_runtime::cpu_rasterizer::rasterize_ray_grids;
 use flarefit_runtime::gpu::{
-    read_texture, request_headless_gpu, GpuFlareRenderer, GpuFrameReadback, GpuRendererConfig,
-    HeadlessGpu,
+    read_texture, request_headless_gpu, GpuFlareRenderer, GpuFrameReadback, HeadlessGpu,
 };
 use flarefit_runtime::precision_bound::f32_error_bound;
 use flarefit_runtime::{
@@ -145,13 +145,10 @@ fn cpu_f32_matches_f64_within_the_stated_bound_on_every_ghost() {
 fn gpu_evaluation_matches_cpu_f32_on_every_ghost() {
     let Some(gpu) = gpu_or_skip() else { return };
     let table = fitted_table();
-    let config = GpuRendererConfig {
-        grid_size: 32,
-        max_lights: 3,
-        target_format: wgpu_format(&gpu),
-        interpolation: InterpolationMode::CatmullRom,
-        max_ray_buffer_bytes: None,
-    };
+    let config = RendererConfigBuilder::new(32)
+        .max_lights(3)
+        .interpolation(InterpolationMode::CatmullRom)
+        .for_format(wgpu_format(&gpu));
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config).unwrap();
     let settings = RenderSettings::new(64, 36, [36.0, 24.0]);
     let prepared = renderer.prepare(&gpu.queue, &lights(), &settings).unwrap();
@@ -225,13 +222,9 @@ fn gpu_image_matches_the_cpu_mirror_on_a_fitted_table() {
         rotation_deg: 10.0,
         roundness: 0.3,
     };
-    let config = GpuRendererConfig {
-        grid_size: 32,
-        max_lights: 3,
-        target_format: wgpu_format(&gpu),
-        interpolation: InterpolationMode::Linear,
-        max_ray_buffer_bytes: None,
-    };
+    let config = RendererConfigBuilder::new(32)
+        .max_lights(3)
+        .for_format(wgpu_format(&gpu));
     let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config).unwrap();
     let prepared = renderer.prepare(&gpu.queue, &lights(), &settings).unwrap();
     let target = flarefit_runtime::gpu::create_hdr_target(

@@ -15,10 +15,12 @@ use flarefit_integration_tests::tidy::design_sections::{markdown_headings, secti
 use flarefit_integration_tests::tidy::gpu_requirement::{
     adapter_requests_ignoring_the_requirement, ci_requires_gpu,
 };
+use flarefit_integration_tests::tidy::library_command_imports::library_imports_of_commands;
 use flarefit_integration_tests::tidy::outside_paths::outside_references;
 use flarefit_integration_tests::tidy::repository_files::{
     repository_files, repository_root, RepositoryFile,
 };
+use flarefit_integration_tests::tidy::schemas_import_direction::imports_against_the_direction;
 
 fn checked_files() -> Vec<RepositoryFile> {
     let files = repository_files(&repository_root()).unwrap();
@@ -151,6 +153,29 @@ fn bincode_is_called_only_in_the_codec() {
         .map(|c| c.name.as_str())
         .collect();
     assert_eq!(declaring, ["flarefit-schemas"]);
+}
+
+#[test]
+fn library_modules_never_import_the_command_layer() {
+    let files = checked_files();
+    let found: Vec<String> = library_imports_of_commands(&files)
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+    assert!(
+        found.is_empty(),
+        "move what these use into a library module (e.g. fit/src/rendering/):\n{}",
+        found.join("\n")
+    );
+}
+
+#[test]
+fn schemas_imports_run_one_way() {
+    let found: Vec<String> = imports_against_the_direction(&checked_files())
+        .iter()
+        .map(ToString::to_string)
+        .collect();
+    assert!(found.is_empty(), "{}", found.join("\n"));
 }
 
 #[test]

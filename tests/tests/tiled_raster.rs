@@ -18,8 +18,8 @@
 //!
 //! The measured values are printed (`--nocapture`).
 
-use flarefit::commands::render_command::GhostSource;
 use flarefit::lens_argument::resolve_lens_argument;
+use flarefit::rendering::{RayGridSource, TracedSource};
 use flarefit_lenses::library::library_names;
 use flarefit_runtime::tiled::QuadInterpolation;
 use flarefit_runtime::{
@@ -42,7 +42,7 @@ fn energy_difference(image: &HdrImage, reference: &HdrImage) -> f64 {
 
 /// The baseline image and the tiled images of each of `variants` on a `grid` grid.
 fn render(
-    source: &GhostSource,
+    source: &TracedSource,
     light: &PreparedLight,
     grid: usize,
     settings: &RenderSettings,
@@ -93,7 +93,7 @@ fn the_tiled_image_matches_the_per_ghost_image_for_every_shipped_lens() {
     assert!(names.len() >= 14, "{names:?}");
     for name in names {
         let lens = resolve_lens_argument(name).unwrap();
-        let source = GhostSource::traced(lens, None).unwrap();
+        let source = TracedSource::new(lens, None).unwrap();
         let settings = RenderSettings::new(160, 108, source.sensor_mm());
         for angle in ANGLES_DEG {
             let light = source

@@ -5,19 +5,22 @@
 //! rays), f32 against f64, GPU against CPU f32; and a frame's time from the polynomials
 //! (CPU, GPU) against the same frame from the exact tracer through the same rasterizer.
 //! Each lens is fitted in-process with `bench render`'s small timing config. Software
-//! adapters (lavapipe) are good for ratios only.
+//! adapters (lavapipe) are good for ratios only. The clocks are
+//! `crate::rendering::frame_timing`'s.
 
 use std::time::Instant;
 
 use anyhow::Result;
 use clap::Args;
 use flarefit_runtime::gpu::request_headless_gpu;
-use flarefit_runtime::{FlareTable, InterpolationMode, Light, RenderSettings};
+use flarefit_runtime::{FlareTable, InterpolationMode, Light, RasterMethod, RenderSettings};
 
+use super::argument_parsers::parse_resolution;
 use super::bench_render::{timing_config, BENCH_LENSES};
-use super::render_command::{render_on_cpu, GhostSource};
 use crate::fitting::{fit_lens, FitProgress};
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+use crate::rendering::frame_timing::{mean, run_seconds, WarmUp};
+use crate::rendering::{render_on_cpu, FittedTableSource, RayGridSource, TracedSource};
 use crate::validation::evaluation_timing::{time_evaluation, time_gpu_frame};
 
 /// Arguments of `flarefit bench` with no subcommand.
@@ -33,7 +36,7 @@ pub struct BenchAllArguments {
     #[arg(long, default_value_t = 64)]
     pub grid: usize,
     /// Frame size of the render benchmark, WIDTHxHEIGHT.
-    #[arg(long, default_value = "1920x1080", value_parser = super::render_command::parse_resolution)]
+    #[arg(long, default_value = "1920x1080", value_parser = parse_resolution)]
     pub resolution: [u32; 2],
     /// Frames per render measurement.
     #[arg(long, default_value_t = 1)]
@@ -41,26 +44,6 @@ pub struct BenchAllArguments {
     /// Do not look for a GPU adapter.
     #[arg(long)]
     pub no_gpu: bool,
-}
-
-/// Mean seconds of `repeats` runs of `f` after one warm-up.
-fn seconds(repeats: usize, f: &dyn Fn() -> Result<()>) -> Result<f64> {
-    f()?;
-    let start = Instant::now();
-    for _ in 0..repeats.max(1) {
-        f()?;
-    }
-    Ok(start.elapsed().as_secs_f64() / repeats.max(1) as f64)
-}
-
-/// Mean seconds of `frames` runs of `f` (no warm-up: a CPU frame has no first-run cost
-/// worth a whole extra frame).
-fn frame_seconds(frames: usize, f: &dyn Fn() -> Result<()>) -> Result<f64> {
-    let start = Instant::now();
-    for _ in 0..frames.max(1) {
-        f()?;
-    }
-    Ok(start.elapsed().as_secs_f64() / frames.max(1) as f64)
 }
 
 /// Runs every benchmark.
@@ -117,7 +100,7 @@ fn bench_lens(
     let range = flare.header().zone_range_deg;
     let light = Light::white(0.5 * (range[0] + range[1]) as f64, 30.0, 1.0);
     let timing = time_evaluation(lens, &flare, &light, arguments.grid, arguments.repeats, gpu)?;
-    let traced = GhostSource::traced(
+    let traced = TracedSource::new(
         ResolvedLens {
             file: lens.file.clone(),
             position: lens.position.clone(),
@@ -127,9 +110,9 @@ fn bench_lens(
     )?;
     let prepared = traced.prepare(&light, InterpolationMode::Linear)?;
     let rays = (ghosts * flare.wavelength_count() * arguments.grid * arguments.grid) as f64;
-    let tracer_all_ns = seconds(arguments.repeats, &|| {
+    let tracer_all_ns = mean(&run_seconds(arguments.repeats, WarmUp::OneRun, || {
         traced.ray_grid(&prepared, arguments.grid).map(drop)
-    })? * 1e9
+    })?) * 1e9
         / rays;
     let training_rays =
         (ghosts * config.zones.count * config.wavelengths_nm.len() * config.grid * config.grid)
@@ -144,19 +127,21 @@ fn bench_lens(
             flare.header().sensor_height_mm,
         ],
     );
-    let polynomial = GhostSource::Table(flare.clone());
-    let frame = |source: &GhostSource| {
-        frame_seconds(arguments.frames, &|| {
+    let polynomial = FittedTableSource::new(flare.clone());
+    // No warm-up: a CPU frame has no first-run cost worth a whole extra frame.
+    let frame = |source: &dyn RayGridSource| {
+        run_seconds(arguments.frames, WarmUp::None, || {
             render_on_cpu(
                 source,
                 &light,
                 InterpolationMode::Linear,
                 arguments.grid,
                 &settings,
+                &RasterMethod::PerGhost,
             )
             .map(drop)
         })
-        .map(|s| s * 1e3)
+        .map(|seconds| mean(&seconds) * 1e3)
     };
     let cpu_frame_ms = frame(&polynomial)?;
     let traced_frame_ms = frame(&traced)?;

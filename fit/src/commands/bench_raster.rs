@@ -15,17 +15,14 @@
 //! blocking poll), and the whole GPU tiled frame (`GpuTiledRasterizer`: every stage on the
 //! GPU, stages 1 and 2 fused when merging, handed over through the host) with its
 //! per-stage pass times.
+//! The clocks are `crate::rendering::frame_timing`'s.
 //! A lens without a TABLE is fitted in-process with `bench render`'s small timing config,
 //! or traced exactly over its front aperture with `--traced`.
-
-use std::path::PathBuf;
-use std::time::Instant;
 
 use anyhow::Result;
 use clap::Args;
 use flarefit_runtime::gpu::{
-    best_hdr_format, create_hdr_target, request_headless_gpu, GpuFlareRenderer, GpuRendererConfig,
-    GpuTiledRasterizer, GpuTiledShading, HeadlessGpu,
+    request_headless_gpu, GpuTiledRasterizer, GpuTiledShading, HeadlessGpu,
 };
 use flarefit_runtime::tiled::coarse_binning::bin_coarse;
 use flarefit_runtime::tiled::fine_binning::bin_fine;
@@ -34,15 +31,17 @@ use flarefit_runtime::tiled::tiled_rasterizer::build_tiled_quads;
 use flarefit_runtime::tiled::{
     per_ghost_work, rasterize_tiled, QuadInterpolation, StageTimes, TiledReport,
 };
-use flarefit_runtime::wgpu;
 use flarefit_runtime::{
     rasterize_ray_grids, FlareTable, HdrImage, InterpolationMode, Light, RayGrid, RenderSettings,
     SpectralWeights, TiledSettings,
 };
+use std::path::PathBuf;
 
+use super::argument_parsers::parse_resolution;
 use super::bench_render::loaded_or_timing_table;
-use super::render_command::GhostSource;
 use crate::lens_argument::resolve_lens_argument;
+use crate::rendering::frame_timing::{median, repeat_measurement, timed, GpuFrameTimer, WarmUp};
+use crate::rendering::{FittedTableSource, RayGridSource, TracedSource};
 
 /// The lenses of the benchmark.
 pub const BENCH_RASTER_LENSES: [&str; 5] = [
@@ -68,7 +67,7 @@ pub struct BenchRasterArguments {
     #[arg(long, default_value_t = 3)]
     pub frames: usize,
     /// Image size, WIDTHxHEIGHT.
-    #[arg(long, default_value = "1920x1080", value_parser = super::render_command::parse_resolution)]
+    #[arg(long, default_value = "1920x1080", value_parser = parse_resolution)]
     pub resolution: [u32; 2],
     /// Trace the lenses exactly over their front aperture instead of fitting timing tables.
     #[arg(long)]
@@ -133,10 +132,14 @@ pub fn run(arguments: &BenchRasterArguments) -> Result<()> {
     let mut gpu_rows = Vec::new();
     for lens_name in &lenses {
         let lens = resolve_lens_argument(lens_name)?;
-        let source = if arguments.traced {
-            GhostSource::traced(lens, None)?
+        let source: Box<dyn RayGridSource> = if arguments.traced {
+            Box::new(TracedSource::new(lens, None)?)
         } else {
-            GhostSource::Table(loaded_or_timing_table(&loaded, &lens, "bench raster")?)
+            Box::new(FittedTableSource::new(loaded_or_timing_table(
+                &loaded,
+                &lens,
+                "bench raster",
+            )?))
         };
         let [first, last] = source.sweep_range_deg(Some(20.0));
         let light = Light::white(0.5 * (first + last), 30.0, 1.0);
@@ -176,7 +179,7 @@ pub fn run(arguments: &BenchRasterArguments) -> Result<()> {
                 merged,
                 row.l1_error
             );
-            if let (Some(gpu), GhostSource::Table(table)) = (&gpu, &source) {
+            if let (Some(gpu), Some(table)) = (&gpu, source.fitted_table()) {
                 let per_ghost = time_gpu_per_ghost(gpu, table, &light, grid, &settings, frames);
                 let shading = time_gpu_tiled_shading(
                     gpu, &rays, lights, &spectral, &settings, &tiled, frames,
@@ -279,12 +282,6 @@ struct Row {
     l1_error: f64,
 }
 
-/// The median of `values`.
-fn median(mut values: Vec<f64>) -> f64 {
-    values.sort_by(f64::total_cmp);
-    values[values.len() / 2]
-}
-
 /// Times both methods over `rays`.
 fn measure(
     rays: &RayGrid<f32>,
@@ -299,16 +296,22 @@ fn measure(
     let mut reference = HdrImage::black(settings.width, settings.height);
     for _ in 0..frames {
         let mut image = HdrImage::black(settings.width, settings.height);
-        let start = Instant::now();
-        rasterize_ray_grids(rays, lights, spectral, settings, &mut image)?;
-        per_ghost_times.push(start.elapsed().as_secs_f64() * 1e3);
+        let (_, seconds) = timed(|| {
+            Ok(rasterize_ray_grids(
+                rays, lights, spectral, settings, &mut image,
+            )?)
+        })?;
+        per_ghost_times.push(seconds * 1e3);
         reference = image;
     }
     let run_tiled = || -> Result<(f64, TiledReport, HdrImage)> {
         let mut image = HdrImage::black(settings.width, settings.height);
-        let start = Instant::now();
-        let report = rasterize_tiled(rays, lights, spectral, settings, tiled, &mut image)?;
-        Ok((start.elapsed().as_secs_f64() * 1e3, report, image))
+        let (report, seconds) = timed(|| {
+            Ok(rasterize_tiled(
+                rays, lights, spectral, settings, tiled, &mut image,
+            )?)
+        })?;
+        Ok((seconds * 1e3, report, image))
     };
     let mut single_times = Vec::new();
     let mut reports = Vec::new();
@@ -334,9 +337,9 @@ fn measure(
         .map(|image| image.relative_l1_difference(&reference))
         .unwrap_or(0.0);
     Ok(Row {
-        per_ghost_ms: median(per_ghost_times),
-        tiled_single_ms: median(single_times),
-        tiled_all_ms: median(all_times),
+        per_ghost_ms: median(&per_ghost_times),
+        tiled_single_ms: median(&single_times),
+        tiled_all_ms: median(&all_times),
         report,
         per_ghost_writes: work.pixel_writes,
         per_ghost_tests: work.quad_pixel_tests,
@@ -353,39 +356,14 @@ fn time_gpu_per_ghost(
     settings: &RenderSettings,
     frames: usize,
 ) -> Result<f64> {
-    let format = best_hdr_format(&gpu.device);
-    let config = GpuRendererConfig {
-        grid_size: grid,
-        max_lights: 1,
-        target_format: format,
-        interpolation: InterpolationMode::Linear,
-        max_ray_buffer_bytes: None,
-    };
-    let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
-    renderer.prepare(&gpu.queue, std::slice::from_ref(light), settings)?;
-    let target = create_hdr_target(&gpu.device, settings.width, settings.height, format);
-    let view = target.create_view(&Default::default());
-    let run = |record: &dyn Fn(&mut wgpu::CommandEncoder)| -> Result<f64> {
-        let start = Instant::now();
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        record(&mut encoder);
-        gpu.queue.submit([encoder.finish()]);
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| anyhow::anyhow!("poll: {e}"))?;
-        Ok(start.elapsed().as_secs_f64() * 1e3)
-    };
-    let evaluate =
-        |encoder: &mut wgpu::CommandEncoder| renderer.record_evaluation_of_every_batch(encoder);
-    let whole = |encoder: &mut wgpu::CommandEncoder| renderer.record_frame(encoder, &view, true);
-    run(&whole)?;
-    let mut raster = Vec::new();
-    for _ in 0..frames {
-        let eval = run(&evaluate)?;
-        let frame = run(&whole)?;
-        raster.push((frame - eval).max(0.0));
-    }
-    Ok(median(raster))
+    let timer = GpuFrameTimer::new(gpu, table, light, grid, settings)?;
+    timer.frame_ms()?;
+    let raster = repeat_measurement(frames, WarmUp::None, || {
+        let evaluation = timer.evaluation_ms()?;
+        let frame = timer.frame_ms()?;
+        Ok((frame - evaluation).max(0.0))
+    })?;
+    Ok(median(&raster))
 }
 
 /// Median ms of the GPU tiled shading pass over the CPU stages' quads and bins.
@@ -425,7 +403,7 @@ fn time_gpu_tiled_shading(
     for _ in 0..frames {
         times.push(shade()?.1);
     }
-    Ok(median(times))
+    Ok(median(&times))
 }
 
 /// Median wall ms of a whole GPU tiled frame (uploads, passes and readbacks), with the pass
@@ -442,18 +420,19 @@ fn time_gpu_tiled_frame(
     let rasterizer = GpuTiledRasterizer::new(&gpu.device);
     let black = HdrImage::black(settings.width, settings.height);
     let frame = || -> Result<(f64, StageTimes)> {
-        let start = Instant::now();
-        let (_, report) = rasterizer.rasterize(
-            &gpu.device,
-            &gpu.queue,
-            rays,
-            lights,
-            spectral,
-            settings,
-            tiled,
-            &black,
-        )?;
-        Ok((start.elapsed().as_secs_f64() * 1e3, report.times))
+        let ((_, report), seconds) = timed(|| {
+            Ok(rasterizer.rasterize(
+                &gpu.device,
+                &gpu.queue,
+                rays,
+                lights,
+                spectral,
+                settings,
+                tiled,
+                &black,
+            )?)
+        })?;
+        Ok((seconds * 1e3, report.times))
     };
     frame()?;
     let mut measured = Vec::new();

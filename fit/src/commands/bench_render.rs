@@ -7,25 +7,22 @@
 //! A lens without a TABLE given is fitted in-process with a small timing config (5 zones,
 //! 24² grid): its term structure is what timing depends on. Times are wall clock around a
 //! submit and a blocking poll, averaged over `--frames`; software adapters (llvmpipe) are
-//! good for ratios only.
+//! good for ratios only. The clocks are `crate::rendering::frame_timing`'s.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
 use anyhow::Result;
-use flarefit_runtime::gpu::{
-    best_hdr_format, create_hdr_target, request_headless_gpu, GpuFlareRenderer, GpuRendererConfig,
-    HeadlessGpu,
-};
-use flarefit_runtime::wgpu;
+use flarefit_runtime::gpu::{request_headless_gpu, HeadlessGpu};
 use flarefit_runtime::{
     evaluate_ray_grids, FlareTable, InterpolationMode, Light, PreparedLight, RenderSettings,
 };
 use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
 
-use super::render_command::GhostSource;
 use crate::fitting::{fit_lens, FitProgress};
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+use crate::rendering::frame_timing::{mean, run_seconds, GpuFrameTimer, WarmUp};
+use crate::rendering::{RayGridSource, TracedSource};
 
 /// The lenses of the benchmark.
 pub const BENCH_LENSES: [&str; 3] = ["heliar-tronnier", "itoh-zoom@mid", "canon-zoom@long"];
@@ -148,7 +145,8 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
 }
 
 /// Mean milliseconds per frame of evaluation (stages 1–3 of every batch) and of
-/// rasterization (a whole frame's time less the evaluation's) at 1920×1080.
+/// rasterization (a whole frame's time less the evaluation's) at 1920×1080, with the
+/// frame's batch count.
 fn time_gpu(
     gpu: &HeadlessGpu,
     table: &FlareTable,
@@ -156,15 +154,6 @@ fn time_gpu(
     grid: usize,
     frames: usize,
 ) -> Result<(f64, f64, usize)> {
-    let format = best_hdr_format(&gpu.device);
-    let config = GpuRendererConfig {
-        grid_size: grid,
-        max_lights: 1,
-        target_format: format,
-        interpolation: InterpolationMode::Linear,
-        max_ray_buffer_bytes: None,
-    };
-    let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
     let settings = RenderSettings::new(
         1920,
         1080,
@@ -173,43 +162,23 @@ fn time_gpu(
             table.header().sensor_height_mm,
         ],
     );
-    renderer.prepare(&gpu.queue, std::slice::from_ref(light), &settings)?;
-    let target = create_hdr_target(&gpu.device, 1920, 1080, format);
-    let view = target.create_view(&Default::default());
-    let run = |record: &dyn Fn(&mut wgpu::CommandEncoder)| -> Result<f64> {
-        let start = Instant::now();
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        record(&mut encoder);
-        gpu.queue.submit([encoder.finish()]);
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| anyhow::anyhow!("poll: {e}"))?;
-        Ok(start.elapsed().as_secs_f64() * 1e3)
-    };
-    let evaluate =
-        |encoder: &mut wgpu::CommandEncoder| renderer.record_evaluation_of_every_batch(encoder);
-    let whole_frame =
-        |encoder: &mut wgpu::CommandEncoder| renderer.record_frame(encoder, &view, true);
-    run(&evaluate)?;
-    run(&whole_frame)?;
-    let (mut eval, mut frame) = (0.0, 0.0);
+    let timer = GpuFrameTimer::new(gpu, table, light, grid, &settings)?;
+    timer.evaluation_ms()?;
+    timer.frame_ms()?;
+    let (mut evaluation, mut frame) = (Vec::new(), Vec::new());
     for _ in 0..frames {
-        eval += run(&evaluate)?;
-        frame += run(&whole_frame)?;
+        evaluation.push(timer.evaluation_ms()?);
+        frame.push(timer.frame_ms()?);
     }
-    let raster = (frame - eval).max(0.0);
-    Ok((
-        eval / frames as f64,
-        raster / frames as f64,
-        renderer.batch_count(),
-    ))
+    let raster = (mean(&frame) - mean(&evaluation)).max(0.0);
+    Ok((mean(&evaluation), raster, timer.batch_count()))
 }
 
 /// ns/ray of the CPU evaluator in f32 and f64 (64² grid) and of the exact tracer over the
 /// same domains and grid, all single thread.
 fn time_cpu(
     table: &FlareTable,
-    lens: crate::lens_argument::ResolvedLens,
+    lens: ResolvedLens,
     light: &Light,
     frames: usize,
 ) -> Result<[f64; 3]> {
@@ -220,26 +189,24 @@ fn time_cpu(
         InterpolationMode::Linear,
     )?;
     let rays = (table.ghosts().len() * table.wavelength_count() * grid * grid) as f64;
-    let time = |f: &dyn Fn() -> Result<()>| -> Result<f64> {
-        let start = Instant::now();
-        for _ in 0..frames {
-            f()?;
-        }
-        Ok(start.elapsed().as_secs_f64() * 1e9 / (frames as f64 * rays))
+    let ns_per_ray = |f: &dyn Fn() -> Result<()>| -> Result<f64> {
+        let seconds = run_seconds(frames, WarmUp::None, f)?;
+        Ok(mean(&seconds) * 1e9 / rays)
     };
     let lights = std::slice::from_ref(&prepared);
-    let f32_ns = time(&|| {
+    let f32_ns = ns_per_ray(&|| {
         evaluate_ray_grids::<f32>(table, lights, grid)
             .map(drop)
             .map_err(Into::into)
     })?;
-    let f64_ns = time(&|| {
+    let f64_ns = ns_per_ray(&|| {
         evaluate_ray_grids::<f64>(table, lights, grid)
             .map(drop)
             .map_err(Into::into)
     })?;
-    let source = GhostSource::traced(lens, Some(table.clone()))?;
+    let source = TracedSource::new(lens, Some(table.clone()))?;
     let single = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
-    let tracer_ns = single.install(|| time(&|| source.ray_grid(&prepared, grid).map(drop)))?;
+    let tracer_ns =
+        single.install(|| ns_per_ray(&|| source.ray_grid(&prepared, grid).map(drop)))?;
     Ok([f32_ns, f64_ns, tracer_ns])
 }

@@ -1,5 +1,6 @@
 //! One module per `flarefit` command. Each exposes `run(...)` and prints its own output.
 
+pub mod argument_parsers;
 pub mod batch_command;
 pub mod bench_all;
 pub mod bench_fit;

@@ -17,9 +17,10 @@ use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::fit_config::FitConfig;
 use indicatif::{ProgressBar, ProgressStyle};
 
+use super::argument_parsers::parse_resolution;
 use super::fit_command::Preset;
-use super::render_command::{automatic_exposure, parse_resolution, png_bytes};
 use crate::lens_argument::resolve_lens_argument;
+use crate::rendering::tone_mapping::{automatic_exposure, png_bytes};
 use crate::validation::evaluation_timing::time_evaluation;
 use crate::validation::held_out_error::HeldOutOptions;
 use crate::validation::held_out_summary::HeldOutSummary;

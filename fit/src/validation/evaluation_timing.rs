@@ -2,20 +2,21 @@
 //! the exact tracer for the same rays, measured side by side in one call so that their
 //! ratios are meaningful. CPU figures are single thread; the GPU figure is the evaluation
 //! stages of one frame (wall clock around a submit and a blocking poll) over the rays of
-//! that frame. Software adapters (lavapipe) give ratios only.
+//! that frame. Software adapters (lavapipe) give ratios only. The clocks are
+//! `crate::rendering::frame_timing`'s, shared with the bench commands.
 
-use std::time::Instant;
-
-use anyhow::{anyhow, Result};
-use flarefit_runtime::gpu::{best_hdr_format, GpuFlareRenderer, GpuRendererConfig, HeadlessGpu};
-use flarefit_runtime::wgpu;
+use anyhow::Result;
+use flarefit_runtime::gpu::HeadlessGpu;
 use flarefit_runtime::{
     evaluate_ray_grids, FlareTable, InterpolationMode, Light, PreparedLight, RenderSettings,
 };
 use serde::Serialize;
 
-use crate::commands::render_command::GhostSource;
 use crate::lens_argument::ResolvedLens;
+use crate::rendering::frame_timing::{
+    mean, repeat_measurement, run_seconds, GpuFrameTimer, WarmUp,
+};
+use crate::rendering::{RayGridSource, TracedSource};
 
 /// ns per ray of each evaluator.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -57,20 +58,16 @@ pub fn time_evaluation(
     )?;
     let rays = (table.ghosts().len() * table.wavelength_count() * grid * grid).max(1) as f64;
     let single = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
-    let time = |f: &(dyn Fn() -> Result<()> + Sync)| -> Result<f64> {
+    let ns_per_ray = |f: &(dyn Fn() -> Result<()> + Sync)| -> Result<f64> {
         single.install(|| {
-            f()?;
-            let start = Instant::now();
-            for _ in 0..repeats {
-                f()?;
-            }
-            Ok(start.elapsed().as_secs_f64() * 1e9 / (repeats as f64 * rays))
+            let seconds = run_seconds(repeats, WarmUp::OneRun, f)?;
+            Ok(mean(&seconds) * 1e9 / rays)
         })
     };
     let lights = std::slice::from_ref(&prepared);
-    let cpu_f64_ns = time(&|| Ok(drop(evaluate_ray_grids::<f64>(table, lights, grid)?)))?;
-    let cpu_f32_ns = time(&|| Ok(drop(evaluate_ray_grids::<f32>(table, lights, grid)?)))?;
-    let source = GhostSource::traced(
+    let cpu_f64_ns = ns_per_ray(&|| Ok(drop(evaluate_ray_grids::<f64>(table, lights, grid)?)))?;
+    let cpu_f32_ns = ns_per_ray(&|| Ok(drop(evaluate_ray_grids::<f32>(table, lights, grid)?)))?;
+    let source = TracedSource::new(
         ResolvedLens {
             file: lens.file.clone(),
             position: lens.position.clone(),
@@ -78,7 +75,7 @@ pub fn time_evaluation(
         },
         Some(table.clone()),
     )?;
-    let tracer_ns = time(&|| Ok(drop(source.ray_grid(&prepared, grid)?)))?;
+    let tracer_ns = ns_per_ray(&|| Ok(drop(source.ray_grid(&prepared, grid)?)))?;
     let (gpu_ns, gpu_skipped) =
         match gpu.map(|g| time_gpu_evaluation(g, table, light, grid, repeats)) {
             Some(Ok(ns)) => (Some(ns / rays), None),
@@ -94,7 +91,7 @@ pub fn time_evaluation(
     })
 }
 
-/// Mean ns of the GPU evaluation stages of one frame (every batch).
+/// Mean ns of the GPU evaluation stages of one frame (every batch), after one warm-up.
 pub fn time_gpu_evaluation(
     gpu: &HeadlessGpu,
     table: &FlareTable,
@@ -102,44 +99,18 @@ pub fn time_gpu_evaluation(
     grid: usize,
     repeats: usize,
 ) -> Result<f64> {
-    let format = best_hdr_format(&gpu.device);
-    let config = GpuRendererConfig {
-        grid_size: grid,
-        max_lights: 1,
-        target_format: format,
-        interpolation: InterpolationMode::Linear,
-        max_ray_buffer_bytes: None,
-    };
-    let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
     let sensor = [
         table.header().sensor_width_mm,
         table.header().sensor_height_mm,
     ];
-    renderer.prepare(
-        &gpu.queue,
-        std::slice::from_ref(light),
-        &RenderSettings::new(640, 360, sensor),
-    )?;
-    let run = || -> Result<f64> {
-        let start = Instant::now();
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        renderer.record_evaluation_of_every_batch(&mut encoder);
-        gpu.queue.submit([encoder.finish()]);
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| anyhow!("GPU poll: {e}"))?;
-        Ok(start.elapsed().as_secs_f64() * 1e9)
-    };
-    run()?;
-    let mut total = 0.0;
-    for _ in 0..repeats.max(1) {
-        total += run()?;
-    }
-    Ok(total / repeats.max(1) as f64)
+    let settings = RenderSettings::new(640, 360, sensor);
+    let timer = GpuFrameTimer::new(gpu, table, light, grid, &settings)?;
+    let milliseconds = repeat_measurement(repeats, WarmUp::OneRun, || timer.evaluation_ms())?;
+    Ok(mean(&milliseconds) * 1e6)
 }
 
 /// Mean ms of one whole GPU frame (evaluation and rasterization, no read-back) at
-/// `settings`' size.
+/// `settings`' size, after one warm-up.
 pub fn time_gpu_frame(
     gpu: &HeadlessGpu,
     table: &FlareTable,
@@ -148,37 +119,7 @@ pub fn time_gpu_frame(
     settings: &RenderSettings,
     repeats: usize,
 ) -> Result<f64> {
-    let format = best_hdr_format(&gpu.device);
-    let config = GpuRendererConfig {
-        grid_size: grid,
-        max_lights: 1,
-        target_format: format,
-        interpolation: InterpolationMode::Linear,
-        max_ray_buffer_bytes: None,
-    };
-    let mut renderer = GpuFlareRenderer::new(&gpu.device, table, config)?;
-    renderer.prepare(&gpu.queue, std::slice::from_ref(light), settings)?;
-    let target = flarefit_runtime::gpu::create_hdr_target(
-        &gpu.device,
-        settings.width,
-        settings.height,
-        format,
-    );
-    let view = target.create_view(&Default::default());
-    let run = || -> Result<f64> {
-        let start = Instant::now();
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        renderer.record_frame(&mut encoder, &view, true);
-        gpu.queue.submit([encoder.finish()]);
-        gpu.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| anyhow!("GPU poll: {e}"))?;
-        Ok(start.elapsed().as_secs_f64() * 1e3)
-    };
-    run()?;
-    let mut total = 0.0;
-    for _ in 0..repeats.max(1) {
-        total += run()?;
-    }
-    Ok(total / repeats.max(1) as f64)
+    let timer = GpuFrameTimer::new(gpu, table, light, grid, settings)?;
+    let milliseconds = repeat_measurement(repeats, WarmUp::OneRun, || timer.frame_ms())?;
+    Ok(mean(&milliseconds))
 }

@@ -4,11 +4,13 @@
 //! pixel by pixel on the linear RGB irradiance.
 
 use anyhow::Result;
-use flarefit_runtime::{FlareTable, HdrImage, InterpolationMode, Light, RenderSettings};
+use flarefit_runtime::{
+    FlareTable, HdrImage, InterpolationMode, Light, RasterMethod, RenderSettings,
+};
 use serde::Serialize;
 
-use crate::commands::render_command::{render_on_cpu, GhostSource};
 use crate::lens_argument::ResolvedLens;
+use crate::rendering::{render_on_cpu, FittedTableSource, RayGridSource, TracedSource};
 
 /// How different a polynomial image is from the traced one.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -88,8 +90,8 @@ pub fn render_and_compare(
     resolution: [u32; 2],
     grid: usize,
 ) -> Result<Vec<RenderedPair>> {
-    let polynomial_source = GhostSource::Table(table.clone());
-    let traced_source = GhostSource::traced(
+    let polynomial_source = FittedTableSource::new(table.clone());
+    let traced_source = TracedSource::new(
         ResolvedLens {
             file: lens.file.clone(),
             position: lens.position.clone(),
@@ -104,9 +106,18 @@ pub fn render_and_compare(
         .map(|&angle_deg| {
             let light = Light::white(angle_deg, 0.0, 1.0);
             let mode = InterpolationMode::Linear;
-            let polynomial =
-                render_on_cpu(&polynomial_source, &light, mode, grid, &settings)?.image;
-            let traced = render_on_cpu(&traced_source, &light, mode, grid, &settings)?.image;
+            let per_ghost = RasterMethod::PerGhost;
+            let polynomial = render_on_cpu(
+                &polynomial_source,
+                &light,
+                mode,
+                grid,
+                &settings,
+                &per_ghost,
+            )?
+            .image;
+            let traced =
+                render_on_cpu(&traced_source, &light, mode, grid, &settings, &per_ghost)?.image;
             let difference = compare_images(&polynomial, &traced);
             Ok(RenderedPair {
                 angle_deg,

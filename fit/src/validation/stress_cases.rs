@@ -42,7 +42,7 @@ use flarefit_runtime::precision_bound::f32_error_bound;
 use flarefit_runtime::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, ZoneTerm};
 use flarefit_runtime::{
     evaluate_ray_grids, rasterize_ray_grids, FlareTable, GhostStructure, HdrImage,
-    InterpolationMode, Light, PreparedLight, RenderSettings, SpectralWeights,
+    InterpolationMode, Light, PreparedLight, RasterMethod, RenderSettings, SpectralWeights,
 };
 use flarefit_schemas::coefficient_table::{CoefficientTable, SamplingDomain, ZoneFlag};
 use indicatif::ProgressBar;
@@ -57,8 +57,8 @@ use super::stress_fixtures::{
     brightest_ghosts, lens_from_toml, stress_fit_config, CURVATURE_EXTREMES_LENS,
 };
 use super::validity_agreement::predicted_valid;
-use crate::commands::render_command::{render_on_cpu, traced_ray_grid, GhostSource};
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
+use crate::rendering::{render_on_cpu, traced_ray_grid, FittedTableSource, RayGridSource};
 use crate::training::sample_classification::aperture_ratio;
 use crate::training::GhostTracer;
 
@@ -195,7 +195,7 @@ pub fn extreme_angles(lens: &ResolvedLens, table: &CoefficientTable) -> Result<S
     let flare = FlareTable::new(table.clone())?;
     let last = table.header.zone_range_deg[1] as f64;
     let angles = [last, last + 15.0, 75.0, 89.5];
-    let source = GhostSource::Table(flare.clone());
+    let source = FittedTableSource::new(flare.clone());
     let settings = RenderSettings::new(160, 90, source.sensor_mm());
     let (mut non_finite, mut clamps_missing) = (0, 0);
     for &angle in &angles {
@@ -211,7 +211,14 @@ pub fn extreme_angles(lens: &ResolvedLens, table: &CoefficientTable) -> Result<S
         let lights = std::slice::from_ref(&prepared);
         non_finite += grid_non_finite(&evaluate_ray_grids::<f32>(&flare, lights, 16)?);
         non_finite += grid_non_finite(&evaluate_ray_grids::<f64>(&flare, lights, 16)?);
-        let frame = render_on_cpu(&source, &light, InterpolationMode::Linear, 16, &settings)?;
+        let frame = render_on_cpu(
+            &source,
+            &light,
+            InterpolationMode::Linear,
+            16,
+            &settings,
+            &RasterMethod::PerGhost,
+        )?;
         non_finite += image_non_finite(&frame.image);
     }
     let grazing_bad = grazing_traces_non_finite(lens, 89.5);

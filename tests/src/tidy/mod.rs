@@ -7,5 +7,7 @@ pub mod code_search;
 pub mod crate_dependencies;
 pub mod design_sections;
 pub mod gpu_requirement;
+pub mod library_command_imports;
 pub mod outside_paths;
 pub mod repository_files;
+pub mod schemas_import_direction;
