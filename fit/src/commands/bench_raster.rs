@@ -19,6 +19,8 @@
 //! A lens without a TABLE is fitted in-process with `bench render`'s small timing config,
 //! or traced exactly over its front aperture with `--traced`.
 
+use std::path::PathBuf;
+
 use anyhow::Result;
 use clap::Args;
 use flarefit_runtime::gpu::{
@@ -35,7 +37,6 @@ use flarefit_runtime::{
     rasterize_ray_grids, FlareTable, HdrImage, InterpolationMode, Light, RayGrid, RenderSettings,
     SpectralWeights, TiledSettings,
 };
-use std::path::PathBuf;
 
 use super::argument_parsers::parse_resolution;
 use super::bench_render::loaded_or_timing_table;

@@ -3,26 +3,13 @@
 //! `settings`' size.
 
 use anyhow::Result;
-use flarefit_runtime::cpu_rasterizer::RasterStats;
-use flarefit_runtime::tiled::TiledReport;
 use flarefit_runtime::{
-    rasterize_with, HdrImage, InterpolationMode, Light, PreparedLight, RasterMethod, RasterOutcome,
+    rasterize_with, HdrImage, InterpolationMode, Light, RasterMethod, RasterOutcome,
     RenderSettings, SpectralWeights,
 };
 
 use super::ray_grid_source::RayGridSource;
-
-/// One frame rendered.
-pub struct RenderedFrame {
-    /// The image, linear irradiance per pixel.
-    pub image: HdrImage,
-    /// What happened to the quads.
-    pub stats: RasterStats,
-    /// The light as used (zone weights, clamp).
-    pub light: PreparedLight,
-    /// The tiled rasterizer's report, when it drew the frame.
-    pub tiled: Option<TiledReport>,
-}
+use super::rendered_frame::RenderedFrame;
 
 /// Renders `light` from `source` on the CPU: `grid` rays per side, zones blended with
 /// `mode`, drawn by `method`.

@@ -9,7 +9,7 @@ use flarefit_runtime::gpu::{
 use flarefit_runtime::wgpu;
 use flarefit_runtime::{FlareTable, Light, RenderSettings};
 
-use super::cpu_frame::RenderedFrame;
+use super::rendered_frame::RenderedFrame;
 use super::renderer_config::RendererConfigBuilder;
 
 /// A fitted table on a headless GPU, rendering one light per frame.

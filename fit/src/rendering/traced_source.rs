@@ -125,3 +125,35 @@ impl RayGridSource for TracedSource {
         ))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lens_argument::resolve_lens_argument;
+    use flarefit_runtime::{InterpolationMode, Light};
+
+    #[test]
+    fn without_a_table_the_tracer_has_no_zones_and_traces_every_ghost_over_the_aperture() {
+        let lens = resolve_lens_argument("heliar-tronnier").unwrap();
+        let ghosts = enumerate_ghosts(&lens.system, GhostRule::SameSideOfStop).len();
+        let sensor = lens.system.sensor_size_mm.map(|v| v as f32);
+        let source = TracedSource::new(lens, None).unwrap();
+        assert!(!source.has_zones());
+        assert!(source.fitted_table().is_none());
+        assert_eq!(source.sensor_mm(), sensor);
+        assert_eq!(source.zone_angles_deg(12.5), [12.5]);
+        assert_eq!(source.sweep_range_deg(None), [0.0, 30.0]);
+        assert_eq!(source.sweep_range_deg(Some(20.0)), [0.0, 20.0]);
+        let wavelengths = FitConfig::default().wavelengths_nm.len();
+        assert_eq!(source.wavelengths_nm().len(), wavelengths);
+        let light = source
+            .prepare(&Light::white(12.5, 0.0, 1.0), InterpolationMode::Linear)
+            .unwrap();
+        assert!(light.clamp.is_none());
+        let rays = source.ray_grid(&light, 4).unwrap();
+        assert_eq!(rays.slots.len(), ghosts * wavelengths);
+        assert_eq!(rays.samples.len(), ghosts * wavelengths * 16);
+        assert!(rays.samples.iter().any(|s| s.tau > 0.0));
+        assert!(source.ray_grid(&light, 0).is_err());
+    }
+}
