@@ -16,10 +16,10 @@ use flarefit_runtime::gpu::request_headless_gpu;
 use flarefit_runtime::{FlareTable, InterpolationMode, Light, RasterMethod, RenderSettings};
 
 use super::argument_parsers::parse_resolution;
-use super::bench_render::{timing_config, BENCH_LENSES};
 use crate::fitting::{fit_lens, FitProgress};
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
 use crate::rendering::frame_timing::{mean, run_seconds, WarmUp};
+use crate::rendering::timing_table::{timing_config, BENCH_LENSES};
 use crate::rendering::{render_on_cpu, FittedTableSource, RayGridSource, TracedSource};
 use crate::validation::evaluation_timing::{time_evaluation, time_gpu_frame};
 

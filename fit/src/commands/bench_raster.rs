@@ -39,9 +39,9 @@ use flarefit_runtime::{
 };
 
 use super::argument_parsers::parse_resolution;
-use super::bench_render::loaded_or_timing_table;
 use crate::lens_argument::resolve_lens_argument;
 use crate::rendering::frame_timing::{median, repeat_measurement, timed, GpuFrameTimer, WarmUp};
+use crate::rendering::timing_table::loaded_or_timing_table;
 use crate::rendering::{FittedTableSource, RayGridSource, TracedSource};
 
 /// The lenses of the benchmark.
@@ -136,11 +136,14 @@ pub fn run(arguments: &BenchRasterArguments) -> Result<()> {
         let source: Box<dyn RayGridSource> = if arguments.traced {
             Box::new(TracedSource::new(lens, None)?)
         } else {
-            Box::new(FittedTableSource::new(loaded_or_timing_table(
-                &loaded,
-                &lens,
-                "bench raster",
-            )?))
+            let (table, fit_seconds) = loaded_or_timing_table(&loaded, &lens)?;
+            if let Some(seconds) = fit_seconds {
+                eprintln!(
+                    "bench raster: fitted a timing table for {} in {seconds:.1} s",
+                    lens.system.name
+                );
+            }
+            Box::new(FittedTableSource::new(table))
         };
         let [first, last] = source.sweep_range_deg(Some(20.0));
         let light = Light::white(0.5 * (first + last), 30.0, 1.0);

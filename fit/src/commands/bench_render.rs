@@ -10,67 +10,17 @@
 //! good for ratios only. The clocks are `crate::rendering::frame_timing`'s.
 
 use std::path::PathBuf;
-use std::time::Instant;
 
 use anyhow::Result;
 use flarefit_runtime::gpu::{request_headless_gpu, HeadlessGpu};
 use flarefit_runtime::{
     evaluate_ray_grids, FlareTable, InterpolationMode, Light, PreparedLight, RenderSettings,
 };
-use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
 
-use crate::fitting::{fit_lens, FitProgress};
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
 use crate::rendering::frame_timing::{mean, run_seconds, GpuFrameTimer, WarmUp};
+use crate::rendering::timing_table::{loaded_or_timing_table, BENCH_LENSES};
 use crate::rendering::{RayGridSource, TracedSource};
-
-/// The lenses of the benchmark.
-pub const BENCH_LENSES: [&str; 3] = ["heliar-tronnier", "itoh-zoom@mid", "canon-zoom@long"];
-
-/// The small config of tables fitted only for timing.
-pub fn timing_config() -> FitConfig {
-    let mut config = FitConfig::quick_preset();
-    config.zones = ZoneConfig {
-        min_deg: 0.0,
-        max_deg: 40.0,
-        count: 5,
-    };
-    config.grid = 24;
-    config.probe_grid = 24;
-    config.search.selection_zones = 3;
-    config.search.selection_samples = 400;
-    config
-}
-
-/// The table among `loaded` fitted from `lens` (same name and position), or else a table
-/// fitted now with [`timing_config`]; `bench` names the benchmark in the message that says
-/// how long that fit took.
-pub fn loaded_or_timing_table(
-    loaded: &[FlareTable],
-    lens: &ResolvedLens,
-    bench: &str,
-) -> Result<FlareTable> {
-    if let Some(table) = loaded.iter().find(|t| {
-        t.header().lens_name == lens.file.name && t.header().lens_position == lens.position
-    }) {
-        return Ok(table.clone());
-    }
-    let start = Instant::now();
-    let (table, _) = fit_lens(
-        &lens.file,
-        lens.position.as_deref(),
-        &lens.system,
-        &timing_config(),
-        None,
-        &FitProgress::hidden(),
-    )?;
-    eprintln!(
-        "{bench}: fitted a timing table for {} in {:.1} s",
-        lens.system.name,
-        start.elapsed().as_secs_f64()
-    );
-    Ok(FlareTable::new(table)?)
-}
 
 /// Runs the benchmark over `tables` (matched to the lenses by lens name and position) and
 /// `frames` frames per measurement.
@@ -92,7 +42,13 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
     let mut cpu_rows = Vec::new();
     for lens_name in BENCH_LENSES {
         let lens = resolve_lens_argument(lens_name)?;
-        let table = loaded_or_timing_table(&loaded, &lens, "bench render")?;
+        let (table, fit_seconds) = loaded_or_timing_table(&loaded, &lens)?;
+        if let Some(seconds) = fit_seconds {
+            eprintln!(
+                "bench render: fitted a timing table for {} in {seconds:.1} s",
+                lens.system.name
+            );
+        }
         let range = table.header().zone_range_deg;
         let light = Light::white(0.5 * (range[0] + range[1]) as f64, 30.0, 1.0);
         for grid in [64usize, 128] {

@@ -7,7 +7,8 @@
 //! ray grids of a prepared light; the runtime's rasterizer draws them ([`render_on_cpu`]),
 //! or the runtime's GPU renderer evaluates and draws a fitted table
 //! ([`GpuFrameRenderer`]); [`tone_mapping`] and [`image_encoding`] turn the linear image into
-//! PNG or EXR bytes. [`frame_timing`] is the one timing service of every benchmark.
+//! PNG or EXR bytes. [`frame_timing`] is the one timing service of every benchmark, and
+//! [`timing_table`] the tables they time.
 //!
 //! Units: sensor positions in mm on the sensor plane, angles in degrees at the API, images
 //! in linear irradiance per pixel (the runtime's units).
@@ -22,6 +23,7 @@ pub mod ray_grid_source;
 pub mod rendered_frame;
 pub mod renderer_config;
 pub mod source_selection;
+pub mod timing_table;
 pub mod tone_mapping;
 pub mod traced_ray_grid;
 pub mod traced_source;
