@@ -561,6 +561,26 @@ impl GpuFlareRenderer {
         );
     }
 
+    /// Records stages 1 and 2 (interpolation, grid evaluation) of the single batch, for the
+    /// tiled frame that replaces stages 3 and 4.
+    pub(crate) fn record_ray_evaluation(&self, encoder: &mut wgpu::CommandEncoder) {
+        self.record_interpolation(encoder);
+        if let (Some(batch), true) = (self.batches.first(), self.active_lights > 0) {
+            let n = self.config.grid_size as u32;
+            let mut pass = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("flarefit grid evaluation"),
+                timestamp_writes: None,
+            });
+            pass.set_pipeline(&self.evaluation_pipeline);
+            pass.set_bind_group(0, &batch.evaluation_group, &[]);
+            pass.dispatch_workgroups(
+                (n * n).div_ceil(WORKGROUP),
+                batch.slot_count,
+                self.active_lights,
+            );
+        }
+    }
+
     fn record_batch_evaluation(&self, encoder: &mut wgpu::CommandEncoder, batch: &SlotBatch) {
         if self.active_lights == 0 {
             return;
@@ -661,6 +681,26 @@ impl GpuFlareRenderer {
     /// The spectral weight buffer (kept alive for the bind groups).
     pub fn spectral_buffer(&self) -> &wgpu::Buffer {
         &self.spectral_rgb
+    }
+
+    /// Ghosts × wavelengths: the grids of one light.
+    pub fn slot_count(&self) -> u32 {
+        self.ghost_count * self.wavelength_count
+    }
+
+    /// The per-batch `Frame` uniforms (batch k at k × the uniform offset alignment).
+    pub(crate) fn frame_buffer(&self) -> &wgpu::Buffer {
+        &self.frame
+    }
+
+    /// The `Raster` uniform (image size, sensor mapping, iris).
+    pub(crate) fn raster_buffer(&self) -> &wgpu::Buffer {
+        &self.raster
+    }
+
+    /// The `LightParameters` of the prepared lights.
+    pub(crate) fn light_buffer(&self) -> &wgpu::Buffer {
+        &self.lights
     }
 
     /// The blended coefficient and domain buffers (stage 1's output).

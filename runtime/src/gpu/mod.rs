@@ -21,9 +21,13 @@
 //! [`GpuFlareRenderer::record_frame`]; a dispatch never exceeds 65,535 workgroups per
 //! dimension (checked when the renderer is built).
 
+mod compute_stage;
 mod flare_renderer;
+mod gpu_exclusive_scan;
 mod gpu_layout;
+mod gpu_radix_sort;
 mod gpu_table;
+pub mod gpu_traffic;
 mod hdr_target;
 mod headless;
 mod readback;
@@ -32,6 +36,7 @@ mod tiled_binning_passes;
 mod tiled_coarse_binning;
 mod tiled_dispatch;
 mod tiled_fine_binning;
+mod tiled_frame;
 mod tiled_gpu_rasterizer;
 mod tiled_merge;
 mod tiled_primitives;
@@ -41,14 +46,18 @@ mod tiled_shading;
 mod tests_gpu;
 #[cfg(test)]
 mod tests_gpu_tiled;
+#[cfg(test)]
+mod tests_gpu_tiled_frame;
 
 pub use flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
 pub use gpu_table::MAX_GPU_MONOMIALS;
+pub use gpu_traffic::GpuTraffic;
 pub use hdr_target::{best_hdr_format, create_hdr_target};
 pub use headless::{request_headless_gpu, HeadlessGpu};
 pub use readback::{read_buffer, read_texture, GpuFrameReadback};
 pub use tiled_coarse_binning::GpuTiledCoarseBinning;
 pub use tiled_fine_binning::GpuTiledFineBinning;
+pub use tiled_frame::{GpuTiledFrame, TiledFrameStages};
 pub use tiled_gpu_rasterizer::GpuTiledRasterizer;
 pub use tiled_merge::{GpuMergedQuads, GpuTiledMerge};
 pub use tiled_primitives::{primitive_capacity, GpuPrimitives, GpuTiledPrimitives};

@@ -7,6 +7,7 @@ use crate::ray_grid::RaySample;
 use crate::runtime_error::RuntimeError;
 
 use super::flare_renderer::GpuFlareRenderer;
+use super::gpu_traffic;
 
 /// The bytes `offset..offset + size` of `buffer` (which needs `COPY_SRC`).
 pub fn read_buffer(
@@ -26,17 +27,15 @@ pub fn read_buffer(
         label: Some("flarefit readback"),
     });
     encoder.copy_buffer_to_buffer(buffer, offset, &staging, 0, size);
-    queue.submit([encoder.finish()]);
+    gpu_traffic::submit(queue, [encoder.finish()]);
     map_and_copy(device, &staging)
 }
 
 fn map_and_copy(device: &wgpu::Device, staging: &wgpu::Buffer) -> Result<Vec<u8>, RuntimeError> {
     let (sender, receiver) = std::sync::mpsc::channel();
-    staging
-        .slice(..)
-        .map_async(wgpu::MapMode::Read, move |result| {
-            let _ = sender.send(result);
-        });
+    gpu_traffic::map_for_reading(staging.slice(..), move |result| {
+        let _ = sender.send(result);
+    });
     device
         .poll(wgpu::PollType::wait_indefinitely())
         .map_err(|error| RuntimeError::Gpu(format!("poll: {error}")))?;
@@ -171,7 +170,7 @@ pub fn read_texture(
             depth_or_array_layers: 1,
         },
     );
-    queue.submit([encoder.finish()]);
+    gpu_traffic::submit(queue, [encoder.finish()]);
     let bytes = map_and_copy(device, &staging)?;
     let mut image = HdrImage::black(width, height);
     for row in 0..height as usize {

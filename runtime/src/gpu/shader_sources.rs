@@ -47,8 +47,28 @@ pub const TILED_COARSE_BINNING: &str = tiled_stage_source!("tiled_coarse_binning
 /// Tiled stage 4: coarse tiles' quads into fine tiles (count, scan, fill, sort).
 pub const TILED_FINE_BINNING: &str = tiled_stage_source!("tiled_fine_binning.wgsl");
 
+/// A GPU exclusive prefix sum, one level.
+pub const GPU_EXCLUSIVE_SCAN: &str = include_str!("../../shaders/gpu_exclusive_scan.wgsl");
+/// A stable radix sort of (key, value) pairs, one 8-bit pass.
+pub const GPU_RADIX_SORT: &str = include_str!("../../shaders/gpu_radix_sort.wgsl");
+/// The GPU-resident tiled frame's stage 1: kept quads flagged, then emitted at their
+/// scanned positions.
+pub const TILED_FRAME_PRIMITIVES: &str = tiled_stage_source!("tiled_frame_primitives.wgsl");
+/// The GPU-resident tiled frame's stages 3 and 4: count, emit and unpack.
+pub const TILED_FRAME_BINNING: &str = tiled_stage_source!("tiled_frame_binning.wgsl");
+/// The GPU-resident tiled frame's indirect dispatch sizes.
+pub const TILED_FRAME_ARGUMENTS: &str = include_str!("../../shaders/tiled_frame_arguments.wgsl");
+/// The GPU-resident tiled frame's f32 image added into the target.
+pub const TILED_FRAME_RESOLVE: &str = include_str!("../../shaders/tiled_frame_resolve.wgsl");
+
 /// Every stage: (file name, source).
-pub const ALL: [(&str, &str); 9] = [
+pub const ALL: [(&str, &str); 15] = [
+    ("gpu_exclusive_scan.wgsl", GPU_EXCLUSIVE_SCAN),
+    ("gpu_radix_sort.wgsl", GPU_RADIX_SORT),
+    ("tiled_frame_primitives.wgsl", TILED_FRAME_PRIMITIVES),
+    ("tiled_frame_binning.wgsl", TILED_FRAME_BINNING),
+    ("tiled_frame_arguments.wgsl", TILED_FRAME_ARGUMENTS),
+    ("tiled_frame_resolve.wgsl", TILED_FRAME_RESOLVE),
     ("coefficient_interpolation.wgsl", COEFFICIENT_INTERPOLATION),
     ("grid_evaluation.wgsl", GRID_EVALUATION),
     ("quad_setup.wgsl", QUAD_SETUP),

@@ -12,6 +12,7 @@ use crate::runtime_error::RuntimeError;
 use crate::tiled::tile_bins::BinOverflow;
 use crate::tiled::tiled_quad::TiledQuad;
 
+use super::gpu_traffic;
 use super::readback::read_buffer;
 
 /// Invocations per workgroup of the 1D-indexed entry points (`WORKGROUP_SIZE`).
@@ -146,7 +147,7 @@ pub fn submit_compute_pass(
         pass.set_bind_group(0, bind_group, &[]);
         pass.dispatch_workgroups(groups.0, groups.1, 1);
     }
-    queue.submit([encoder.finish()]);
+    gpu_traffic::submit(queue, [encoder.finish()]);
 }
 
 /// The first `count` quads of `quad_buffer`, or the overflow of `stage` when the pass

@@ -23,7 +23,7 @@ use super::tiled_dispatch::submit_compute_pass;
 /// The uniform of the shading pass (mirrors `Shading` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
-struct ShadingUniform {
+pub(crate) struct ShadingUniform {
     width: u32,
     height: u32,
     fine_tile_px: u32,
@@ -36,6 +36,33 @@ struct ShadingUniform {
     iris_softness: f32,
     rho_fade_width: f32,
     padding: f32,
+}
+
+impl ShadingUniform {
+    /// The uniform shading the tiles of `fine` with `interpolation` and `masks`.
+    pub(crate) fn new(
+        fine: &TileGrid,
+        interpolation: QuadInterpolation,
+        masks: &MaskParameters,
+    ) -> ShadingUniform {
+        ShadingUniform {
+            width: fine.width,
+            height: fine.height,
+            fine_tile_px: fine.tile_px,
+            fine_columns: fine.columns,
+            interpolation: match interpolation {
+                QuadInterpolation::TrianglePair => 0,
+                QuadInterpolation::MeanValue => 1,
+            },
+            blades: masks.blades,
+            rotation_rad: masks.rotation_rad,
+            roundness: masks.roundness,
+            opening: masks.opening,
+            iris_softness: masks.iris_softness,
+            rho_fade_width: masks.rho_fade_width,
+            padding: 0.0,
+        }
+    }
 }
 
 /// The compiled shading pipeline.
@@ -109,23 +136,7 @@ impl GpuTiledShading {
                 format!("must hold the {} fine tiles", fine.count()),
             ));
         }
-        let uniform = ShadingUniform {
-            width: image.width,
-            height: image.height,
-            fine_tile_px: fine.tile_px,
-            fine_columns: fine.columns,
-            interpolation: match interpolation {
-                QuadInterpolation::TrianglePair => 0,
-                QuadInterpolation::MeanValue => 1,
-            },
-            blades: masks.blades,
-            rotation_rad: masks.rotation_rad,
-            roundness: masks.roundness,
-            opening: masks.opening,
-            iris_softness: masks.iris_softness,
-            rho_fade_width: masks.rho_fade_width,
-            padding: 0.0,
-        };
+        let uniform = ShadingUniform::new(fine, interpolation, masks);
         let storage = |label: &str, bytes: &[u8], extra: wgpu::BufferUsages| {
             let padded: Cow<[u8]> = if bytes.is_empty() {
                 Cow::Owned(vec![0u8; 16])
