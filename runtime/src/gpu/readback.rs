@@ -1,12 +1,13 @@
-//! Copying GPU results back to the CPU (blocking): buffers, ray grids, counters, and the
-//! HDR target as an [`HdrImage`].
+//! Copying GPU results back to the CPU (blocking; for tests, offline renders and debug
+//! switches, never inside a frame): buffers, ray grids, counters, and the HDR target as an
+//! [`HdrImage`]. Generic over buffers: no renderer is named here
+//! (`per_ghost_readback.rs` implements [`GpuFrameReadback`] for the per-ghost renderer).
 
 use crate::cpu_rasterizer::RasterStats;
 use crate::hdr_image::HdrImage;
 use crate::ray_grid::RaySample;
 use crate::runtime_error::RuntimeError;
 
-use super::flare_renderer::GpuFlareRenderer;
 use super::gpu_traffic;
 
 /// The bytes `offset..offset + size` of `buffer` (which needs `COPY_SRC`).
@@ -69,54 +70,45 @@ pub trait GpuFrameReadback {
     ) -> Result<RasterStats, RuntimeError>;
 }
 
-impl GpuFrameReadback for GpuFlareRenderer {
-    fn read_rays(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<Vec<RaySample<f32>>, RuntimeError> {
-        let size = self.active_ray_bytes();
-        if size == 0 {
-            return Ok(Vec::new());
-        }
-        let bytes = read_buffer(device, queue, self.ray_buffer(), 0, size)?;
-        let floats: Vec<f32> = bytes
-            .chunks_exact(4)
-            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
-            .collect();
-        Ok(floats
-            .chunks_exact(6)
-            .map(|r| RaySample {
-                sensor_mm: [r[0], r[1]],
-                stop: [r[2], r[3]],
-                tau: r[4],
-                rho: r[5],
-            })
-            .collect())
+/// The rays (`Ray { sensor_mm: vec2, stop: vec2, tau, rho }`, 24 bytes each) in the first
+/// `bytes` of `buffer`.
+pub fn read_ray_samples(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    buffer: &wgpu::Buffer,
+    bytes: u64,
+) -> Result<Vec<RaySample<f32>>, RuntimeError> {
+    if bytes == 0 {
+        return Ok(Vec::new());
     }
-
-    fn read_stats(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<RasterStats, RuntimeError> {
-        let bytes = read_buffer(device, queue, self.counter_buffer(), 0, 20)?;
-        let word = |i: usize| {
-            u32::from_le_bytes([
-                bytes[4 * i],
-                bytes[4 * i + 1],
-                bytes[4 * i + 2],
-                bytes[4 * i + 3],
-            ]) as u64
-        };
-        Ok(RasterStats {
-            quads: word(0),
-            drawn: word(1),
-            degenerate: word(2),
-            folded: word(3),
-            culled: word(4),
+    let floats: Vec<f32> =
+        bytemuck::pod_collect_to_vec(&read_buffer(device, queue, buffer, 0, bytes)?);
+    Ok(floats
+        .chunks_exact(6)
+        .map(|r| RaySample {
+            sensor_mm: [r[0], r[1]],
+            stop: [r[2], r[3]],
+            tau: r[4],
+            rho: r[5],
         })
-    }
+        .collect())
+}
+
+/// The five quad counters (quads, drawn, degenerate, folded, culled) at the start of
+/// `buffer`.
+pub fn read_quad_counters(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    buffer: &wgpu::Buffer,
+) -> Result<RasterStats, RuntimeError> {
+    let words: Vec<u32> = bytemuck::pod_collect_to_vec(&read_buffer(device, queue, buffer, 0, 20)?);
+    Ok(RasterStats {
+        quads: words[0] as u64,
+        drawn: words[1] as u64,
+        degenerate: words[2] as u64,
+        folded: words[3] as u64,
+        culled: words[4] as u64,
+    })
 }
 
 /// The RGBA texture `texture` (`Rgba16Float` or `Rgba32Float`, usage `COPY_SRC`) as an

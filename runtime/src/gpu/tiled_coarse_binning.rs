@@ -17,17 +17,17 @@ use super::tiled_binning_passes::{BinningInput, BinningPasses};
 /// The uniform of the coarse stage (mirrors `Binning` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
-struct CoarseUniform {
-    quad_start: u32,
-    quad_count: u32,
-    capacity: u32,
-    tile_count: u32,
-    columns: u32,
-    rows: u32,
-    tile_px: u32,
-    width: u32,
-    height: u32,
-    padding: [u32; 3],
+pub(crate) struct CoarseUniform {
+    pub(crate) quad_start: u32,
+    pub(crate) quad_count: u32,
+    pub(crate) capacity: u32,
+    pub(crate) tile_count: u32,
+    pub(crate) columns: u32,
+    pub(crate) rows: u32,
+    pub(crate) tile_px: u32,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+    pub(crate) padding: [u32; 3],
 }
 
 /// The compiled coarse binning passes.

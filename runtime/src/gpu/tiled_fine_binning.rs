@@ -16,19 +16,19 @@ use super::tiled_binning_passes::{BinningInput, BinningPasses};
 /// The uniform of the fine stage (mirrors `FineBinning` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
-struct FineUniform {
-    entry_count: u32,
-    capacity: u32,
-    tile_count: u32,
-    columns: u32,
-    rows: u32,
-    tile_px: u32,
-    width: u32,
-    height: u32,
-    coarse_columns: u32,
-    coarse_tile_count: u32,
-    ratio: u32,
-    padding: u32,
+pub(crate) struct FineUniform {
+    pub(crate) entry_count: u32,
+    pub(crate) capacity: u32,
+    pub(crate) tile_count: u32,
+    pub(crate) columns: u32,
+    pub(crate) rows: u32,
+    pub(crate) tile_px: u32,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+    pub(crate) coarse_columns: u32,
+    pub(crate) coarse_tile_count: u32,
+    pub(crate) ratio: u32,
+    pub(crate) padding: u32,
 }
 
 /// The compiled fine binning passes.

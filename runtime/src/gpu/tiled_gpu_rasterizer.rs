@@ -2,9 +2,12 @@
 //! stages 1 and 2 fused, [`GpuTiledMerge`]), stages 3 and 4 ([`GpuTiledCoarseBinning`],
 //! [`GpuTiledFineBinning`]) and stage 5 ([`GpuTiledShading`]) chained over one frame, with
 //! the bin buffers bounded by [`TiledSettings`] as in the CPU
-//! [`crate::tiled::rasterize_tiled`]: a batch whose bins would overflow is halved until it
-//! fits, and every overflow is reported. The stages hand their results over through the host
-//! (each pass reads back); the kept quads are put in the CPU mirror's order (grid, then
+//! [`crate::tiled::rasterize_tiled`], through the same splitter
+//! ([`crate::tiled::overflow_split`]): a batch whose bins would overflow is halved until
+//! it fits, and every overflow is reported. The stages hand their results over through the host
+//! (each pass reads back): this is the staged path that tests each GPU stage against its
+//! CPU mirror and the one that merges; a game's frame is [`super::GpuTiledFrame`], which
+//! stays on the GPU. The kept quads are put in the CPU mirror's order (grid, then
 //! grid row and column of corner v0), so that each pixel sums its quads in the same order
 //! in every run and every split.
 
@@ -17,6 +20,7 @@ use crate::ray_grid::RayGrid;
 use crate::render_settings::RenderSettings;
 use crate::runtime_error::RuntimeError;
 use crate::spectral_weights::SpectralWeights;
+use crate::tiled::overflow_split::draw_splitting_on_overflow;
 use crate::tiled::tile_bins::BinOverflow;
 use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
@@ -143,18 +147,21 @@ impl GpuTiledRasterizer {
             settings,
         };
         let mut image = image.clone();
-        self.draw(&context, 0..quads.len(), &mut image, &mut report)?;
+        let overflows = draw_splitting_on_overflow(0..quads.len(), &mut |range| {
+            self.draw(&context, range, &mut image, &mut report)
+        })?;
+        report.overflows.extend(overflows);
         Ok((image, report))
     }
 
-    /// Bins and shades quads `range` on the GPU, halving it on overflow.
+    /// Bins and shades quads `range` on the GPU, or returns the overflow of its bins.
     fn draw(
         &self,
         context: &GpuBatchContext,
         range: Range<usize>,
         image: &mut HdrImage,
         report: &mut TiledReport,
-    ) -> Result<(), RuntimeError> {
+    ) -> Result<Option<BinOverflow>, RuntimeError> {
         let (device, queue) = (context.device, context.queue);
         let coarse_bins = self.coarse.bin(
             device,
@@ -169,7 +176,7 @@ impl GpuTiledRasterizer {
                 report.times.coarse_ms += milliseconds;
                 bins
             }
-            Err(overflow) => return self.split(context, range, overflow, image, report),
+            Err(overflow) => return Ok(Some(overflow)),
         };
         let fine_bins = self.fine.bin(
             device,
@@ -185,7 +192,7 @@ impl GpuTiledRasterizer {
                 report.times.fine_ms += milliseconds;
                 bins
             }
-            Err(overflow) => return self.split(context, range, overflow, image, report),
+            Err(overflow) => return Ok(Some(overflow)),
         };
         report.coarse_entries += coarse_bins.entries() as u64;
         report.fine_entries += fine_bins.entries() as u64;
@@ -202,28 +209,6 @@ impl GpuTiledRasterizer {
         *image = shaded;
         report.times.shading_ms += milliseconds;
         report.batches += 1;
-        Ok(())
-    }
-
-    /// Reports `overflow` and draws the two halves of `range`.
-    fn split(
-        &self,
-        context: &GpuBatchContext,
-        range: Range<usize>,
-        overflow: BinOverflow,
-        image: &mut HdrImage,
-        report: &mut TiledReport,
-    ) -> Result<(), RuntimeError> {
-        report.overflows.push(overflow);
-        if range.len() < 2 {
-            return Err(RuntimeError::GpuCapacity {
-                what: format!("{} bin entries of one quad", overflow.stage),
-                value: overflow.needed as u64,
-                limit: overflow.capacity as u64,
-            });
-        }
-        let middle = range.start + range.len() / 2;
-        self.draw(context, range.start..middle, image, report)?;
-        self.draw(context, middle..range.end, image, report)
+        Ok(None)
     }
 }

@@ -31,27 +31,27 @@ use super::tiled_dispatch::{
 /// The uniform of the merge pass (mirrors `Merge` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
-struct MergeUniform {
-    grid_size: u32,
-    slot_count: u32,
-    capacity: u32,
-    level: u32,
-    level_count: u32,
-    cells: u32,
-    blades: u32,
-    padding0: u32,
-    mm_per_pixel: f32,
-    centre_x: f32,
-    centre_y: f32,
-    min_quad_area_mm2: f32,
-    cos_gamma: f32,
-    rotation_rad: f32,
-    roundness: f32,
-    opening: f32,
-    iris_softness: f32,
-    rho_fade_width: f32,
-    padding1: [f32; 2],
-    level_base: [u32; 8],
+pub(crate) struct MergeUniform {
+    pub(crate) grid_size: u32,
+    pub(crate) slot_count: u32,
+    pub(crate) capacity: u32,
+    pub(crate) level: u32,
+    pub(crate) level_count: u32,
+    pub(crate) cells: u32,
+    pub(crate) blades: u32,
+    pub(crate) padding0: u32,
+    pub(crate) mm_per_pixel: f32,
+    pub(crate) centre_x: f32,
+    pub(crate) centre_y: f32,
+    pub(crate) min_quad_area_mm2: f32,
+    pub(crate) cos_gamma: f32,
+    pub(crate) rotation_rad: f32,
+    pub(crate) roundness: f32,
+    pub(crate) opening: f32,
+    pub(crate) iris_softness: f32,
+    pub(crate) rho_fade_width: f32,
+    pub(crate) padding1: [f32; 2],
+    pub(crate) level_base: [u32; 8],
 }
 
 /// What the GPU stages 1 and 2 produced.

@@ -26,15 +26,15 @@ use super::tiled_dispatch::{
 /// The uniform of the primitives pass (mirrors `Primitives` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
-struct PrimitivesUniform {
-    grid_size: u32,
-    slot_count: u32,
-    capacity: u32,
-    padding: u32,
-    mm_per_pixel: f32,
-    centre_x: f32,
-    centre_y: f32,
-    min_quad_area_mm2: f32,
+pub(crate) struct PrimitivesUniform {
+    pub(crate) grid_size: u32,
+    pub(crate) slot_count: u32,
+    pub(crate) capacity: u32,
+    pub(crate) padding: u32,
+    pub(crate) mm_per_pixel: f32,
+    pub(crate) centre_x: f32,
+    pub(crate) centre_y: f32,
+    pub(crate) min_quad_area_mm2: f32,
 }
 
 /// What the GPU stage 1 produced.

@@ -24,18 +24,18 @@ use super::tiled_dispatch::submit_compute_pass;
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
 pub(crate) struct ShadingUniform {
-    width: u32,
-    height: u32,
-    fine_tile_px: u32,
-    fine_columns: u32,
-    interpolation: u32,
-    blades: u32,
-    rotation_rad: f32,
-    roundness: f32,
-    opening: f32,
-    iris_softness: f32,
-    rho_fade_width: f32,
-    padding: f32,
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+    pub(crate) fine_tile_px: u32,
+    pub(crate) fine_columns: u32,
+    pub(crate) interpolation: u32,
+    pub(crate) blades: u32,
+    pub(crate) rotation_rad: f32,
+    pub(crate) roundness: f32,
+    pub(crate) opening: f32,
+    pub(crate) iris_softness: f32,
+    pub(crate) rho_fade_width: f32,
+    pub(crate) padding: f32,
 }
 
 impl ShadingUniform {

@@ -24,6 +24,7 @@ pub mod coarse_binning;
 pub mod fine_binning;
 pub mod mean_value_coordinates;
 pub mod merge;
+pub mod overflow_split;
 pub mod primitives;
 pub mod quad_coverage;
 pub mod raster_method;

@@ -17,6 +17,7 @@ use crate::spectral_weights::SpectralWeights;
 use crate::tiled::coarse_binning::bin_coarse;
 use crate::tiled::fine_binning::bin_fine;
 use crate::tiled::merge::{merge_and_emit, MergeLevelStats};
+use crate::tiled::overflow_split::draw_splitting_on_overflow;
 use crate::tiled::primitives::build_primitives;
 use crate::tiled::shading::{shade, ShadingCounts};
 use crate::tiled::tile_bins::BinOverflow;
@@ -143,7 +144,10 @@ pub fn rasterize_tiled(
         tiled,
         settings,
     };
-    context.draw(0..quads.len(), image, &mut report)?;
+    let overflows = draw_splitting_on_overflow(0..quads.len(), &mut |range| {
+        context.draw(range, image, &mut report)
+    })?;
+    report.overflows.extend(overflows);
     Ok(report)
 }
 
@@ -157,13 +161,13 @@ struct BatchContext<'a> {
 }
 
 impl BatchContext<'_> {
-    /// Bins and shades quads `range`, halving it on overflow.
+    /// Bins and shades quads `range`, or returns the overflow of its bins.
     fn draw(
         &self,
         range: Range<usize>,
         image: &mut HdrImage,
         report: &mut TiledReport,
-    ) -> Result<(), RuntimeError> {
+    ) -> Result<Option<BinOverflow>, RuntimeError> {
         let start = Instant::now();
         let coarse_bins = bin_coarse(
             self.quads,
@@ -174,7 +178,7 @@ impl BatchContext<'_> {
         report.times.coarse_ms += elapsed_ms(start);
         let coarse_bins = match coarse_bins {
             Ok(bins) => bins,
-            Err(overflow) => return self.split(range, overflow, image, report),
+            Err(overflow) => return Ok(Some(overflow)),
         };
         let start = Instant::now();
         let fine_bins = bin_fine(
@@ -187,7 +191,7 @@ impl BatchContext<'_> {
         report.times.fine_ms += elapsed_ms(start);
         let fine_bins = match fine_bins {
             Ok(bins) => bins,
-            Err(overflow) => return self.split(range, overflow, image, report),
+            Err(overflow) => return Ok(Some(overflow)),
         };
         report.coarse_entries += coarse_bins.entries() as u64;
         report.fine_entries += fine_bins.entries() as u64;
@@ -205,28 +209,7 @@ impl BatchContext<'_> {
         report.shading.quad_pixel_tests += counts.quad_pixel_tests;
         report.shading.covered += counts.covered;
         report.batches += 1;
-        Ok(())
-    }
-
-    /// Reports `overflow` and draws the two halves of `range`.
-    fn split(
-        &self,
-        range: Range<usize>,
-        overflow: BinOverflow,
-        image: &mut HdrImage,
-        report: &mut TiledReport,
-    ) -> Result<(), RuntimeError> {
-        report.overflows.push(overflow);
-        if range.len() < 2 {
-            return Err(RuntimeError::GpuCapacity {
-                what: format!("{} bin entries of one quad", overflow.stage),
-                value: overflow.needed as u64,
-                limit: overflow.capacity as u64,
-            });
-        }
-        let middle = range.start + range.len() / 2;
-        self.draw(range.start..middle, image, report)?;
-        self.draw(middle..range.end, image, report)
+        Ok(None)
     }
 }
 
