@@ -111,6 +111,8 @@ pub enum BenchCommand {
     All(commands::bench_all::BenchAllArguments),
     /// Per-frame time of the tiled rasterizer against the per-ghost baseline (1920×1080, 64² and 128² grids), per stage, with pixel writes, quad–pixel tests and the image error.
     Raster(commands::bench_raster::BenchRasterArguments),
+    /// ms per frame of the per-ghost and the GPU-resident tiled frame (1920×1080, 64² and 128² grids), GPU timestamps where available, with their ratio.
+    GpuFrame(commands::bench_gpu_frame::BenchGpuFrameArguments),
     /// Per-frame GPU evaluation and rasterization time at 1920×1080 (64² and 128² grids), and CPU evaluation ns/ray against the exact tracer.
     Render {
         /// Tables to use (a lens without one is fitted with a small timing config).
@@ -161,6 +163,7 @@ pub fn run(cli: Cli) -> Result<()> {
             }
             Some(BenchCommand::Fit(arguments)) => commands::bench_fit::run(&arguments),
             Some(BenchCommand::Raster(arguments)) => commands::bench_raster::run(&arguments),
+            Some(BenchCommand::GpuFrame(arguments)) => commands::bench_gpu_frame::run(&arguments),
         },
         Command::Validate(arguments) => commands::validate_command::run(&arguments),
     }

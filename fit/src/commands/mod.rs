@@ -3,6 +3,7 @@
 pub mod batch_command;
 pub mod bench_all;
 pub mod bench_fit;
+pub mod bench_gpu_frame;
 pub mod bench_raster;
 pub mod bench_render;
 pub mod bench_trace;

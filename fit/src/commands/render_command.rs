@@ -20,8 +20,8 @@ use flarefit_lenses::{enumerate_ghosts, Ghost, GhostRule};
 use flarefit_runtime::coefficient_interpolation::interpolate_domain;
 use flarefit_runtime::cpu_rasterizer::{rasterize_ray_grids, RasterStats};
 use flarefit_runtime::gpu::{
-    best_hdr_format, create_hdr_target, read_texture, request_headless_gpu, GpuFlareRenderer,
-    GpuFrameReadback, GpuRendererConfig, HeadlessGpu,
+    best_hdr_format, create_hdr_target, read_texture, request_headless_gpu, sized_tiled_frame,
+    GpuFlareRenderer, GpuFrameReadback, GpuRendererConfig, HeadlessGpu,
 };
 use flarefit_runtime::ray_grid::grid_coordinate;
 use flarefit_runtime::{
@@ -510,11 +510,23 @@ pub fn render_on_cpu_with(
 }
 
 /// The GPU path: the table uploaded once to a headless device, each frame evaluated and
-/// rasterized there and read back.
+/// rasterized there and read back. Where the device cannot blend `Rgba32Float`
+/// (`FLOAT32_BLENDABLE`), the frame is the GPU-resident tiled one, per-triangle
+/// interpolation, no merging: it sums every pixel in f32 whatever the target's format
+/// (the per-ghost draw would sum in `Rgba16Float` and lose a few percent of the energy).
 pub struct GpuFrameRenderer {
     gpu: HeadlessGpu,
     renderer: GpuFlareRenderer,
     format: flarefit_runtime::wgpu::TextureFormat,
+}
+
+/// The tiled settings of the GPU path where f32 does not blend: the per-ghost image's
+/// interpolation, no merging.
+fn f32_accumulation_settings() -> TiledSettings {
+    TiledSettings {
+        interpolation: flarefit_runtime::tiled::QuadInterpolation::TrianglePair,
+        ..TiledSettings::default()
+    }
 }
 
 impl GpuFrameRenderer {
@@ -531,6 +543,9 @@ impl GpuFrameRenderer {
             .ok_or_else(|| anyhow!("--gpu: wgpu found no adapter"))?;
         eprintln!("flarefit render: GPU {}", gpu.describe());
         let format = best_hdr_format(&gpu.device);
+        if format != flarefit_runtime::wgpu::TextureFormat::Rgba32Float {
+            eprintln!("flarefit render: the device cannot blend Rgba32Float; drawing through the GPU-resident tiled frame, which sums in f32");
+        }
         let config = GpuRendererConfig {
             grid_size: grid,
             max_lights: 1,
@@ -558,6 +573,22 @@ impl GpuFrameRenderer {
             self.format,
         );
         let view = target.create_view(&Default::default());
+        if self.format != flarefit_runtime::wgpu::TextureFormat::Rgba32Float {
+            let (_, stages) = sized_tiled_frame(
+                &self.gpu.device,
+                &self.gpu.queue,
+                &self.renderer,
+                settings,
+                &f32_accumulation_settings(),
+                &view,
+            )?;
+            let image = read_texture(&self.gpu.device, &self.gpu.queue, &target)?;
+            return Ok(RenderedFrame {
+                image,
+                stats: stages.stats,
+                light: prepared[0],
+            });
+        }
         let mut encoder = self.gpu.device.create_command_encoder(&Default::default());
         self.renderer.record_frame(&mut encoder, &view, true);
         self.gpu.queue.submit([encoder.finish()]);

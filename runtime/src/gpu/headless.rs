@@ -14,6 +14,12 @@ pub struct HeadlessGpu {
 }
 
 impl HeadlessGpu {
+    /// Whether the adapter renders in software (llvmpipe, lavapipe, WARP): its times are
+    /// good for ratios only.
+    pub fn is_software(&self) -> bool {
+        self.adapter_info.device_type == wgpu::DeviceType::Cpu
+    }
+
     /// `NAME (BACKEND, DEVICE TYPE, DRIVER)`.
     pub fn describe(&self) -> String {
         let info = &self.adapter_info;
@@ -24,7 +30,8 @@ impl HeadlessGpu {
     }
 }
 
-/// The adapter's device with its own limits and, when offered, `FLOAT32_BLENDABLE`;
+/// The adapter's device with its own limits and, when offered, `FLOAT32_BLENDABLE` and the
+/// timestamp queries [`super::frame_timing`] uses;
 /// `Ok(None)` when wgpu finds no adapter at all.
 pub async fn request_headless_gpu() -> Result<Option<HeadlessGpu>, RuntimeError> {
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
@@ -41,7 +48,10 @@ pub async fn request_headless_gpu() -> Result<Option<HeadlessGpu>, RuntimeError>
     let (device, queue) = adapter
         .request_device(&wgpu::DeviceDescriptor {
             label: Some("flarefit headless"),
-            required_features: adapter.features() & wgpu::Features::FLOAT32_BLENDABLE,
+            required_features: adapter.features()
+                & (wgpu::Features::FLOAT32_BLENDABLE
+                    | wgpu::Features::TIMESTAMP_QUERY
+                    | wgpu::Features::TIMESTAMP_QUERY_INSIDE_ENCODERS),
             required_limits: adapter.limits(),
             ..Default::default()
         })

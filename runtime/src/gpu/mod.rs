@@ -23,6 +23,8 @@
 
 mod compute_stage;
 mod flare_renderer;
+pub mod frame_comparison;
+pub mod frame_timing;
 mod gpu_exclusive_scan;
 mod gpu_layout;
 mod gpu_radix_sort;
@@ -30,6 +32,7 @@ mod gpu_table;
 pub mod gpu_traffic;
 mod hdr_target;
 mod headless;
+mod per_ghost_readback;
 mod readback;
 pub mod shader_sources;
 mod tiled_binning_passes;
@@ -37,6 +40,7 @@ mod tiled_coarse_binning;
 mod tiled_dispatch;
 mod tiled_fine_binning;
 mod tiled_frame;
+mod tiled_frame_sizing;
 mod tiled_gpu_rasterizer;
 mod tiled_merge;
 mod tiled_primitives;
@@ -45,19 +49,26 @@ mod tiled_shading;
 #[cfg(test)]
 mod tests_gpu;
 #[cfg(test)]
+mod tests_gpu_layouts;
+#[cfg(test)]
 mod tests_gpu_tiled;
 #[cfg(test)]
 mod tests_gpu_tiled_frame;
 
 pub use flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
+pub use frame_comparison::{compare_gpu_frames, FrameComparison};
+pub use frame_timing::{time_frames, FrameClock, FrameTiming};
 pub use gpu_table::MAX_GPU_MONOMIALS;
 pub use gpu_traffic::GpuTraffic;
 pub use hdr_target::{best_hdr_format, create_hdr_target};
 pub use headless::{request_headless_gpu, HeadlessGpu};
-pub use readback::{read_buffer, read_texture, GpuFrameReadback};
+pub use readback::{
+    read_buffer, read_quad_counters, read_ray_samples, read_texture, GpuFrameReadback,
+};
 pub use tiled_coarse_binning::GpuTiledCoarseBinning;
 pub use tiled_fine_binning::GpuTiledFineBinning;
 pub use tiled_frame::{GpuTiledFrame, TiledFrameStages};
+pub use tiled_frame_sizing::sized_tiled_frame;
 pub use tiled_gpu_rasterizer::GpuTiledRasterizer;
 pub use tiled_merge::{GpuMergedQuads, GpuTiledMerge};
 pub use tiled_primitives::{primitive_capacity, GpuPrimitives, GpuTiledPrimitives};

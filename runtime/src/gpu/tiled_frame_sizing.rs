@@ -1,0 +1,50 @@
+//! A [`GpuTiledFrame`] whose bin buffers hold what the frame needs: built with `tiled`'s
+//! capacities, drawn once, and rebuilt with the overflowing buffer grown to the next power
+//! of two of the entries needed (up to one storage binding) until nothing overflows. The
+//! sizing frames read their needs back (the debug readback), so this belongs to offline
+//! renders and benchmarks; a game sizes its capacities once and reads nothing.
+
+use crate::render_settings::RenderSettings;
+use crate::runtime_error::RuntimeError;
+use crate::tiled::TiledSettings;
+
+use super::flare_renderer::GpuFlareRenderer;
+use super::gpu_traffic;
+use super::tiled_frame::{GpuTiledFrame, TiledFrameStages};
+
+/// The sized frame, after drawing the prepared frame into `target` (cleared first), with
+/// what its stages left.
+pub fn sized_tiled_frame(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    renderer: &GpuFlareRenderer,
+    settings: &RenderSettings,
+    tiled: &TiledSettings,
+    target: &wgpu::TextureView,
+) -> Result<(GpuTiledFrame, TiledFrameStages), RuntimeError> {
+    let limit = (device.limits().max_storage_buffer_binding_size / 8) as usize;
+    let mut tiled = *tiled;
+    loop {
+        let frame = GpuTiledFrame::new(device, renderer, settings, &tiled)?;
+        frame.prepare(queue, settings)?;
+        let mut encoder = device.create_command_encoder(&Default::default());
+        frame.record(&mut encoder, renderer, target, true);
+        gpu_traffic::submit(queue, [encoder.finish()]);
+        let stages = frame.read_stages(device, queue)?;
+        let Some(overflow) = stages.overflows.first() else {
+            return Ok((frame, stages));
+        };
+        let wanted = overflow.needed.next_power_of_two();
+        if wanted > limit {
+            return Err(RuntimeError::GpuCapacity {
+                what: format!("tiled frame {} bin entries", overflow.stage),
+                value: overflow.needed as u64,
+                limit: limit as u64,
+            });
+        }
+        match overflow.stage {
+            "coarse" => tiled.max_coarse_entries = wanted,
+            _ => tiled.max_fine_entries = wanted,
+        }
+    }
+}
