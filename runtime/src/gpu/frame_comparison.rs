@@ -1,7 +1,7 @@
 //! The per-ghost and the GPU-resident tiled frame of one table, light and grid timed side
 //! by side on one device ([`super::frame_timing`]), for `flarefit bench gpu-frame`. The
 //! tiled frame's bin buffers are sized from a first frame's needs
-//! ([`super::tiled_frame_sizing`], before timing).
+//! ([`super::tiled::tiled_frame_sizing`], before timing).
 
 use crate::flare_table::FlareTable;
 use crate::light::Light;
@@ -11,7 +11,7 @@ use crate::tiled::TiledSettings;
 
 use super::frame_timing::{time_frames, FrameTiming};
 use super::hdr_target::{best_hdr_format, create_hdr_target};
-use super::tiled_frame_sizing::sized_tiled_frame;
+use super::tiled::tiled_frame_sizing::sized_tiled_frame;
 use super::{GpuFlareRenderer, GpuRendererConfig};
 
 /// Both frames' times, with the tiled frame's bin entries.

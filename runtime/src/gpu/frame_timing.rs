@@ -9,7 +9,7 @@ use crate::runtime_error::RuntimeError;
 
 use super::gpu_traffic;
 use super::readback::read_buffer;
-use super::tiled_dispatch::wait_idle;
+use super::tiled::tiled_dispatch::wait_idle;
 
 /// Which clock measured a [`FrameTiming`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -14,6 +14,15 @@
 //! [`GpuTiledCoarseBinning`], [`GpuTiledFineBinning`]), each tested against its CPU mirror,
 //! chained into one GPU frame by [`GpuTiledRasterizer`].
 //!
+//! Folders: `per_ghost/` holds [`GpuFlareRenderer`] and its four stages, one object per
+//! stage over the buffers they share; `tiled/` holds the tiled rasterizer's GPU passes,
+//! staged ([`GpuTiledRasterizer`], each stage read back) and resident ([`GpuTiledFrame`],
+//! every stage in the engine's encoder after the per-ghost evaluation: one submission, no
+//! mapping). Beside them: the generic GPU building blocks (`compute_stage.rs`,
+//! `gpu_exclusive_scan.rs`, `gpu_radix_sort.rs`), the generic readback, the struct layouts
+//! the shaders share (`gpu_layout.rs`), the table upload (`gpu_table.rs`), and the
+//! submission and mapping counter ([`gpu_traffic`]).
+//!
 //! Same semantics as [`crate::cpu_evaluator`] and [`crate::cpu_rasterizer`]. No window, no
 //! event loop: the engine owns the device, the queue, the encoder and the texture. Grids
 //! that do not fit one storage binding (the device limit, or
@@ -22,7 +31,6 @@
 //! dimension (checked when the renderer is built).
 
 mod compute_stage;
-mod flare_renderer;
 pub mod frame_comparison;
 pub mod frame_timing;
 mod gpu_exclusive_scan;
@@ -32,30 +40,17 @@ mod gpu_table;
 pub mod gpu_traffic;
 mod hdr_target;
 mod headless;
-mod per_ghost_readback;
+mod per_ghost;
 mod readback;
 pub mod shader_sources;
-mod tiled_binning_passes;
-mod tiled_coarse_binning;
-mod tiled_dispatch;
-mod tiled_fine_binning;
-mod tiled_frame;
-mod tiled_frame_sizing;
-mod tiled_gpu_rasterizer;
-mod tiled_merge;
-mod tiled_primitives;
-mod tiled_shading;
+mod tiled;
 
 #[cfg(test)]
 mod tests_gpu;
 #[cfg(test)]
 mod tests_gpu_layouts;
-#[cfg(test)]
-mod tests_gpu_tiled;
-#[cfg(test)]
-mod tests_gpu_tiled_frame;
 
-pub use flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
+pub use per_ghost::flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
 pub use frame_comparison::{compare_gpu_frames, FrameComparison};
 pub use frame_timing::{time_frames, FrameClock, FrameTiming};
 pub use gpu_table::MAX_GPU_MONOMIALS;
@@ -65,11 +60,11 @@ pub use headless::{request_headless_gpu, HeadlessGpu};
 pub use readback::{
     read_buffer, read_quad_counters, read_ray_samples, read_texture, GpuFrameReadback,
 };
-pub use tiled_coarse_binning::GpuTiledCoarseBinning;
-pub use tiled_fine_binning::GpuTiledFineBinning;
-pub use tiled_frame::{GpuTiledFrame, TiledFrameStages};
-pub use tiled_frame_sizing::sized_tiled_frame;
-pub use tiled_gpu_rasterizer::GpuTiledRasterizer;
-pub use tiled_merge::{GpuMergedQuads, GpuTiledMerge};
-pub use tiled_primitives::{primitive_capacity, GpuPrimitives, GpuTiledPrimitives};
-pub use tiled_shading::GpuTiledShading;
+pub use tiled::tiled_coarse_binning::GpuTiledCoarseBinning;
+pub use tiled::tiled_fine_binning::GpuTiledFineBinning;
+pub use tiled::tiled_frame::{GpuTiledFrame, TiledFrameStages};
+pub use tiled::tiled_frame_sizing::sized_tiled_frame;
+pub use tiled::tiled_gpu_rasterizer::GpuTiledRasterizer;
+pub use tiled::tiled_merge::{GpuMergedQuads, GpuTiledMerge};
+pub use tiled::tiled_primitives::{primitive_capacity, GpuPrimitives, GpuTiledPrimitives};
+pub use tiled::tiled_shading::GpuTiledShading;

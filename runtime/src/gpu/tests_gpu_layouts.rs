@@ -9,12 +9,12 @@ use super::gpu_exclusive_scan::ScanLevelUniform;
 use super::gpu_layout::{FrameUniform, LightParameters, RasterUniform, RAY_BYTES};
 use super::gpu_radix_sort::RadixPassUniform;
 use super::shader_sources as sources;
-use super::tiled_coarse_binning::CoarseUniform;
-use super::tiled_fine_binning::FineUniform;
-use super::tiled_frame::{ArgumentsUniform, FrameBinningUniform, ResolveUniform};
-use super::tiled_merge::MergeUniform;
-use super::tiled_primitives::PrimitivesUniform;
-use super::tiled_shading::ShadingUniform;
+use super::tiled::tiled_coarse_binning::CoarseUniform;
+use super::tiled::tiled_fine_binning::FineUniform;
+use super::tiled::tiled_frame::{ArgumentsUniform, FrameBinningUniform, ResolveUniform};
+use super::tiled::tiled_merge::MergeUniform;
+use super::tiled::tiled_primitives::PrimitivesUniform;
+use super::tiled::tiled_shading::ShadingUniform;
 use crate::tiled::tiled_quad::TiledQuad;
 
 /// Size and (member, offset) list of WGSL struct `name` in `source`.

@@ -8,8 +8,8 @@ use crate::render_settings::RenderSettings;
 use crate::runtime_error::RuntimeError;
 use crate::tiled::TiledSettings;
 
-use super::flare_renderer::GpuFlareRenderer;
-use super::gpu_traffic;
+use crate::gpu::GpuFlareRenderer;
+use crate::gpu::gpu_traffic;
 use super::tiled_frame::{GpuTiledFrame, TiledFrameStages};
 
 /// The sized frame, after drawing the prepared frame into `target` (cleared first), with

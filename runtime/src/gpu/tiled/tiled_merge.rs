@@ -20,8 +20,8 @@ use crate::tiled::merge::MergeLevelStats;
 use crate::tiled::tile_bins::BinOverflow;
 use crate::tiled::tiled_quad::TiledQuad;
 
-use super::readback::read_buffer;
-use super::shader_sources;
+use crate::gpu::readback::read_buffer;
+use crate::gpu::shader_sources;
 
 use super::tiled_dispatch::{
     check_binding, dispatch_size, raster_stats_from_counters, read_counted_quads, storage_buffer,

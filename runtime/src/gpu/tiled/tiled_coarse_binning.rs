@@ -11,7 +11,7 @@ use crate::tiled::tile_bins::{BinOverflow, TileBins};
 use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
 
-use super::shader_sources;
+use crate::gpu::shader_sources;
 use super::tiled_binning_passes::{BinningInput, BinningPasses};
 
 /// The uniform of the coarse stage (mirrors `Binning` in the shader).

@@ -6,7 +6,7 @@
 //! ([`crate::tiled::overflow_split`]): a batch whose bins would overflow is halved until
 //! it fits, and every overflow is reported. The stages hand their results over through the host
 //! (each pass reads back): this is the staged path that tests each GPU stage against its
-//! CPU mirror and the one that merges; a game's frame is [`super::GpuTiledFrame`], which
+//! CPU mirror and the one that merges; a game's frame is [`crate::gpu::GpuTiledFrame`], which
 //! stays on the GPU. The kept quads are put in the CPU mirror's order (grid, then
 //! grid row and column of corner v0), so that each pixel sums its quads in the same order
 //! in every run and every split.

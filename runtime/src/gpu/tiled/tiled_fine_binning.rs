@@ -10,7 +10,7 @@ use crate::tiled::tile_bins::{BinOverflow, TileBins};
 use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
 
-use super::shader_sources;
+use crate::gpu::shader_sources;
 use super::tiled_binning_passes::{BinningInput, BinningPasses};
 
 /// The uniform of the fine stage (mirrors `FineBinning` in the shader).

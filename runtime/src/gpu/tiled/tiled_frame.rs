@@ -19,7 +19,7 @@
 //! of [`TiledSettings`]; a frame needing more does not split (that would need the host):
 //! it records the overflow in its counts (bit 0 coarse, bit 1 fine), draws no ghost, and
 //! [`GpuTiledFrame::read_stages`] (the debug readback, for tests and benchmarks only)
-//! reports it. Merging is not done here (the staged [`super::GpuTiledRasterizer`] does it).
+//! reports it. Merging is not done here (the staged [`crate::gpu::GpuTiledRasterizer`] does it).
 
 use wgpu::util::DeviceExt;
 
@@ -31,13 +31,13 @@ use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
 use crate::tiled::TiledSettings;
 
-use super::compute_stage::{groups_2d, ComputeStage, StageBinding};
-use super::flare_renderer::GpuFlareRenderer;
-use super::gpu_exclusive_scan::{GpuExclusiveScan, ScanPlan};
-use super::gpu_layout::FrameUniform;
-use super::gpu_radix_sort::{GpuRadixSort, RadixSortInput, RadixSortPlan};
-use super::readback::read_buffer;
-use super::shader_sources;
+use crate::gpu::compute_stage::{groups_2d, ComputeStage, StageBinding};
+use crate::gpu::GpuFlareRenderer;
+use crate::gpu::gpu_exclusive_scan::{GpuExclusiveScan, ScanPlan};
+use crate::gpu::gpu_layout::FrameUniform;
+use crate::gpu::gpu_radix_sort::{GpuRadixSort, RadixSortInput, RadixSortPlan};
+use crate::gpu::readback::read_buffer;
+use crate::gpu::shader_sources;
 use super::tiled_dispatch::raster_stats_from_counters;
 use super::tiled_shading::ShadingUniform;
 

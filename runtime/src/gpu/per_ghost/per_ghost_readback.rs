@@ -1,12 +1,12 @@
 //! [`GpuFrameReadback`] for the per-ghost renderer: its ray and quad counter buffers read
-//! back through the generic helpers of [`super::readback`].
+//! back through the generic helpers of [`crate::gpu::readback`].
 
 use crate::cpu_rasterizer::RasterStats;
 use crate::ray_grid::RaySample;
 use crate::runtime_error::RuntimeError;
 
 use super::flare_renderer::GpuFlareRenderer;
-use super::readback::{read_quad_counters, read_ray_samples, GpuFrameReadback};
+use crate::gpu::readback::{read_quad_counters, read_ray_samples, GpuFrameReadback};
 
 impl GpuFrameReadback for GpuFlareRenderer {
     fn read_rays(

@@ -16,7 +16,7 @@ use wgpu::util::DeviceExt;
 use crate::runtime_error::RuntimeError;
 use crate::tiled::tile_bins::{BinOverflow, TileBins};
 
-use super::readback::read_buffer;
+use crate::gpu::readback::read_buffer;
 use super::tiled_dispatch::{
     check_binding, dispatch_size, storage_buffer, storage_entry, submit_compute_pass,
     uniform_entry, wait_idle,

@@ -10,8 +10,8 @@
 //! so pixel centres within rounding of a quad edge may flip; relative L1 ≤ 1e-3 and under
 //! 1 % of lit pixels differing by more than 0.1 %.
 
-use super::tests_gpu::gpu_or_skip;
-use super::{
+use crate::gpu::tests_gpu::gpu_or_skip;
+use crate::gpu::{
     primitive_capacity, GpuTiledCoarseBinning, GpuTiledFineBinning, GpuTiledMerge,
     GpuTiledPrimitives, GpuTiledRasterizer, GpuTiledShading,
 };

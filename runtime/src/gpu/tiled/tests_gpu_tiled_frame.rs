@@ -6,8 +6,8 @@
 //! submission and no mapping. Skipped with a message when no wgpu adapter exists, unless
 //! `FLAREFIT_REQUIRE_GPU=1`.
 
-use super::tests_gpu::gpu_or_skip;
-use super::{
+use crate::gpu::tests_gpu::gpu_or_skip;
+use crate::gpu::{
     create_hdr_target, gpu_traffic, read_buffer, read_texture, GpuFlareRenderer, GpuFrameReadback,
     GpuRendererConfig, GpuTiledFrame, GpuTiledRasterizer, GpuTraffic, HeadlessGpu,
 };

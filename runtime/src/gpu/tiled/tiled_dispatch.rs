@@ -12,8 +12,8 @@ use crate::runtime_error::RuntimeError;
 use crate::tiled::tile_bins::BinOverflow;
 use crate::tiled::tiled_quad::TiledQuad;
 
-use super::gpu_traffic;
-use super::readback::read_buffer;
+use crate::gpu::gpu_traffic;
+use crate::gpu::readback::read_buffer;
 
 /// Invocations per workgroup of the 1D-indexed entry points (`WORKGROUP_SIZE`).
 pub const TILED_WORKGROUP_SIZE: u32 = 64;
