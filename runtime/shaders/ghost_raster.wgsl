@@ -1,5 +1,5 @@
 // Stage 4: draw every quad of every ray grid as two triangles, additively, into an HDR
-// target. Mirrors `cpu_rasterizer.rs` and `iris.rs`: a fragment gets
+// target. Mirrors `ghost_raster.rs` and `iris.rs`: a fragment gets
 // flux_rgb × gain × max(τ, 0) × ρ weight × iris weight, with τ, ρ and the stop position
 // interpolated linearly in screen space. One instance per quad of the batch, six vertices.
 

@@ -1,5 +1,5 @@
 // Stage 3: the flux-conserving gain of every quad (2 × 2 neighbourhood) of every ray grid,
-// and the counts of degenerate, folded and culled quads. Mirrors `quad_intensity.rs`.
+// and the counts of degenerate, folded and culled quads. Mirrors `quad_setup.rs`.
 // One invocation per (quad, slot of the batch, light).
 
 // counters: 0 quads, 1 drawn, 2 degenerate, 3 folded, 4 culled.

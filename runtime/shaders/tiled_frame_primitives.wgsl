@@ -6,7 +6,7 @@
 // host runs an exclusive scan over the flags, and `emit` writes each kept quad at its
 // scanned position. The colour is the grid's flux per cell (entrance irradiance × cell
 // area of the blended domain × the wavelength's RGB weight × the light's colour) × the
-// quad's flux-conserving gain, as in primitives.rs and quad_intensity.rs. One invocation
+// quad's flux-conserving gain, as in primitives.rs and quad_setup.rs. One invocation
 // per (cell, grid), flattened over a 2D dispatch.
 
 struct Raster {

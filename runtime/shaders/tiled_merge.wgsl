@@ -70,7 +70,7 @@ fn quad_corners(slot: u32, row: u32, column: u32, size: u32) -> array<Ray, 4> {
     );
 }
 
-// (kind, gain) of a quad, as quad_intensity.rs.
+// (kind, gain) of a quad, as quad_setup.rs.
 fn corner_gain(corners: array<Ray, 4>) -> vec2<f32> {
     var finite = true;
     var all_clipped = true;

@@ -1,6 +1,6 @@
 // Tiled stage 1 (primitives): the quad of every 2 × 2 neighbourhood of every ray grid,
 // kept unless the baseline culls it (a corner not finite, every corner ρ ≥ 1, or every
-// corner τ ≤ 0), with the flux-conserving gain of quad_intensity.rs, written as a level-0
+// corner τ ≤ 0), with the flux-conserving gain of quad_setup.rs, written as a level-0
 // TiledQuad (corners in pixels, colour = slot flux × gain) into a compacted list through an
 // atomic counter (so the order differs from the CPU mirror, primitives.rs + merge.rs with
 // merging off). Quads beyond `capacity` are counted, not written: the host reports the

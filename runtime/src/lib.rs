@@ -22,9 +22,9 @@
 pub mod cie_colour;
 pub mod coefficient_interpolation;
 pub mod cpu_evaluator;
-pub mod cpu_rasterizer;
 pub mod flare_table;
 pub mod ghost_culling;
+pub mod ghost_raster;
 pub mod gpu;
 pub mod hdr_image;
 pub mod iris;
@@ -32,7 +32,7 @@ pub mod light;
 pub mod monomial_evaluation;
 pub mod precision_bound;
 pub mod prepared_light;
-pub mod quad_intensity;
+pub mod quad_setup;
 pub mod ray_grid;
 pub mod render_settings;
 pub mod runtime_error;
@@ -53,13 +53,18 @@ mod tests_rasterizer;
 pub use wgpu;
 
 pub use cpu_evaluator::{evaluate_ray_grids, GRID_SIZE_RANGE};
-pub use cpu_rasterizer::{rasterize_ray_grids, RasterStats};
 pub use flare_table::{FlareTable, GhostStructure};
 pub use ghost_culling::{cull_ghosts, culled_table, CullRule, GhostEnergyTable};
+/// The former name of [`ghost_raster`]: the CPU mirror now carries its GPU stage's name
+/// (`shaders/ghost_raster.wgsl`); kept so that engine code naming it still builds.
+pub use ghost_raster as cpu_rasterizer;
+pub use ghost_raster::{rasterize_ray_grids, RasterStats};
 pub use hdr_image::HdrImage;
 pub use iris::Iris;
 pub use light::{Light, LightAngles, LightDirection};
 pub use prepared_light::{prepare_lights, PreparedLight};
+/// The former name of [`quad_setup`] (mirror of `shaders/quad_setup.wgsl`), kept likewise.
+pub use quad_setup as quad_intensity;
 pub use ray_grid::{RayGrid, RayGridSlot, RaySample};
 pub use render_settings::{RenderSettings, SensorMapping};
 pub use runtime_error::RuntimeError;

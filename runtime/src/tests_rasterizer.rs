@@ -2,8 +2,8 @@
 //! affine ghost, rotation by φ, the ρ fade, a polygonal iris, and the caustic clamp.
 
 use crate::cpu_evaluator::evaluate_ray_grids;
-use crate::cpu_rasterizer::{rasterize_ray_grids, RasterStats};
 use crate::flare_table::FlareTable;
+use crate::ghost_raster::{rasterize_ray_grids, RasterStats};
 use crate::hdr_image::HdrImage;
 use crate::iris::Iris;
 use crate::light::Light;

@@ -12,7 +12,7 @@ use std::sync::OnceLock;
 
 use flarefit::fitting::{fit_lens, FitProgress};
 use flarefit::lens_argument::resolve_lens_argument;
-use flarefit_runtime::cpu_rasterizer::rasterize_ray_grids;
+use flarefit_runtime::ghost_raster::rasterize_ray_grids;
 use flarefit_runtime::gpu::{
     read_texture, request_headless_gpu, GpuFlareRenderer, GpuFrameReadback, GpuRendererConfig,
     HeadlessGpu,

@@ -18,7 +18,7 @@ use clap::Args;
 use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::{enumerate_ghosts, Ghost, GhostRule};
 use flarefit_runtime::coefficient_interpolation::interpolate_domain;
-use flarefit_runtime::cpu_rasterizer::{rasterize_ray_grids, RasterStats};
+use flarefit_runtime::ghost_raster::{rasterize_ray_grids, RasterStats};
 use flarefit_runtime::gpu::{
     best_hdr_format, create_hdr_target, read_texture, request_headless_gpu, sized_tiled_frame,
     GpuFlareRenderer, GpuFrameReadback, GpuRendererConfig, HeadlessGpu,

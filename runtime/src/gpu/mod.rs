@@ -23,7 +23,7 @@
 //! the shaders share (`gpu_layout.rs`), the table upload (`gpu_table.rs`), and the
 //! submission and mapping counter ([`gpu_traffic`]).
 //!
-//! Same semantics as [`crate::cpu_evaluator`] and [`crate::cpu_rasterizer`]. No window, no
+//! Same semantics as [`crate::cpu_evaluator`] and [`crate::ghost_raster`]. No window, no
 //! event loop: the engine owns the device, the queue, the encoder and the texture. Grids
 //! that do not fit one storage binding (the device limit, or
 //! [`GpuRendererConfig::max_ray_buffer_bytes`]) are evaluated and drawn batch by batch by
@@ -50,13 +50,13 @@ mod tests_gpu;
 #[cfg(test)]
 mod tests_gpu_layouts;
 
-pub use per_ghost::flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
 pub use frame_comparison::{compare_gpu_frames, FrameComparison};
 pub use frame_timing::{time_frames, FrameClock, FrameTiming};
 pub use gpu_table::MAX_GPU_MONOMIALS;
 pub use gpu_traffic::GpuTraffic;
 pub use hdr_target::{best_hdr_format, create_hdr_target};
 pub use headless::{request_headless_gpu, HeadlessGpu};
+pub use per_ghost::flare_renderer::{GpuFlareRenderer, GpuRendererConfig};
 pub use readback::{
     read_buffer, read_quad_counters, read_ray_samples, read_texture, GpuFrameReadback,
 };

@@ -3,7 +3,7 @@
 //! [`HdrImage`]. Generic over buffers: no renderer is named here
 //! (`per_ghost_readback.rs` implements [`GpuFrameReadback`] for the per-ghost renderer).
 
-use crate::cpu_rasterizer::RasterStats;
+use crate::ghost_raster::RasterStats;
 use crate::hdr_image::HdrImage;
 use crate::ray_grid::RaySample;
 use crate::runtime_error::RuntimeError;

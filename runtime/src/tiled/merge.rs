@@ -7,9 +7,9 @@
 
 use rayon::prelude::*;
 
-use crate::cpu_rasterizer::slot_flux_rgb;
+use crate::ghost_raster::slot_flux_rgb;
 use crate::prepared_light::PreparedLight;
-use crate::quad_intensity::QuadKind;
+use crate::quad_setup::QuadKind;
 use crate::ray_grid::{RayGrid, RaySample};
 use crate::render_settings::RenderSettings;
 use crate::spectral_weights::SpectralWeights;

@@ -5,9 +5,9 @@
 
 use rayon::prelude::*;
 
-use crate::cpu_rasterizer::RasterStats;
+use crate::ghost_raster::RasterStats;
 use crate::iris::MaskParameters;
-use crate::quad_intensity::{quad_gain, QuadGain, QuadKind};
+use crate::quad_setup::{quad_gain, QuadGain, QuadKind};
 use crate::ray_grid::{RayGrid, RaySample};
 
 /// The level-0 quads of one grid, row-major over its (G − 1)² cells.

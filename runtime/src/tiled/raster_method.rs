@@ -1,7 +1,7 @@
 //! The rasterizer switch of the runtime API: the per-ghost baseline or the tiled
 //! rasterizer, over the same ray grids, into the same image.
 
-use crate::cpu_rasterizer::{rasterize_ray_grids, RasterStats};
+use crate::ghost_raster::{rasterize_ray_grids, RasterStats};
 use crate::hdr_image::HdrImage;
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::RayGrid;

@@ -2,7 +2,7 @@
 //! 2 × 2 neighbouring rays; level k: 2ᵏ × 2ᵏ grid cells merged into one), in pixels, with
 //! the attributes at its corners and its flux-conserving colour.
 
-use crate::quad_intensity::QuadKind;
+use crate::quad_setup::QuadKind;
 use crate::ray_grid::RaySample;
 use crate::render_settings::RenderSettings;
 

@@ -7,7 +7,7 @@
 use std::ops::Range;
 use std::time::Instant;
 
-use crate::cpu_rasterizer::RasterStats;
+use crate::ghost_raster::RasterStats;
 use crate::hdr_image::HdrImage;
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::RayGrid;

@@ -5,7 +5,7 @@
 
 use rayon::prelude::*;
 
-use crate::quad_intensity::QuadKind;
+use crate::quad_setup::QuadKind;
 use crate::ray_grid::RayGrid;
 use crate::render_settings::RenderSettings;
 use crate::tiled::primitives::{corner_gain, quad_corners};

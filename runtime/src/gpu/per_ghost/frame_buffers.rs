@@ -92,11 +92,7 @@ impl PerGhostBuffers {
                 lights * table.blended_stride as u64 * 4,
                 copy,
             ),
-            blended_domains: storage(
-                "flarefit blended domains",
-                lights * sizes.ghosts * 16,
-                copy,
-            ),
+            blended_domains: storage("flarefit blended domains", lights * sizes.ghosts * 16, copy),
             rays: storage(
                 "flarefit rays",
                 lights * sizes.batch_slots * n * n * RAY_BYTES,

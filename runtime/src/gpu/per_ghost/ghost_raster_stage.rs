@@ -1,6 +1,6 @@
 //! Per-ghost stage 4 (`shaders/ghost_raster.wgsl`): every quad of a batch drawn as two
 //! triangles, additively, into the engine's HDR target. CPU mirror:
-//! [`crate::cpu_rasterizer`].
+//! [`crate::ghost_raster`].
 
 use super::super::shader_sources;
 use super::frame_buffers::PerGhostBuffers;

@@ -1,7 +1,7 @@
 //! [`GpuFrameReadback`] for the per-ghost renderer: its ray and quad counter buffers read
 //! back through the generic helpers of [`crate::gpu::readback`].
 
-use crate::cpu_rasterizer::RasterStats;
+use crate::ghost_raster::RasterStats;
 use crate::ray_grid::RaySample;
 use crate::runtime_error::RuntimeError;
 

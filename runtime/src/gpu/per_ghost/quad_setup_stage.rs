@@ -1,6 +1,6 @@
 //! Per-ghost stage 3 (`shaders/quad_setup.wgsl`): the flux-conserving gain of every quad of
 //! a batch, with the counts of degenerate, folded and culled quads. CPU mirror:
-//! [`crate::quad_intensity`].
+//! [`crate::quad_setup`].
 
 use super::super::shader_sources;
 use super::frame_buffers::{compute_pipeline, PerGhostBuffers};
@@ -49,6 +49,10 @@ impl QuadSetupStage {
         let cells = grid_size - 1;
         pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.groups[index], &[]);
-        pass.dispatch_workgroups((cells * cells).div_ceil(WORKGROUP), batch.slot_count, lights);
+        pass.dispatch_workgroups(
+            (cells * cells).div_ceil(WORKGROUP),
+            batch.slot_count,
+            lights,
+        );
     }
 }

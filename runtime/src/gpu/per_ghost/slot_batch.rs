@@ -29,7 +29,13 @@ mod tests {
     fn batches_cover_every_slot_once() {
         let batches = slot_batches(9, 2);
         assert_eq!(batches.len(), 5);
-        assert_eq!(batches[4], SlotBatch { slot_base: 8, slot_count: 1 });
+        assert_eq!(
+            batches[4],
+            SlotBatch {
+                slot_base: 8,
+                slot_count: 1
+            }
+        );
         assert_eq!(batches.iter().map(|b| b.slot_count).sum::<u32>(), 9);
     }
 }

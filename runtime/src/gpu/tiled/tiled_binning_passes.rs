@@ -16,11 +16,11 @@ use wgpu::util::DeviceExt;
 use crate::runtime_error::RuntimeError;
 use crate::tiled::tile_bins::{BinOverflow, TileBins};
 
-use crate::gpu::readback::read_buffer;
 use super::tiled_dispatch::{
     check_binding, dispatch_size, storage_buffer, storage_entry, submit_compute_pass,
     uniform_entry, wait_idle,
 };
+use crate::gpu::readback::read_buffer;
 
 /// Bindings 0..=4 (uniform, quads, counts, offsets, bin indices) and `extra_inputs`
 /// read-only storage bindings after them.

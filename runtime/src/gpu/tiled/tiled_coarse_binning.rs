@@ -11,8 +11,8 @@ use crate::tiled::tile_bins::{BinOverflow, TileBins};
 use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
 
-use crate::gpu::shader_sources;
 use super::tiled_binning_passes::{BinningInput, BinningPasses};
+use crate::gpu::shader_sources;
 
 /// The uniform of the coarse stage (mirrors `Binning` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]

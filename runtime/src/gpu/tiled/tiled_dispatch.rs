@@ -7,7 +7,7 @@ use std::borrow::Cow;
 
 use wgpu::util::DeviceExt;
 
-use crate::cpu_rasterizer::RasterStats;
+use crate::ghost_raster::RasterStats;
 use crate::runtime_error::RuntimeError;
 use crate::tiled::tile_bins::BinOverflow;
 use crate::tiled::tiled_quad::TiledQuad;

@@ -23,7 +23,7 @@
 
 use wgpu::util::DeviceExt;
 
-use crate::cpu_rasterizer::RasterStats;
+use crate::ghost_raster::RasterStats;
 use crate::render_settings::RenderSettings;
 use crate::runtime_error::RuntimeError;
 use crate::tiled::tile_bins::{BinOverflow, TileBins};
@@ -31,15 +31,15 @@ use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
 use crate::tiled::TiledSettings;
 
+use super::tiled_dispatch::raster_stats_from_counters;
+use super::tiled_shading::ShadingUniform;
 use crate::gpu::compute_stage::{groups_2d, ComputeStage, StageBinding};
-use crate::gpu::GpuFlareRenderer;
 use crate::gpu::gpu_exclusive_scan::{GpuExclusiveScan, ScanPlan};
 use crate::gpu::gpu_layout::FrameUniform;
 use crate::gpu::gpu_radix_sort::{GpuRadixSort, RadixSortInput, RadixSortPlan};
 use crate::gpu::readback::read_buffer;
 use crate::gpu::shader_sources;
-use super::tiled_dispatch::raster_stats_from_counters;
-use super::tiled_shading::ShadingUniform;
+use crate::gpu::GpuFlareRenderer;
 
 /// Words of the counts buffer: 0 kept quads, 1 coarse entries needed, 2 fine entries
 /// needed, 3 overflow bits, 4 quads considered, 5 degenerate, 6 folded, 7 culled.

@@ -8,9 +8,9 @@ use crate::render_settings::RenderSettings;
 use crate::runtime_error::RuntimeError;
 use crate::tiled::TiledSettings;
 
-use crate::gpu::GpuFlareRenderer;
-use crate::gpu::gpu_traffic;
 use super::tiled_frame::{GpuTiledFrame, TiledFrameStages};
+use crate::gpu::gpu_traffic;
+use crate::gpu::GpuFlareRenderer;
 
 /// The sized frame, after drawing the prepared frame into `target` (cleared first), with
 /// what its stages left.

@@ -10,7 +10,7 @@
 use std::borrow::Cow;
 use std::time::Instant;
 
-use crate::cpu_rasterizer::{slot_flux_rgb, RasterStats};
+use crate::ghost_raster::{slot_flux_rgb, RasterStats};
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::RayGrid;
 use crate::render_settings::RenderSettings;

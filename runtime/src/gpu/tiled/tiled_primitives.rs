@@ -7,7 +7,7 @@
 use std::borrow::Cow;
 use std::time::Instant;
 
-use crate::cpu_rasterizer::{slot_flux_rgb, RasterStats};
+use crate::ghost_raster::{slot_flux_rgb, RasterStats};
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::RayGrid;
 use crate::render_settings::RenderSettings;
@@ -16,12 +16,12 @@ use crate::spectral_weights::SpectralWeights;
 use crate::tiled::tile_bins::BinOverflow;
 use crate::tiled::tiled_quad::TiledQuad;
 
-use crate::gpu::readback::read_buffer;
-use crate::gpu::shader_sources;
 use super::tiled_dispatch::{
     check_binding, dispatch_size, raster_stats_from_counters, read_counted_quads, storage_buffer,
     submit_compute_pass, uniform_buffer, wait_idle,
 };
+use crate::gpu::readback::read_buffer;
+use crate::gpu::shader_sources;
 
 /// The uniform of the primitives pass (mirrors `Primitives` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]

@@ -16,9 +16,9 @@ use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
 use crate::tiled::tiled_settings::QuadInterpolation;
 
+use super::tiled_dispatch::submit_compute_pass;
 use crate::gpu::readback::read_buffer;
 use crate::gpu::shader_sources;
-use super::tiled_dispatch::submit_compute_pass;
 
 /// The uniform of the shading pass (mirrors `Shading` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]

@@ -1,7 +1,7 @@
 //! The CPU mirror of the GPU per-ghost rasterizer: the same quads, gains, masks and colours,
 //! sampled at pixel centres, for tests and offline renders.
 //!
-//! Each quad (see [`crate::quad_intensity`]) is two triangles; a pixel whose centre lies in a
+//! Each quad (see [`crate::quad_setup`]) is two triangles; a pixel whose centre lies in a
 //! triangle (shared edges belong to exactly one triangle) gets
 //! `flux_rgb(slot) × gain × max(τ, 0) × ρ weight × iris weight`, with τ, ρ and the stop
 //! position interpolated linearly in screen space, and `flux_rgb(slot)` =
@@ -10,7 +10,7 @@
 use crate::hdr_image::HdrImage;
 use crate::iris::MaskParameters;
 use crate::prepared_light::PreparedLight;
-use crate::quad_intensity::{quad_gain, QuadKind};
+use crate::quad_setup::{quad_gain, QuadKind};
 use crate::ray_grid::{RayGrid, RayGridSlot, RaySample};
 use crate::render_settings::RenderSettings;
 use crate::runtime_error::RuntimeError;
