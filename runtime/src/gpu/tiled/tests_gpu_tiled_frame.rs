@@ -294,3 +294,50 @@ fn a_frame_is_one_submission_and_no_mapping() {
     eprintln!("the staged GPU tiled rasterizer: {staged:?} per frame");
     assert!(staged.submissions > 1 && staged.mappings > 0, "{staged:?}");
 }
+
+#[test]
+fn into_an_rgba16float_target_the_resident_frame_keeps_the_cpu_baselines_energy() {
+    let Some(gpu) = gpu_or_skip() else { return };
+    let table = three_ghosts();
+    let settings = settings();
+    let format = wgpu::TextureFormat::Rgba16Float;
+    let (renderer, prepared) = prepared_renderer(&gpu, &table, &settings, format);
+    let tiled = TiledSettings {
+        interpolation: crate::tiled::QuadInterpolation::TrianglePair,
+        ..small(128)
+    };
+    let frame = GpuTiledFrame::new(&gpu.device, &renderer, &settings, &tiled).unwrap();
+    frame.prepare(&gpu.queue, &settings).unwrap();
+    let target = tiled_frame(&gpu, &renderer, &frame, &settings, format);
+    let image = read_texture(&gpu.device, &gpu.queue, &target).unwrap();
+    let rays = gpu_rays(&gpu, &table, &renderer, &prepared);
+    let mut baseline = HdrImage::black(settings.width, settings.height);
+    crate::ghost_raster::rasterize_ray_grids(
+        &rays,
+        &prepared,
+        renderer.spectral_weights(),
+        &settings,
+        &mut baseline,
+    )
+    .unwrap();
+    let (gpu_energy, cpu_energy) = (image.total_flux(1.0), baseline.total_flux(1.0));
+    let l1 = image.relative_l1_difference(&baseline);
+    let view = target.create_view(&Default::default());
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    renderer.record_frame(&mut encoder, &view, true);
+    gpu_traffic::submit(&gpu.queue, [encoder.finish()]);
+    let per_ghost = read_texture(&gpu.device, &gpu.queue, &target).unwrap();
+    eprintln!(
+        "Rgba16Float target: tiled relative L1 {l1:.2e} against the CPU per-ghost baseline, energy {gpu_energy:?} against {cpu_energy:?}; the per-ghost GPU draw blending in Rgba16Float: L1 {:.2e}, energy {:?}",
+        per_ghost.relative_l1_difference(&baseline),
+        per_ghost.total_flux(1.0)
+    );
+    assert!(cpu_energy[1] > 0.0);
+    assert!(l1 <= 2e-3, "{l1}");
+    for c in 0..3 {
+        assert!(
+            (gpu_energy[c] / cpu_energy[c] - 1.0).abs() < 1e-3,
+            "{gpu_energy:?} {cpu_energy:?}"
+        );
+    }
+}
