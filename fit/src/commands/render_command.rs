@@ -165,6 +165,12 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
         )?),
         _ => None,
     };
+    if gpu_renderer
+        .as_ref()
+        .is_some_and(|r| r.sums_through_tiled_frame())
+    {
+        eprintln!("flarefit render: the device cannot blend Rgba32Float; drawing through the GPU-resident tiled frame, which sums in f32");
+    }
     for (index, angle) in angles.iter().enumerate() {
         let light = Light::white(*angle, arguments.azimuth, arguments.intensity);
         let frame = match gpu_renderer.as_mut() {

@@ -2,7 +2,7 @@
 //! statistics, the light as the zones resolved it and, from the tiled rasterizer, its
 //! report.
 
-use flarefit_runtime::cpu_rasterizer::RasterStats;
+use flarefit_runtime::ghost_raster::RasterStats;
 use flarefit_runtime::tiled::TiledReport;
 use flarefit_runtime::{HdrImage, PreparedLight};
 

@@ -7,7 +7,7 @@
 use std::borrow::Cow;
 use std::time::Instant;
 
-use crate::cpu_rasterizer::{slot_flux_rgb, RasterStats};
+use crate::ghost_raster::{slot_flux_rgb, RasterStats};
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::RayGrid;
 use crate::render_settings::RenderSettings;
@@ -16,25 +16,25 @@ use crate::spectral_weights::SpectralWeights;
 use crate::tiled::tile_bins::BinOverflow;
 use crate::tiled::tiled_quad::TiledQuad;
 
-use super::readback::read_buffer;
-use super::shader_sources;
 use super::tiled_dispatch::{
     check_binding, dispatch_size, raster_stats_from_counters, read_counted_quads, storage_buffer,
     submit_compute_pass, uniform_buffer, wait_idle,
 };
+use crate::gpu::readback::read_buffer;
+use crate::gpu::shader_sources;
 
 /// The uniform of the primitives pass (mirrors `Primitives` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
-struct PrimitivesUniform {
-    grid_size: u32,
-    slot_count: u32,
-    capacity: u32,
-    padding: u32,
-    mm_per_pixel: f32,
-    centre_x: f32,
-    centre_y: f32,
-    min_quad_area_mm2: f32,
+pub(crate) struct PrimitivesUniform {
+    pub(crate) grid_size: u32,
+    pub(crate) slot_count: u32,
+    pub(crate) capacity: u32,
+    pub(crate) padding: u32,
+    pub(crate) mm_per_pixel: f32,
+    pub(crate) centre_x: f32,
+    pub(crate) centre_y: f32,
+    pub(crate) min_quad_area_mm2: f32,
 }
 
 /// What the GPU stage 1 produced.

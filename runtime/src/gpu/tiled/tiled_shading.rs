@@ -16,26 +16,53 @@ use crate::tiled::tile_grid::TileGrid;
 use crate::tiled::tiled_quad::TiledQuad;
 use crate::tiled::tiled_settings::QuadInterpolation;
 
-use super::readback::read_buffer;
-use super::shader_sources;
 use super::tiled_dispatch::submit_compute_pass;
+use crate::gpu::readback::read_buffer;
+use crate::gpu::shader_sources;
 
 /// The uniform of the shading pass (mirrors `Shading` in the shader).
 #[derive(Debug, Clone, Copy, bytemuck::Pod, bytemuck::Zeroable)]
 #[repr(C)]
-struct ShadingUniform {
-    width: u32,
-    height: u32,
-    fine_tile_px: u32,
-    fine_columns: u32,
-    interpolation: u32,
-    blades: u32,
-    rotation_rad: f32,
-    roundness: f32,
-    opening: f32,
-    iris_softness: f32,
-    rho_fade_width: f32,
-    padding: f32,
+pub(crate) struct ShadingUniform {
+    pub(crate) width: u32,
+    pub(crate) height: u32,
+    pub(crate) fine_tile_px: u32,
+    pub(crate) fine_columns: u32,
+    pub(crate) interpolation: u32,
+    pub(crate) blades: u32,
+    pub(crate) rotation_rad: f32,
+    pub(crate) roundness: f32,
+    pub(crate) opening: f32,
+    pub(crate) iris_softness: f32,
+    pub(crate) rho_fade_width: f32,
+    pub(crate) padding: f32,
+}
+
+impl ShadingUniform {
+    /// The uniform shading the tiles of `fine` with `interpolation` and `masks`.
+    pub(crate) fn new(
+        fine: &TileGrid,
+        interpolation: QuadInterpolation,
+        masks: &MaskParameters,
+    ) -> ShadingUniform {
+        ShadingUniform {
+            width: fine.width,
+            height: fine.height,
+            fine_tile_px: fine.tile_px,
+            fine_columns: fine.columns,
+            interpolation: match interpolation {
+                QuadInterpolation::TrianglePair => 0,
+                QuadInterpolation::MeanValue => 1,
+            },
+            blades: masks.blades,
+            rotation_rad: masks.rotation_rad,
+            roundness: masks.roundness,
+            opening: masks.opening,
+            iris_softness: masks.iris_softness,
+            rho_fade_width: masks.rho_fade_width,
+            padding: 0.0,
+        }
+    }
 }
 
 /// The compiled shading pipeline.
@@ -109,23 +136,7 @@ impl GpuTiledShading {
                 format!("must hold the {} fine tiles", fine.count()),
             ));
         }
-        let uniform = ShadingUniform {
-            width: image.width,
-            height: image.height,
-            fine_tile_px: fine.tile_px,
-            fine_columns: fine.columns,
-            interpolation: match interpolation {
-                QuadInterpolation::TrianglePair => 0,
-                QuadInterpolation::MeanValue => 1,
-            },
-            blades: masks.blades,
-            rotation_rad: masks.rotation_rad,
-            roundness: masks.roundness,
-            opening: masks.opening,
-            iris_softness: masks.iris_softness,
-            rho_fade_width: masks.rho_fade_width,
-            padding: 0.0,
-        };
+        let uniform = ShadingUniform::new(fine, interpolation, masks);
         let storage = |label: &str, bytes: &[u8], extra: wgpu::BufferUsages| {
             let padded: Cow<[u8]> = if bytes.is_empty() {
                 Cow::Owned(vec![0u8; 16])
