@@ -1,9 +1,11 @@
 //! Tracing many rays through one path at once, in parallel with rayon. Results come back in
-//! input order whatever the thread count.
+//! input order whatever the thread count. The `_packets` functions use the packet tracer
+//! (SIMD lanes, the scalar tracer's results bit for bit); the others trace ray by ray.
 
 use rayon::prelude::*;
 
 use crate::collimated_beam::beam_ray;
+use crate::packet::{trace_packets_with, PacketLanes};
 use crate::ray_trace_result::RayTrace;
 use crate::sequential_trace::{PreparedPath, Ray};
 
@@ -72,6 +74,43 @@ pub fn trace_beam_grid(
         .map(|index| {
             let [x, y] = grid.position_mm(index % n, index / n);
             path.trace(beam_ray(theta_rad, entrance_z_mm, x, y))
+        })
+        .collect()
+}
+
+/// Rays per parallel task of the packet tracer: a few of its batches.
+const PACKET_TASK_RAYS: usize = 1024;
+
+/// Traces `rays` along `path` with the packet tracer on `lanes`, in parallel, results in
+/// input order (equal to [`trace_rays`]).
+pub fn trace_rays_packets(path: &PreparedPath, rays: &[Ray], lanes: PacketLanes) -> Vec<RayTrace> {
+    rays.par_chunks(PACKET_TASK_RAYS)
+        .flat_map_iter(|chunk| trace_packets_with(path, chunk, lanes))
+        .collect()
+}
+
+/// [`trace_beam_grid`] with the packet tracer on `lanes` (the same results, in the same
+/// order).
+pub fn trace_beam_grid_packets(
+    path: &PreparedPath,
+    theta_rad: f64,
+    entrance_z_mm: f64,
+    grid: &EntranceGrid,
+    lanes: PacketLanes,
+) -> Vec<RayTrace> {
+    let n = grid.samples_per_side;
+    let indices: Vec<usize> = (0..grid.len()).collect();
+    indices
+        .par_chunks(PACKET_TASK_RAYS)
+        .flat_map_iter(|chunk| {
+            let rays: Vec<Ray> = chunk
+                .iter()
+                .map(|&index| {
+                    let [x, y] = grid.position_mm(index % n, index / n);
+                    beam_ray(theta_rad, entrance_z_mm, x, y)
+                })
+                .collect();
+            trace_packets_with(path, &rays, lanes)
         })
         .collect()
 }

@@ -14,6 +14,7 @@ pub mod ghost_enumeration;
 pub mod ghost_intensity;
 pub mod medium;
 pub mod optical_system;
+pub mod packet;
 pub mod paraxial;
 pub mod ray_path;
 pub mod ray_trace_result;
@@ -21,9 +22,12 @@ pub mod sequential_trace;
 pub mod surface_intersection;
 pub mod vector3;
 
-pub use batch_trace::{trace_beam_grid, trace_rays, EntranceGrid};
+pub use batch_trace::{
+    trace_beam_grid, trace_beam_grid_packets, trace_rays, trace_rays_packets, EntranceGrid,
+};
 pub use ghost_enumeration::{enumerate_ghosts, Ghost, GhostRule};
 pub use optical_system::{Interface, OpticalSystem, SystemError};
+pub use packet::{trace_packets, trace_packets_with, PacketLanes};
 pub use paraxial::{paraxial_properties, ParaxialProperties};
 pub use ray_path::RayPath;
 pub use ray_trace_result::{RayOutputs, RayStatus, RayTrace};

@@ -24,34 +24,34 @@ pub struct Ray {
 
 /// One path event with everything the tracer needs resolved at one wavelength.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct PreparedEvent {
-    interface: usize,
-    vertex_z_mm: f64,
-    radius_mm: f64,
-    semi_aperture_mm: f64,
-    inverse_semi_aperture_squared: f64,
-    is_stop: bool,
-    interaction: Interaction,
+pub(crate) struct PreparedEvent {
+    pub(crate) interface: usize,
+    pub(crate) vertex_z_mm: f64,
+    pub(crate) radius_mm: f64,
+    pub(crate) semi_aperture_mm: f64,
+    pub(crate) inverse_semi_aperture_squared: f64,
+    pub(crate) is_stop: bool,
+    pub(crate) interaction: Interaction,
     /// Index of the medium the ray arrives in.
-    n_incident: f64,
+    pub(crate) n_incident: f64,
     /// Index on the other side of the interface.
-    n_other: f64,
-    film: Option<ThinFilm>,
+    pub(crate) n_other: f64,
+    pub(crate) film: Option<ThinFilm>,
     /// 4π n_c d / λ of the film at this wavelength (0 without a film).
-    film_phase_scale: f64,
+    pub(crate) film_phase_scale: f64,
     /// True when the interface changes nothing (same index both sides, no film): only the
     /// intersection and the aperture test are needed.
-    is_transparent: bool,
+    pub(crate) is_transparent: bool,
 }
 
 /// A path through a system, resolved at one wavelength, ready to trace many rays.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PreparedPath {
-    events: Vec<PreparedEvent>,
-    end: PathEnd,
-    end_plane_z_mm: f64,
-    end_index: usize,
-    wavelength_nm: f64,
+    pub(crate) events: Vec<PreparedEvent>,
+    pub(crate) end: PathEnd,
+    pub(crate) end_plane_z_mm: f64,
+    pub(crate) end_index: usize,
+    pub(crate) wavelength_nm: f64,
 }
 
 impl PreparedPath {
@@ -233,7 +233,7 @@ impl PreparedPath {
 
 /// Fresnel reflectance of an event at incidence cosine `cos_incidence`, using the
 /// precomputed film phase on the common propagating-film path.
-fn reflectance_of(event: &PreparedEvent, cos_incidence: f64, wavelength_nm: f64) -> f64 {
+pub(crate) fn reflectance_of(event: &PreparedEvent, cos_incidence: f64, wavelength_nm: f64) -> f64 {
     match &event.film {
         None if event.n_incident == event.n_other => 0.0,
         Some(film) => {
