@@ -104,6 +104,9 @@ pub enum BenchCommand {
         /// Rays per measurement.
         #[arg(long, default_value_t = 200_000)]
         rays: usize,
+        /// Also trace the same rays with another tracer, in the same run.
+        #[arg(long, value_enum)]
+        against: Option<commands::bench_trace::OtherTracer>,
     },
     /// Whole-lens fit time, table size per ghost and median sensor RMSE.
     Fit(commands::bench_fit::BenchFitArguments),
@@ -155,7 +158,11 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::Bench { command, all } => match command {
             None => commands::bench_all::run(&all),
             Some(BenchCommand::All(arguments)) => commands::bench_all::run(&arguments),
-            Some(BenchCommand::Trace { lens, rays }) => commands::bench_trace::run(&lens, rays),
+            Some(BenchCommand::Trace {
+                lens,
+                rays,
+                against,
+            }) => commands::bench_trace::run(&lens, rays, against),
             Some(BenchCommand::Render { tables, frames }) => {
                 commands::bench_render::run(&tables, frames)
             }

@@ -8,5 +8,6 @@ pub mod fitting;
 pub mod lens_argument;
 pub mod output_guard;
 pub mod solver;
+pub mod tracer_benchmark;
 pub mod training;
 pub mod validation;

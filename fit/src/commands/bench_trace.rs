@@ -1,44 +1,39 @@
-//! `flarefit bench trace [LENS]`: rays per second of the exact tracer for the plain path and
-//! the longest ghost path, on one thread and on all cores, measured side by side.
+//! `flarefit bench trace [LENS] [--against optiland]`: rays per second of the exact tracer
+//! for the plain path and the longest ghost path, ray by ray (scalar) against the packet
+//! tracer (SIMD lanes), on one thread and on all cores, measured side by side; with
+//! `--against optiland`, optiland on the same rays and path in the same run, with the two
+//! tracers' sensor positions checked against each other.
 
-use std::time::Instant;
-
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
+use clap::ValueEnum;
 use flarefit_lenses::{
-    enumerate_ghosts, trace_beam_grid, EntranceGrid, GhostRule, PreparedPath, RayPath,
+    enumerate_ghosts, EntranceGrid, GhostRule, PacketLanes, PreparedPath, RayPath,
 };
 
 use crate::lens_argument::resolve_lens_argument;
+use crate::tracer_benchmark::optiland_comparison::{
+    compare_with_optiland, optiland_available, INSTALL_HINT, SENSOR_TOLERANCE_UM,
+};
+use crate::tracer_benchmark::tracer_throughput::{rays_per_second, BeamGrids, TracerKind};
 
-/// Rays per second of tracing `rays` rays of an on-axis and a 10° beam through `path`.
-fn measure(
-    path: &PreparedPath,
-    half_width: f64,
-    entrance_z: f64,
-    rays: usize,
-    threads: usize,
-) -> Result<(f64, usize)> {
-    let side = (rays as f64).sqrt().ceil() as usize;
-    let grid = EntranceGrid::centred(half_width, side);
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .context("thread pool")?;
-    let start = Instant::now();
-    let valid = pool.install(|| {
-        let mut valid = 0;
-        for theta in [0.0f64, 10.0f64.to_radians()] {
-            let traces = trace_beam_grid(path, theta, entrance_z, &grid);
-            valid += traces.iter().filter(|t| t.outputs.is_some()).count();
-        }
-        valid
-    });
-    let seconds = start.elapsed().as_secs_f64();
-    Ok((2.0 * grid.len() as f64 / seconds, valid))
+/// Another tracer to compare with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum OtherTracer {
+    /// optiland (Python, numpy), through `scripts/optiland_trace.py`.
+    Optiland,
 }
 
+/// The wavelength every measurement traces at, nm.
+const WAVELENGTH_NM: f64 = 550.0;
+
+/// Timed runs per figure; the best is reported.
+const REPEATS: usize = 3;
+
+/// Every this many rays of a beam is a sample of the optiland position check.
+const SAMPLE_STEP: usize = 37;
+
 /// Runs the benchmark and prints the figures.
-pub fn run(lens: &str, rays: usize) -> Result<()> {
+pub fn run(lens: &str, rays: usize, against: Option<OtherTracer>) -> Result<()> {
     let resolved = resolve_lens_argument(lens)?;
     let system = &resolved.system;
     let count = system.interface_count();
@@ -47,20 +42,47 @@ pub fn run(lens: &str, rays: usize) -> Result<()> {
         .max_by_key(|g| (g.a - g.b, g.a))
         .context("the lens has no ghosts")?;
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let half_width = system.interfaces[0].semi_aperture_mm;
-    let entrance_z = system.entrance_plane_z_mm();
+    let thetas_rad = vec![0.0, 10f64.to_radians()];
+    let side = ((rays as f64 / thetas_rad.len() as f64).sqrt().ceil() as usize).max(2);
+    let beams = BeamGrids {
+        grid: EntranceGrid::centred(system.interfaces[0].semi_aperture_mm, side),
+        entrance_z_mm: system.entrance_plane_z_mm(),
+        thetas_rad,
+    };
+    let with_optiland = match against {
+        Some(OtherTracer::Optiland) if optiland_available() => true,
+        Some(OtherTracer::Optiland) => {
+            println!("{INSTALL_HINT}; measuring flarefit alone");
+            false
+        }
+        None => false,
+    };
+    let lanes = PacketLanes::detected();
     println!(
-        "exact tracer on {} ({count} interfaces), {rays} rays per measurement, f64",
-        system.name
+        "exact tracer on {} ({count} interfaces), {} rays per measurement ({side}² grid, 0° and \
+         10° beams, {WAVELENGTH_NM} nm), f64, best of {REPEATS}; packet lanes: {}",
+        system.name,
+        beams.ray_count(),
+        lanes.name()
     );
     println!(
-        "{:<28} {:>8} {:>16} {:>16} {:>8}",
+        "{:<24} {:>6} {:<18} {:>14} {:>14} {:>9} {:>11} {:>11}",
         "path",
         "events",
-        "1 thread rays/s",
-        format!("{cores} threads rays/s"),
-        "speedup"
+        "tracer",
+        "1 thread /s",
+        format!("{cores} threads /s"),
+        "threads",
+        "vs scalar1",
+        "vs scalarN"
     );
+    let mut kinds = vec![
+        TracerKind::Scalar,
+        TracerKind::Packets(PacketLanes::Portable),
+    ];
+    if lanes != PacketLanes::Portable {
+        kinds.push(TracerKind::Packets(lanes));
+    }
     let plain = RayPath::plain(count);
     let ghost = RayPath::ghost(count, longest);
     for (label, path) in [
@@ -70,18 +92,70 @@ pub fn run(lens: &str, rays: usize) -> Result<()> {
             ghost,
         ),
     ] {
-        let prepared = PreparedPath::new(system, &path, 550.0);
+        let prepared = PreparedPath::new(system, &path, WAVELENGTH_NM);
         // Warm up caches and the pool once before timing.
-        measure(&prepared, half_width, entrance_z, rays / 10 + 1, 1)?;
-        let (single, _) = measure(&prepared, half_width, entrance_z, rays, 1)?;
-        let (all, valid) = measure(&prepared, half_width, entrance_z, rays, cores)?;
-        println!(
-            "{label:<28} {:>8} {:>16.0} {:>16.0} {:>7.2}x   ({valid} rays with outputs)",
-            path.events.len(),
-            single,
-            all,
-            all / single
-        );
+        rays_per_second(&prepared, &beams, TracerKind::Scalar, cores, 1)?;
+        let mut scalar = (0.0, 0.0);
+        let mut fastest = (0.0f64, 0.0f64);
+        for kind in &kinds {
+            let single = rays_per_second(&prepared, &beams, *kind, 1, REPEATS)?;
+            let all = rays_per_second(&prepared, &beams, *kind, cores, REPEATS)?;
+            if *kind == TracerKind::Scalar {
+                scalar = (single, all);
+            }
+            fastest = (fastest.0.max(single), fastest.1.max(all));
+            println!(
+                "{label:<24} {:>6} {:<18} {:>14.0} {:>14.0} {:>8.2}x {:>10.2}x {:>10.2}x",
+                path.events.len(),
+                kind.label(),
+                single,
+                all,
+                all / single,
+                single / scalar.0,
+                all / scalar.1
+            );
+        }
+        if with_optiland {
+            let ours = beams.trace(&prepared, TracerKind::Scalar);
+            let comparison = compare_with_optiland(
+                system,
+                &path,
+                WAVELENGTH_NM,
+                &beams,
+                &ours,
+                SAMPLE_STEP,
+                REPEATS,
+            )?;
+            println!(
+                "{label:<24} {:>6} {:<18} {:>14.0} {:>14} {:>9} {:>10.1}x {:>10.1}x   \
+                 (flarefit's fastest / optiland)",
+                path.events.len(),
+                "optiland",
+                comparison.rays_per_second,
+                "",
+                "",
+                fastest.0 / comparison.rays_per_second,
+                fastest.1 / comparison.rays_per_second,
+            );
+            println!(
+                "{label:<24} sensor positions, flarefit against optiland: max {:.2e} µm over {} \
+                 sample rays ({} delivered by only one of them), tolerance {SENSOR_TOLERANCE_UM} µm",
+                comparison.max_difference_um,
+                comparison.compared_rays,
+                comparison.disagreeing_deliveries
+            );
+            if comparison.compared_rays == 0
+                || comparison.max_difference_um > SENSOR_TOLERANCE_UM
+                || !comparison.max_difference_um.is_finite()
+            {
+                bail!(
+                    "{label}: flarefit and optiland disagree: max sensor difference {} µm over {} \
+                     rays (tolerance {SENSOR_TOLERANCE_UM} µm)",
+                    comparison.max_difference_um,
+                    comparison.compared_rays
+                );
+            }
+        }
     }
     Ok(())
 }

@@ -238,23 +238,42 @@ fn intersect_sphere<L: Lanes>(
     let swap = q.gt(other);
     let near = L::select(swap, other, q);
     let far = L::select(swap, q, other);
-    let tolerance = L::splat(-BACKWARD_TOLERANCE_MM);
     let one = L::splat(1.0);
-    let on_cap = |t: L| {
-        let accepted = L::and(t.ge(tolerance), t.is_finite());
-        let point = [px + dx * t, py + dy * t, local_z + dz * t];
-        (L::and(accepted, (point[2] / r).lt(one)), point)
-    };
-    let (near_ok, near_point) = on_cap(near);
-    let (far_ok, far_point) = on_cap(far);
+    let local = [px, py, local_z];
+    let direction = [dx, dy, dz];
+    let (near_ok, near_point) = on_vertex_cap(local, direction, near, r);
+    let (far_ok, far_point) = on_vertex_cap(local, direction, far, r);
     let hit = L::and(real, L::or(near_ok, far_ok));
-    let [x, y, z] = [0, 1, 2].map(|i| L::select(near_ok, near_point[i], far_point[i]));
+    let x = L::select(near_ok, near_point[0], far_point[0]);
+    let y = L::select(near_ok, near_point[1], far_point[1]);
+    let z = L::select(near_ok, near_point[2], far_point[2]);
     let inverse_r = L::splat(1.0 / radius_mm);
     (
         hit,
         [x, y, z + vertex_z],
         [x * inverse_r, y * inverse_r, z * inverse_r - one],
     )
+}
+
+/// Whether the candidate distance `t` is accepted and meets the vertex cap of the sphere of
+/// radius `r` (local frame: vertex at the origin), and the local point there.
+#[inline(always)]
+fn on_vertex_cap<L: Lanes>(local: [L; 3], direction: [L; 3], t: L, r: L) -> (L::Mask, [L; 3]) {
+    let accepted = L::and(t.ge(L::splat(-BACKWARD_TOLERANCE_MM)), t.is_finite());
+    let point = [
+        local[0] + direction[0] * t,
+        local[1] + direction[1] * t,
+        local[2] + direction[2] * t,
+    ];
+    (L::and(accepted, (point[2] / r).lt(L::splat(1.0))), point)
+}
+
+/// The Airy sum |r|² of one polarization from its amplitude coefficients r₀₁, r₁₂ and cos δ
+/// (as `fresnel::coated_reflectance_propagating` sums it).
+#[inline(always)]
+fn airy_reflectance<L: Lanes>(r01: L, r12: L, cos_delta: L) -> L {
+    let cross = L::splat(2.0) * r01 * r12 * cos_delta;
+    (r01 * r01 + r12 * r12 + cross) / (L::splat(1.0) + r01 * r01 * r12 * r12 + cross)
 }
 
 /// Fresnel reflectance of `event` at incidence cosines `cos` (the scalar tracer's
@@ -294,17 +313,14 @@ fn reflectance_lanes<L: Lanes>(
             let cos_c = lane_max(one - s_c * s_c, zero).sqrt();
             let cos_2 = lane_max(one - s_2 * s_2, zero).sqrt();
             let cos_delta = (L::splat(event.film_phase_scale) * cos_c).map(f64::cos);
-            let two = L::splat(2.0);
-            let airy = |r01: L, r12: L| {
-                let cross = two * r01 * r12 * cos_delta;
-                (r01 * r01 + r12 * r12 + cross) / (one + r01 * r01 * r12 * r12 + cross)
-            };
             let r01_s = (n1 * cos_0 - n_c * cos_c) / (n1 * cos_0 + n_c * cos_c);
             let r12_s = (n_c * cos_c - n2 * cos_2) / (n_c * cos_c + n2 * cos_2);
             let r01_p = (n_c * cos_0 - n1 * cos_c) / (n_c * cos_0 + n1 * cos_c);
             let r12_p = (n2 * cos_c - n_c * cos_2) / (n2 * cos_c + n_c * cos_2);
             let r = lane_clamp(
-                L::splat(0.5) * (airy(r01_s, r12_s) + airy(r01_p, r12_p)),
+                L::splat(0.5)
+                    * (airy_reflectance(r01_s, r12_s, cos_delta)
+                        + airy_reflectance(r01_p, r12_p, cos_delta)),
                 0.0,
                 1.0,
             );
