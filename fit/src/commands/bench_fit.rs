@@ -6,8 +6,9 @@ use clap::Args;
 use flarefit_schemas::coefficient_table::GhostTable;
 
 use super::fit_command::FitOptions;
-use crate::fitting::fit_lens;
+use crate::fitting::fit_lens_with_tracer;
 use crate::lens_argument::resolve_lens_argument;
+use crate::training::TrainingTracer;
 
 /// The lenses of the issue's benchmark.
 pub const BENCH_FIT_LENSES: [&str; 4] = [
@@ -25,6 +26,10 @@ pub struct BenchFitArguments {
     /// Config and overrides (default preset: reference).
     #[command(flatten)]
     pub options: FitOptions,
+    /// Also fit each lens tracing ray by ray with the scalar tracer first (the baseline, in
+    /// the same run), and check that both tables are the same bytes.
+    #[arg(long)]
+    pub scalar_baseline: bool,
 }
 
 /// Fits each lens and prints one row per lens.
@@ -51,38 +56,75 @@ pub fn run(arguments: &BenchFitArguments) -> Result<()> {
         "px@1920",
         "90%-energy px@1920"
     );
+    let mut tracers = vec![TrainingTracer::fastest()];
+    if arguments.scalar_baseline {
+        tracers.insert(0, TrainingTracer::Scalar);
+    }
     for lens in &lenses {
         let resolved = resolve_lens_argument(lens)?;
-        let progress = arguments.options.progress(&resolved.system.name);
-        let (table, report) = fit_lens(
-            &resolved.file,
-            resolved.position.as_deref(),
-            &resolved.system,
-            &config,
-            None,
-            &progress,
-        )?;
-        let bytes = table.to_bytes()?.len();
-        let ghosts = table.ghosts.len().max(1);
-        let median = report.median_sensor_rmse_mm();
-        let bright = brightest_ghosts_carrying(&table.ghosts, ENERGY_SHARE);
-        let bright_worst_median_mm = report
-            .ghosts
-            .iter()
-            .filter(|(interfaces, _)| bright.contains(interfaces))
-            .map(|(_, ghost)| ghost.median_sensor_rmse_mm)
-            .fold(0.0, f64::max);
-        println!(
-            "{:<24} {:>7} {:>10.1} {:>11.2} {:>12.1} {:>16.3e} {:>9.3} {:>18.3}",
-            resolved.system.name,
-            table.ghosts.len(),
-            report.seconds,
-            report.seconds / ghosts as f64,
-            bytes as f64 / ghosts as f64 / 1000.0,
-            median,
-            median / (resolved.system.sensor_size_mm[0] / 1920.0),
-            bright_worst_median_mm / (resolved.system.sensor_size_mm[0] / 1920.0)
-        );
+        let mut baseline: Option<(Vec<u8>, f64)> = None;
+        for &tracer in &tracers {
+            let progress = arguments.options.progress(&resolved.system.name);
+            let (table, report) = fit_lens_with_tracer(
+                &resolved.file,
+                resolved.position.as_deref(),
+                &resolved.system,
+                &config,
+                None,
+                &progress,
+                tracer,
+            )?;
+            let encode_start = std::time::Instant::now();
+            let encoded = table.to_bytes()?;
+            let mut phases = report.phases;
+            phases.write_s = encode_start.elapsed().as_secs_f64();
+            let bytes = encoded.len();
+            let ghosts = table.ghosts.len().max(1);
+            let median = report.median_sensor_rmse_mm();
+            let bright = brightest_ghosts_carrying(&table.ghosts, ENERGY_SHARE);
+            let bright_worst_median_mm = report
+                .ghosts
+                .iter()
+                .filter(|(interfaces, _)| bright.contains(interfaces))
+                .map(|(_, ghost)| ghost.median_sensor_rmse_mm)
+                .fold(0.0, f64::max);
+            let label = match tracer {
+                TrainingTracer::Scalar => format!("{} (scalar)", resolved.system.name),
+                TrainingTracer::Packets(lanes) => {
+                    format!("{} ({})", resolved.system.name, lanes.name())
+                }
+            };
+            println!(
+                "{:<24} {:>7} {:>10.1} {:>11.2} {:>12.1} {:>16.3e} {:>9.3} {:>18.3}",
+                label,
+                table.ghosts.len(),
+                report.seconds,
+                report.seconds / ghosts as f64,
+                bytes as f64 / ghosts as f64 / 1000.0,
+                median,
+                median / (resolved.system.sensor_size_mm[0] / 1920.0),
+                bright_worst_median_mm / (resolved.system.sensor_size_mm[0] / 1920.0)
+            );
+            println!(
+                "  phases: {} (write = encode only)",
+                phases.summary(threads)
+            );
+            match &baseline {
+                Some((baseline_bytes, baseline_seconds)) => {
+                    if *baseline_bytes != encoded {
+                        anyhow::bail!(
+                            "{}: the packet tracer's table differs from the scalar tracer's",
+                            resolved.system.name
+                        );
+                    }
+                    println!(
+                        "  same table bytes as the scalar baseline; fit {:.2}x faster",
+                        baseline_seconds / report.seconds
+                    );
+                }
+                None => baseline = Some((encoded, report.seconds)),
+            }
+        }
     }
     println!(
         "90%-energy px: the worst per-ghost median sensor RMSE among the brightest ghosts that \

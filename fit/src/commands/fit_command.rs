@@ -231,7 +231,10 @@ pub fn fit_and_write(
         dataset,
         &progress,
     )?;
+    let write_start = std::time::Instant::now();
     table.save_with_sidecar(out)?;
+    let mut report = report;
+    report.phases.write_s = write_start.elapsed().as_secs_f64();
     Ok(report)
 }
 
@@ -273,6 +276,10 @@ pub fn print_report(
         worst / pixel_mm
     );
     println!("  flagged zones: {flagged}");
+    println!(
+        "  phases: {}",
+        report.phases.summary(rayon::current_num_threads())
+    );
     println!(
         "  wrote {} ({} bytes, {:.1} KB per ghost) and its .json summary",
         out.display(),

@@ -45,6 +45,10 @@ pub struct GhostFitReport {
     pub worst_sensor_rmse_mm: f64,
     /// Zones flagged for any reason.
     pub flagged_zones: usize,
+    /// Wall time of choosing the monomials (tracing the selection blocks included), s.
+    pub selection_seconds: f64,
+    /// Wall time of fitting every zone after the selection (tracing included), s.
+    pub zone_seconds: f64,
 }
 
 /// The solver settings of each output: the search config with that output's stop error
@@ -196,7 +200,10 @@ pub fn fit_ghost(
     on_zone: &(dyn Fn() + Sync),
 ) -> Result<(GhostTableParts, GhostFitReport)> {
     let ghost_key = ((interfaces[0] as u64) << 16) | interfaces[1] as u64;
+    let selection_start = std::time::Instant::now();
     let (sets, solver) = choose_monomials(source, ghost_key, config)?;
+    let selection_seconds = selection_start.elapsed().as_secs_f64();
+    let zones_start = std::time::Instant::now();
     let zone_count = source.zone_count();
     let mut fits = (0..zone_count)
         .into_par_iter()
@@ -350,6 +357,8 @@ pub fn fit_ghost(
         median_sensor_rmse_mm: median,
         worst_sensor_rmse_mm: worst,
         flagged_zones,
+        selection_seconds,
+        zone_seconds: zones_start.elapsed().as_secs_f64(),
     };
     Ok((parts, report))
 }

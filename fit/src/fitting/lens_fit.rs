@@ -16,8 +16,9 @@ use flarefit_schemas::lens::{lens_file_to_toml, LensFile};
 use indicatif::ProgressBar;
 
 use super::block_source::BlockSource;
+use super::fit_phases::FitPhases;
 use super::ghost_fit::{fit_ghost, GhostFitReport};
-use crate::training::GhostTracer;
+use crate::training::{GhostTracer, TrainingTracer};
 
 /// Progress bars of a lens fit (hidden ones when quiet).
 pub struct FitProgress {
@@ -44,6 +45,8 @@ pub struct LensFitReport {
     pub ghosts: Vec<([u16; 2], GhostFitReport)>,
     /// Wall time, seconds.
     pub seconds: f64,
+    /// Where the time went.
+    pub phases: FitPhases,
 }
 
 impl LensFitReport {
@@ -127,7 +130,30 @@ pub fn fit_lens(
     dataset_dir: Option<&Path>,
     progress: &FitProgress,
 ) -> Result<(CoefficientTable, LensFitReport)> {
+    fit_lens_with_tracer(
+        lens,
+        position,
+        system,
+        config,
+        dataset_dir,
+        progress,
+        TrainingTracer::fastest(),
+    )
+}
+
+/// [`fit_lens`] tracing the training grids with `tracer` (the table is the same with any:
+/// `flarefit bench fit` times the scalar reference beside the packet tracer).
+pub fn fit_lens_with_tracer(
+    lens: &LensFile,
+    position: Option<&str>,
+    system: &OpticalSystem,
+    config: &FitConfig,
+    dataset_dir: Option<&Path>,
+    progress: &FitProgress,
+    tracer: TrainingTracer,
+) -> Result<(CoefficientTable, LensFitReport)> {
     let start = Instant::now();
+    let mut phases = FitPhases::default();
     let header = table_header(lens, position, system, config);
     let rule = if config.all_pairs {
         GhostRule::AllPairs
@@ -151,21 +177,28 @@ pub fn fit_lens(
         progress.zones.reset();
         progress.zones.set_length(zone_angles.len() as u64);
         let stored;
+        let probe_start = Instant::now();
         let source = match (&manifest, dataset_dir) {
             (Some(manifest), Some(dir)) => {
                 stored = manifest.load_ghost(dir, interfaces)?;
                 BlockSource::Stored(&stored)
             }
             _ => BlockSource::traced(
-                GhostTracer::new(system, ghost, &config.wavelengths_nm),
+                GhostTracer::with_tracer(system, ghost, &config.wavelengths_nm, tracer),
                 &zone_angles,
                 config.grid,
                 config.probe_grid,
             ),
         };
+        phases.probe_s += probe_start.elapsed().as_secs_f64();
         let tick = || progress.zones.inc(1);
         let (parts, report) = fit_ghost(&source, interfaces, config, &tick)
             .with_context(|| format!("{} ghost ({},{})", system.name, ghost.a, ghost.b))?;
+        phases.selection_s += report.selection_seconds;
+        phases.zone_solves_s += report.zone_seconds;
+        if let BlockSource::Traced { tracer, .. } = &source {
+            phases.grid_trace_thread_s += tracer.trace_clock.seconds();
+        }
         let table = GhostTable::from_parts(parts, &header)
             .map_err(|p| anyhow::anyhow!("ghost ({},{}): {p}", ghost.a, ghost.b))?;
         tables.push(table);
@@ -184,6 +217,7 @@ pub fn fit_lens(
         LensFitReport {
             ghosts: reports,
             seconds: start.elapsed().as_secs_f64(),
+            phases,
         },
     ))
 }

@@ -5,10 +5,12 @@
 
 pub mod block_source;
 pub mod deterministic_subsample;
+pub mod fit_phases;
 pub mod ghost_fit;
 pub mod lens_fit;
 pub mod output_systems;
 pub mod zone_fit;
 
+pub use fit_phases::FitPhases;
 pub use ghost_fit::{fit_ghost, GhostFitReport};
-pub use lens_fit::{fit_lens, FitProgress, LensFitReport};
+pub use lens_fit::{fit_lens, fit_lens_with_tracer, FitProgress, LensFitReport};

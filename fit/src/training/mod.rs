@@ -3,12 +3,14 @@
 //! and weight. Generated ghost by ghost (and zone by zone) so that memory never grows with
 //! the number of ghosts.
 
+pub mod probe_grid;
 pub mod sample_classification;
 pub mod sample_weights;
 pub mod sampling_domain_probe;
+pub mod trace_clock;
 pub mod zone_block;
 
 pub use sample_classification::classify_trace;
 pub use sample_weights::block_weights;
 pub use sampling_domain_probe::probe_sampling_domain;
-pub use zone_block::{trace_zone_block, GhostTracer};
+pub use zone_block::{trace_zone_block, GhostTracer, TrainingTracer};

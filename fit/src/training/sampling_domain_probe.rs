@@ -20,6 +20,7 @@ use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::PreparedPath;
 use flarefit_schemas::coefficient_table::SamplingDomain;
 
+use super::probe_grid::valid_probe_cells;
 use super::sample_classification::{classify_trace, is_valid_class};
 
 /// Bisection steps per refined edge: the edge is known to a probe step / 2¹⁴.
@@ -185,13 +186,15 @@ pub fn probe_sampling_domain(
         entrance_z_mm,
         sensor_half_mm,
     };
-    let mut valid_cells = vec![false; n * n];
-    for row in 0..n {
-        for column in 0..n {
-            valid_cells[row * n + column] =
-                beam.valid_on(middle, coordinate(column), y_coordinate(row));
-        }
-    }
+    let valid_cells = valid_probe_cells(
+        middle,
+        theta_rad,
+        entrance_z_mm,
+        sensor_half_mm,
+        n,
+        coordinate,
+        y_coordinate,
+    );
     let valid = valid_cells.iter().filter(|&&v| v).count();
     if valid == 0 {
         return ProbedDomain {

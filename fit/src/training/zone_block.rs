@@ -2,11 +2,39 @@
 //! zone's sampling domain, each with its normalized inputs, exact outputs and class.
 
 use flarefit_lenses::collimated_beam::beam_ray;
-use flarefit_lenses::{Ghost, OpticalSystem, PreparedPath, RayPath};
+use flarefit_lenses::{
+    trace_packets_with, Ghost, OpticalSystem, PacketLanes, PreparedPath, Ray, RayPath, RayTrace,
+};
 use flarefit_schemas::coefficient_table::SamplingDomain;
 use flarefit_schemas::dataset::{DatasetBlock, DatasetSample};
 
 use super::sample_classification::classify_trace;
+use super::trace_clock::TraceClock;
+
+/// How training grids are traced. Both give the same rays bit for bit (the packet tracer is
+/// tested against the scalar one), so the table's bytes do not depend on the choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TrainingTracer {
+    /// Ray by ray with the scalar tracer (the reference).
+    Scalar,
+    /// The packet tracer on the given lanes.
+    Packets(PacketLanes),
+}
+
+impl TrainingTracer {
+    /// The packet tracer on the widest lanes this CPU has.
+    pub fn fastest() -> TrainingTracer {
+        TrainingTracer::Packets(PacketLanes::detected())
+    }
+
+    /// Traces `rays` along `path` on this thread.
+    pub fn trace(self, path: &PreparedPath, rays: &[Ray]) -> Vec<RayTrace> {
+        match self {
+            TrainingTracer::Scalar => rays.iter().map(|ray| path.trace(*ray)).collect(),
+            TrainingTracer::Packets(lanes) => trace_packets_with(path, rays, lanes),
+        }
+    }
+}
 
 /// Everything needed to trace one ghost at every configured wavelength.
 pub struct GhostTracer {
@@ -24,11 +52,25 @@ pub struct GhostTracer {
     pub front_surface_depth_mm: f64,
     /// Half width and half height of the sensor, mm.
     pub sensor_half_mm: [f64; 2],
+    /// How the training grids are traced.
+    pub tracer: TrainingTracer,
+    /// Thread-seconds spent tracing training grids so far.
+    pub trace_clock: TraceClock,
 }
 
 impl GhostTracer {
-    /// Prepares `ghost` of `system` at `wavelengths_nm`.
+    /// Prepares `ghost` of `system` at `wavelengths_nm`, tracing with the fastest tracer.
     pub fn new(system: &OpticalSystem, ghost: Ghost, wavelengths_nm: &[f64]) -> GhostTracer {
+        Self::with_tracer(system, ghost, wavelengths_nm, TrainingTracer::fastest())
+    }
+
+    /// Prepares `ghost` of `system` at `wavelengths_nm`, tracing with `tracer`.
+    pub fn with_tracer(
+        system: &OpticalSystem,
+        ghost: Ghost,
+        wavelengths_nm: &[f64],
+        tracer: TrainingTracer,
+    ) -> GhostTracer {
         let path = RayPath::ghost(system.interface_count(), ghost);
         GhostTracer {
             ghost,
@@ -45,6 +87,8 @@ impl GhostTracer {
                 0.5 * system.sensor_size_mm[0],
                 0.5 * system.sensor_size_mm[1],
             ],
+            tracer,
+            trace_clock: TraceClock::default(),
         }
     }
 }
@@ -84,20 +128,23 @@ pub fn trace_zone_block(
 ) -> DatasetBlock {
     let symmetric = domain.x_min_mm == -domain.x_max_mm;
     let traced_columns = if symmetric { n.div_ceil(2) } else { n };
+    let entrances: Vec<[f64; 2]> = (0..n)
+        .flat_map(|row| (0..traced_columns).map(move |column| (column, row)))
+        .map(|(column, row)| grid_position_mm(&domain, n, column, row))
+        .collect();
+    let rays: Vec<Ray> = entrances
+        .iter()
+        .map(|&[x, y]| beam_ray(theta_rad, tracer.entrance_z_mm, x, y))
+        .collect();
+    let path = &tracer.paths[wavelength];
+    let traces = tracer.trace_clock.time(|| tracer.tracer.trace(path, &rays));
+    let traced: Vec<DatasetSample> = entrances
+        .iter()
+        .zip(&traces)
+        .map(|(&entrance_mm, trace)| sample_of_trace(tracer, &domain, entrance_mm, trace))
+        .collect();
     let mut samples = Vec::with_capacity(n * n);
-    let mut traced_row = Vec::with_capacity(traced_columns);
-    for row in 0..n {
-        traced_row.clear();
-        for column in 0..traced_columns {
-            let entrance_mm = grid_position_mm(&domain, n, column, row);
-            traced_row.push(traced_sample(
-                tracer,
-                theta_rad,
-                wavelength,
-                &domain,
-                entrance_mm,
-            ));
-        }
+    for traced_row in traced.chunks(traced_columns) {
         for column in 0..n {
             if column < traced_columns {
                 samples.push(traced_row[column]);
@@ -130,7 +177,17 @@ pub fn traced_sample(
         entrance_mm[0],
         entrance_mm[1],
     ));
-    let class = classify_trace(&trace, tracer.sensor_half_mm);
+    sample_of_trace(tracer, domain, entrance_mm, &trace)
+}
+
+/// The training sample of the ray that entered at `entrance_mm` and gave `trace`.
+fn sample_of_trace(
+    tracer: &GhostTracer,
+    domain: &SamplingDomain,
+    entrance_mm: [f64; 2],
+    trace: &RayTrace,
+) -> DatasetSample {
+    let class = classify_trace(trace, tracer.sensor_half_mm);
     let outputs = match trace.outputs {
         Some(o) if class.has_outputs() => [
             o.stop_normalized[0],
@@ -198,5 +255,48 @@ mod tests {
         assert!(compared > n * n / 4, "only {compared} samples with outputs");
         let expected_x = grid_position_mm(&domain, n, n - 1, 0)[0];
         assert!((block.samples[n - 1].entrance_mm[0] - expected_x).abs() < 1e-12);
+    }
+
+    /// The packet tracer and the scalar tracer give the same block, bit for bit.
+    #[test]
+    fn packet_and_scalar_tracers_give_the_same_block() {
+        let file = load_library_lens("heliar-tronnier").unwrap();
+        let system = OpticalSystem::from_lens_file(&file, None).unwrap();
+        let ghost = Ghost { a: 4, b: 0 };
+        let domain = SamplingDomain {
+            x_min_mm: -15.0,
+            x_max_mm: 15.0,
+            y_min_mm: -18.0,
+            y_max_mm: 14.0,
+        };
+        let theta = 20f64.to_radians();
+        let scalar = GhostTracer::with_tracer(&system, ghost, &[480.0], TrainingTracer::Scalar);
+        let packets = GhostTracer::with_tracer(
+            &system,
+            ghost,
+            &[480.0],
+            TrainingTracer::Packets(PacketLanes::Portable),
+        );
+        let a = trace_zone_block(&scalar, 0, theta, 0, domain, 17);
+        let b = trace_zone_block(&packets, 0, theta, 0, domain, 17);
+        let fastest = GhostTracer::new(&system, ghost, &[480.0]);
+        let c = trace_zone_block(&fastest, 0, theta, 0, domain, 17);
+        let bits = |block: &DatasetBlock| -> Vec<u64> {
+            block
+                .samples
+                .iter()
+                .flat_map(|s| s.outputs.iter().chain(&s.inputs).map(|v| v.to_bits()))
+                .collect()
+        };
+        assert_eq!(bits(&a), bits(&b));
+        assert_eq!(bits(&a), bits(&c));
+        assert!(a
+            .samples
+            .iter()
+            .zip(&b.samples)
+            .all(|(x, y)| x.class == y.class));
+        assert!(a.samples.iter().any(|s| s.class.has_outputs()));
+        assert!(a.samples.iter().any(|s| !s.class.has_outputs()));
+        assert!(scalar.trace_clock.seconds() > 0.0 && packets.trace_clock.seconds() > 0.0);
     }
 }
