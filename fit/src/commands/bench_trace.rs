@@ -139,10 +139,12 @@ pub fn run(lens: &str, rays: usize, against: Option<OtherTracer>) -> Result<()> 
             );
             println!(
                 "{label:<24} sensor positions, flarefit against optiland: max {:.2e} µm over {} \
-                 sample rays ({} delivered by only one of them), tolerance {SENSOR_TOLERANCE_UM} µm",
+                 sample rays delivered by both (by flarefit only: {}, by optiland only: {}), \
+                 tolerance {SENSOR_TOLERANCE_UM} µm",
                 comparison.max_difference_um,
                 comparison.compared_rays,
-                comparison.disagreeing_deliveries
+                comparison.only_flarefit,
+                comparison.only_optiland
             );
             if comparison.compared_rays == 0
                 || comparison.max_difference_um > SENSOR_TOLERANCE_UM

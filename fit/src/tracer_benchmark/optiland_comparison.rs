@@ -77,8 +77,10 @@ pub struct OptilandComparison {
     pub rays_per_second: f64,
     /// Sample rays both tracers delivered to the sensor plane.
     pub compared_rays: usize,
-    /// Sample rays only one of them delivered.
-    pub disagreeing_deliveries: usize,
+    /// Sample rays flarefit delivered to the sensor plane (unbounded) and optiland lost.
+    pub only_flarefit: usize,
+    /// Sample rays optiland delivered and flarefit did not (a miss or TIR).
+    pub only_optiland: usize,
     /// Largest sensor-position difference over the compared rays, µm.
     pub max_difference_um: f64,
 }
@@ -177,7 +179,8 @@ pub fn compare_with_optiland(
         );
     }
     let mut compared = 0;
-    let mut disagreeing = 0;
+    let mut only_flarefit = 0;
+    let mut only_optiland = 0;
     let mut max_difference_mm: f64 = 0.0;
     for (their_beam, our_beam) in reply.sensor_mm.iter().zip(ours) {
         for (theirs, &index) in their_beam.iter().zip(&sample_indices) {
@@ -188,15 +191,17 @@ pub fn compare_with_optiland(
                     let difference = (a[0] - b[0]).hypot(a[1] - b[1]);
                     max_difference_mm = max_difference_mm.max(difference);
                 }
+                (Some(_), None) => only_flarefit += 1,
+                (None, Some(_)) => only_optiland += 1,
                 (None, None) => {}
-                _ => disagreeing += 1,
             }
         }
     }
     Ok(OptilandComparison {
         rays_per_second: reply.rays as f64 / reply.seconds,
         compared_rays: compared,
-        disagreeing_deliveries: disagreeing,
+        only_flarefit,
+        only_optiland,
         max_difference_um: max_difference_mm * 1000.0,
     })
 }
