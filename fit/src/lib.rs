@@ -10,5 +10,6 @@ pub mod lens_argument;
 pub mod output_guard;
 pub mod rendering;
 pub mod solver;
+pub mod tracer_benchmark;
 pub mod training;
 pub mod validation;
