@@ -60,7 +60,7 @@ impl GhostEnergyTable {
         samples_per_axis: usize,
         iris_radius: f64,
     ) -> Result<GhostEnergyTable, RuntimeError> {
-        crate::cpu_evaluator::check_grid_size(samples_per_axis).map_err(|_| {
+        crate::grid_evaluation::check_grid_size(samples_per_axis).map_err(|_| {
             RuntimeError::setting(
                 "energy samples_per_axis",
                 samples_per_axis,

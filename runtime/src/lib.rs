@@ -22,11 +22,11 @@
 
 pub mod cie_colour;
 pub mod coefficient_interpolation;
-pub mod cpu_evaluator;
 pub mod flare_table;
 pub mod ghost_culling;
 pub mod ghost_raster;
 pub mod gpu;
+pub mod grid_evaluation;
 pub mod hdr_image;
 pub mod iris;
 pub mod lane_batch_evaluation;
@@ -54,15 +54,18 @@ mod tests_rasterizer;
 /// The wgpu this crate is built against, for engines and tests to name its types.
 pub use wgpu;
 
-pub use cpu_evaluator::{
-    evaluate_ray_grids, evaluate_ray_grids_by, RowEvaluation, GRID_SIZE_RANGE,
-};
 pub use flare_table::{FlareTable, GhostStructure};
 pub use ghost_culling::{cull_ghosts, culled_table, CullRule, GhostEnergyTable};
 /// The former name of [`ghost_raster`]: the CPU mirror now carries its GPU stage's name
 /// (`shaders/ghost_raster.wgsl`); kept so that engine code naming it still builds.
 pub use ghost_raster as cpu_rasterizer;
 pub use ghost_raster::{rasterize_ray_grids, RasterStats};
+/// The former name of [`grid_evaluation`]: the CPU mirror now carries its GPU stage's name
+/// (`shaders/grid_evaluation.wgsl`); kept so that engine code naming it still builds.
+pub use grid_evaluation as cpu_evaluator;
+pub use grid_evaluation::{
+    evaluate_ray_grids, evaluate_ray_grids_by, RowEvaluation, GRID_SIZE_RANGE,
+};
 pub use hdr_image::HdrImage;
 pub use iris::Iris;
 pub use light::{Light, LightAngles, LightDirection};

@@ -4,8 +4,8 @@
 use flarefit_schemas::coefficient_table::{Output, OUTPUT_COUNT};
 
 use crate::coefficient_interpolation::{interpolate_coefficients, interpolate_domain};
-use crate::cpu_evaluator::evaluate_ray_grids;
 use crate::flare_table::FlareTable;
+use crate::grid_evaluation::evaluate_ray_grids;
 use crate::light::Light;
 use crate::precision_bound::f32_error_bound;
 use crate::prepared_light::{prepare_lights, PreparedLight};
@@ -305,7 +305,7 @@ fn bad_grid_sizes_and_lights_are_errors() {
 /// packets).
 #[test]
 fn packets_and_one_ray_at_a_time_give_the_same_bits() {
-    use crate::cpu_evaluator::{evaluate_ray_grids_by, RowEvaluation};
+    use crate::grid_evaluation::{evaluate_ray_grids_by, RowEvaluation};
     let table = random_table();
     for mode in MODES {
         let lights = lights(&table, &[(0.0, 0.0), (13.3, 40.0), (37.9, -120.0)], mode);

@@ -1,9 +1,9 @@
 //! Tests of the CPU rasterizer against analytic values: flux conservation, irradiance of an
 //! affine ghost, rotation by φ, the ρ fade, a polygonal iris, and the caustic clamp.
 
-use crate::cpu_evaluator::evaluate_ray_grids;
 use crate::flare_table::FlareTable;
 use crate::ghost_raster::{rasterize_ray_grids, RasterStats};
+use crate::grid_evaluation::evaluate_ray_grids;
 use crate::hdr_image::HdrImage;
 use crate::iris::Iris;
 use crate::light::Light;

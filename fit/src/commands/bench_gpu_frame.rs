@@ -13,8 +13,8 @@ use clap::Args;
 use flarefit_runtime::gpu::{compare_gpu_frames, request_headless_gpu, FrameClock};
 use flarefit_runtime::{FlareTable, Light, RenderSettings};
 
-use crate::rendering::timing_table::loaded_or_timing_table;
 use crate::lens_argument::resolve_lens_argument;
+use crate::rendering::timing_table::loaded_or_timing_table;
 
 /// Arguments of `flarefit bench gpu-frame`.
 #[derive(Debug, Args, Clone)]

@@ -116,7 +116,7 @@ impl RayGridSource for TracedSource {
     }
 
     fn ray_grid(&self, light: &PreparedLight, grid: usize) -> Result<RayGrid<f32>> {
-        flarefit_runtime::cpu_evaluator::check_grid_size(grid)?;
+        flarefit_runtime::grid_evaluation::check_grid_size(grid)?;
         Ok(traced_ray_grid(
             &self.tracers,
             &self.domains(light),

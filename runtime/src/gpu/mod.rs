@@ -23,7 +23,7 @@
 //! the shaders share (`gpu_layout.rs`), the table upload (`gpu_table.rs`), and the
 //! submission and mapping counter ([`gpu_traffic`]).
 //!
-//! Same semantics as [`crate::cpu_evaluator`] and [`crate::ghost_raster`]. No window, no
+//! Same semantics as [`crate::grid_evaluation`] and [`crate::ghost_raster`]. No window, no
 //! event loop: the engine owns the device, the queue, the encoder and the texture. Grids
 //! that do not fit one storage binding (the device limit, or
 //! [`GpuRendererConfig::max_ray_buffer_bytes`]) are evaluated and drawn batch by batch by

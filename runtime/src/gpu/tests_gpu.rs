@@ -11,9 +11,9 @@
 use super::{
     request_headless_gpu, GpuFlareRenderer, GpuFrameReadback, GpuRendererConfig, HeadlessGpu,
 };
-use crate::cpu_evaluator::evaluate_ray_grids;
 use crate::flare_table::FlareTable;
 use crate::ghost_raster::rasterize_ray_grids;
+use crate::grid_evaluation::evaluate_ray_grids;
 use crate::hdr_image::HdrImage;
 use crate::iris::Iris;
 use crate::light::Light;

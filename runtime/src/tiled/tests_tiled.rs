@@ -2,9 +2,9 @@
 //! merging off and per-triangle interpolation; bounded with mean value coordinates and
 //! merging), binning completeness against brute force, merging and overflow splitting.
 
-use crate::cpu_evaluator::evaluate_ray_grids;
 use crate::flare_table::FlareTable;
 use crate::ghost_raster::rasterize_ray_grids;
+use crate::grid_evaluation::evaluate_ray_grids;
 use crate::hdr_image::HdrImage;
 use crate::iris::Iris;
 use crate::light::Light;

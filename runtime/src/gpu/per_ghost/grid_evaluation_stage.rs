@@ -1,5 +1,5 @@
 //! Per-ghost stage 2 (`shaders/grid_evaluation.wgsl`): every G × G ray grid of a batch
-//! evaluated, rotated by φ, into the ray buffer. CPU mirror: [`crate::cpu_evaluator`]
+//! evaluated, rotated by φ, into the ray buffer. CPU mirror: [`crate::grid_evaluation`]
 //! (through [`crate::zone_blend_evaluation`]). The bind group layout is the shader's:
 //! Frame, lights, ghost words, monomials, term monomials, coefficients, rays, domains.
 

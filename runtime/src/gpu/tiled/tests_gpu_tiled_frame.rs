@@ -6,13 +6,13 @@
 //! submission and no mapping. Skipped with a message when no wgpu adapter exists, unless
 //! `FLAREFIT_REQUIRE_GPU=1`.
 
-use crate::cpu_evaluator::evaluate_ray_grids;
 use crate::flare_table::FlareTable;
 use crate::gpu::tests_gpu::gpu_or_skip;
 use crate::gpu::{
     create_hdr_target, gpu_traffic, read_buffer, read_texture, GpuFlareRenderer, GpuFrameReadback,
     GpuRendererConfig, GpuTiledFrame, GpuTiledRasterizer, GpuTraffic, HeadlessGpu,
 };
+use crate::grid_evaluation::evaluate_ray_grids;
 use crate::hdr_image::HdrImage;
 use crate::light::Light;
 use crate::prepared_light::PreparedLight;

@@ -1,4 +1,4 @@
-//! The CPU evaluator: the same semantics as the GPU compute passes, in `f32` (to check the
+//! The CPU evaluator, mirror of `shaders/grid_evaluation.wgsl`: the same semantics as the GPU compute passes, in `f32` (to check the
 //! GPU) or `f64` (the reference): lay the G × G grid over each ghost's blended domain, and
 //! at every grid ray and wavelength evaluate the zones of the blend at that entrance point
 //! and blend their outputs ([`crate::zone_blend_evaluation`]); rotate positions by φ.
