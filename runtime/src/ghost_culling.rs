@@ -200,7 +200,8 @@ fn zone_energy(
 
 /// Whether the runtime draws a ray with predicted outputs `[x_a, y_a, x_s, y_s, tau, rho]`:
 /// it passes the stop (inside the unit disk, round iris fully open), every rim (ρ ≤ 1), and
-/// carries light (τ > 0; zones a ghost never reaches store τ = 0).
+/// carries light (τ > 0; zones a ghost never reaches store τ = 0). For a ray of a
+/// [`crate::RayGrid`], [`crate::RaySample::predicted_valid`] applies this rule.
 pub fn predicted_valid(outputs: &[f64; OUTPUT_COUNT]) -> bool {
     outputs[0] * outputs[0] + outputs[1] * outputs[1] <= 1.0
         && outputs[5] <= 1.0

@@ -54,6 +54,13 @@ mod tests_rasterizer;
 /// The wgpu this crate is built against, for engines and tests to name its types.
 pub use wgpu;
 
+/// The table types of the schemas crate that the runtime's API hands out
+/// ([`FlareTable::header`], [`FlareTable::ghosts`], [`RayGridSlot::domain`]), so that a game
+/// names them without depending on `flarefit-schemas`.
+pub use flarefit_schemas::coefficient_table::{
+    CoefficientTable, GhostTable, SamplingDomain, TableHeader,
+};
+
 pub use flare_table::{FlareTable, GhostStructure};
 pub use ghost_culling::{cull_ghosts, culled_table, CullRule, GhostEnergyTable};
 /// The former name of [`ghost_raster`]: the CPU mirror now carries its GPU stage's name
@@ -69,7 +76,7 @@ pub use grid_evaluation::{
 pub use hdr_image::HdrImage;
 pub use iris::Iris;
 pub use light::{Light, LightAngles, LightDirection};
-pub use prepared_light::{prepare_lights, PreparedLight};
+pub use prepared_light::{prepare_lights, PreparedLight, ZoneAngles};
 /// The former name of [`quad_setup`] (mirror of `shaders/quad_setup.wgsl`), kept likewise.
 pub use quad_setup as quad_intensity;
 pub use ray_grid::{RayGrid, RayGridSlot, RaySample};

@@ -1,6 +1,7 @@
 //! A light resolved against a table: its angles (incidence clamped to the fitted range),
 //! zone weights, and the factors the evaluator and the rasterizers apply.
 
+use crate::flare_table::FlareTable;
 use crate::light::{Light, LightAngles, LightDirection};
 use crate::runtime_error::RuntimeError;
 use crate::zone_interpolation::{zone_weights, AngleClamp, InterpolationMode, ZoneWeights};
@@ -74,12 +75,39 @@ impl PreparedLight {
     }
 }
 
-/// Resolves every light.
-pub fn prepare_lights(
+/// The fitted zone centres a light is resolved over, degrees ascending: a table, or its
+/// zone angles (`&table.header().zone_angles_deg`) where the table is not at hand.
+pub trait ZoneAngles {
+    /// The zone centres, degrees.
+    fn zone_angles_deg(&self) -> &[f32];
+}
+
+impl ZoneAngles for FlareTable {
+    fn zone_angles_deg(&self) -> &[f32] {
+        &self.header().zone_angles_deg
+    }
+}
+
+impl ZoneAngles for [f32] {
+    fn zone_angles_deg(&self) -> &[f32] {
+        self
+    }
+}
+
+impl ZoneAngles for Vec<f32> {
+    fn zone_angles_deg(&self) -> &[f32] {
+        self
+    }
+}
+
+/// Resolves every light over the zones of `zones`: a [`FlareTable`]
+/// (`prepare_lights(&lights, &table, mode)`) or its zone angles.
+pub fn prepare_lights<Z: ZoneAngles + ?Sized>(
     lights: &[Light],
-    zone_angles_deg: &[f32],
+    zones: &Z,
     mode: InterpolationMode,
 ) -> Result<Vec<PreparedLight>, RuntimeError> {
+    let zone_angles_deg = zones.zone_angles_deg();
     lights
         .iter()
         .map(|light| PreparedLight::new(light, zone_angles_deg, mode))

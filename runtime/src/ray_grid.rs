@@ -3,7 +3,10 @@
 //! (row, column) has normalized entrance position
 //! `x_p = −1 + 2·column/(G − 1)`, `y_p = −1 + 2·row/(G − 1)`.
 
-use flarefit_schemas::coefficient_table::SamplingDomain;
+use flarefit_schemas::coefficient_table::{SamplingDomain, OUTPUT_COUNT};
+
+use crate::ghost_culling;
+use crate::scalar::EvalScalar;
 
 /// One predicted ray, positions already rotated by the light's azimuth.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -18,6 +21,24 @@ pub struct RaySample<S> {
     pub rho: S,
 }
 
+impl<S: EvalScalar> RaySample<S> {
+    /// Whether the runtime draws this ray: the one rule of
+    /// [`ghost_culling::predicted_valid`] (inside the stop's unit disk, ρ ≤ 1, τ > 0),
+    /// applied to this sample's outputs in f64. The azimuth rotation does not change the
+    /// stop radius, so a rotated sample is judged like the unrotated one.
+    pub fn predicted_valid(&self) -> bool {
+        let outputs: [f64; OUTPUT_COUNT] = [
+            self.stop[0].to_f64(),
+            self.stop[1].to_f64(),
+            self.sensor_mm[0].to_f64(),
+            self.sensor_mm[1].to_f64(),
+            self.tau.to_f64(),
+            self.rho.to_f64(),
+        ];
+        ghost_culling::predicted_valid(&outputs)
+    }
+}
+
 /// What one grid of a [`RayGrid`] belongs to.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RayGridSlot {
@@ -27,7 +48,12 @@ pub struct RayGridSlot {
     pub ghost: usize,
     /// Index into the table's wavelengths.
     pub wavelength: usize,
-    /// The blended sampling domain, mm on the entrance plane.
+    /// The blended sampling domain, mm on the entrance plane, in the fitted frame (the
+    /// light at azimuth 0), not rotated: the ray at normalized (x_p, y_p) enters at
+    /// `domain.denormalize(x_p, y_p)` in that frame, which is that point rotated by the
+    /// light's azimuth φ in the lens frame, while its [`RaySample`]'s sensor and stop
+    /// positions are already rotated by φ. Areas (as
+    /// [`RayGridSlot::entrance_cell_area_mm2`]) do not depend on the frame.
     pub domain: SamplingDomain,
 }
 

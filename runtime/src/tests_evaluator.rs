@@ -334,3 +334,61 @@ fn packets_and_one_ray_at_a_time_give_the_same_bits() {
         }
     }
 }
+
+#[test]
+fn lights_prepared_over_the_table_equal_those_over_its_zone_angles() {
+    let table = random_table();
+    let lights = [Light::white(7.5, 20.0, 1.0), Light::white(55.0, -90.0, 2.0)];
+    for mode in MODES {
+        let over_table = prepare_lights(&lights, &table, mode).unwrap();
+        let over_angles = prepare_lights(&lights, &table.header().zone_angles_deg, mode).unwrap();
+        let over_slice =
+            prepare_lights(&lights, table.header().zone_angles_deg.as_slice(), mode).unwrap();
+        assert_eq!(over_table, over_angles);
+        assert_eq!(over_table, over_slice);
+        // 55° is past the table's 40°: clamped over the table as over the angles.
+        assert!(over_table[1].clamp.is_some());
+    }
+}
+
+#[test]
+fn a_ray_sample_is_valid_by_the_culling_rule_whatever_its_rotation() {
+    use crate::ghost_culling::predicted_valid;
+    let samples = [
+        ([0.3, 0.4], 0.5, 0.9),
+        ([0.6, 0.8], 0.5, 0.9),
+        ([0.61, 0.8], 0.5, 0.9),
+        ([0.1, 0.1], 0.0, 0.2),
+        ([0.1, 0.1], 0.4, 1.0),
+        ([0.1, 0.1], 0.4, 1.01),
+    ];
+    for (stop, tau, rho) in samples {
+        let outputs = [stop[0], stop[1], 3.0, -2.0, tau, rho];
+        let expected = predicted_valid(&outputs);
+        let sample = RaySample::<f64> {
+            sensor_mm: [3.0, -2.0],
+            stop,
+            tau,
+            rho,
+        };
+        assert_eq!(sample.predicted_valid(), expected, "{sample:?}");
+        // The same ray at azimuth 30° (stop rotated): same verdict, in f32 too away from
+        // the rim.
+        let (sin, cos) = 30f64.to_radians().sin_cos();
+        let rotated = RaySample::<f64> {
+            stop: [cos * stop[0] - sin * stop[1], sin * stop[0] + cos * stop[1]],
+            ..sample
+        };
+        let radius = stop[0].hypot(stop[1]);
+        if (radius - 1.0).abs() > 1e-6 {
+            assert_eq!(rotated.predicted_valid(), expected, "{rotated:?}");
+            let single = RaySample::<f32> {
+                sensor_mm: [3.0, -2.0],
+                stop: rotated.stop.map(|v| v as f32),
+                tau: tau as f32,
+                rho: rho as f32,
+            };
+            assert_eq!(single.predicted_valid(), expected, "{single:?}");
+        }
+    }
+}
