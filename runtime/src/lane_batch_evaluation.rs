@@ -5,7 +5,8 @@
 //! Every lane performs exactly the operations of [`evaluate_zone_blend`] for its ray, in the
 //! same order, with no fused multiply-adds, so the results are bit for bit those of the
 //! one-ray evaluator (tested). What changes is the cost: the per-ray bookkeeping (term and
-//! monomial indices, bounds checks, loop control) is paid once per [`LANES`] rays.
+//! monomial indices, bounds checks, loop control) is paid once per [`LANES`] rays. On
+//! x86-64 CPUs with AVX2 (detected at run time) the same code is compiled for AVX2.
 //!
 //! [`evaluate_zone_blend`]: crate::zone_blend_evaluation::evaluate_zone_blend
 
@@ -51,6 +52,44 @@ pub fn evaluate_zone_blend_lanes<S: EvalScalar>(
     out: &mut [[S; OUTPUT_COUNT]],
     scratch: &mut LaneScratch<S>,
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if std::is_x86_feature_detected!("avx2") {
+        // SAFETY: the running CPU has AVX2, checked on the line above.
+        unsafe { evaluate_lanes_with_avx2(structure, terms, x_mm, y_mm, out, scratch) };
+        return;
+    }
+    evaluate_lanes_portable(structure, terms, x_mm, y_mm, out, scratch);
+}
+
+/// [`evaluate_lanes_portable`] compiled for AVX2: 8 f32 or 4 f64 per instruction instead of
+/// SSE2's 4 or 2. No FMA is enabled, so every lane computes the same bits as the portable
+/// build and the one-ray evaluator.
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn evaluate_lanes_with_avx2<S: EvalScalar>(
+    structure: &GhostStructure,
+    terms: &[ZoneTerm<S>],
+    x_mm: &[S],
+    y_mm: &[S],
+    out: &mut [[S; OUTPUT_COUNT]],
+    scratch: &mut LaneScratch<S>,
+) {
+    evaluate_lanes_portable(structure, terms, x_mm, y_mm, out, scratch);
+}
+
+/// The lane evaluator for any CPU (inlined into the AVX2 build above).
+#[inline(always)]
+fn evaluate_lanes_portable<S: EvalScalar>(
+    structure: &GhostStructure,
+    terms: &[ZoneTerm<S>],
+    x_mm: &[S],
+    y_mm: &[S],
+    out: &mut [[S; OUTPUT_COUNT]],
+    scratch: &mut LaneScratch<S>,
+) {
     let count = x_mm.len().min(y_mm.len()).min(out.len());
     let mut start = 0;
     while start < count {
@@ -74,6 +113,7 @@ pub fn evaluate_zone_blend_lanes<S: EvalScalar>(
 }
 
 /// Σ_k w_k · f_k(N_k(p)) for one packet of [`LANES`] entrance points, per output and lane.
+#[inline(always)]
 fn blend_one_packet<S: EvalScalar>(
     structure: &GhostStructure,
     terms: &[ZoneTerm<S>],
@@ -106,6 +146,7 @@ fn blend_one_packet<S: EvalScalar>(
 
 /// One zone's outputs at one packet of inputs: powers once per input, each distinct
 /// monomial once, then every output's terms in storage order.
+#[inline(always)]
 fn outputs_of_packet<S: EvalScalar>(
     structure: &GhostStructure,
     coefficients: &[S],
@@ -214,6 +255,30 @@ mod tests {
                 check_bit_identical::<f32>(rays, position);
                 check_bit_identical::<f64>(rays, position);
             }
+        }
+    }
+
+    /// The portable build gives the dispatched build's bits (AVX2 where the CPU has it).
+    #[test]
+    fn the_portable_and_the_dispatched_builds_agree_bit_for_bit() {
+        let ghost = ghost_table_with_moving_domains();
+        let structure = GhostStructure::of(&ghost);
+        let mut terms = Vec::new();
+        zone_terms::<f32>(
+            &ghost,
+            &zone_weights(&[0.0, 1.0, 2.0], 1.3, InterpolationMode::CatmullRom),
+            0,
+            &mut terms,
+        );
+        let x: Vec<f32> = (0..37).map(|i| -3.0 + 0.17 * i as f32).collect();
+        let y: Vec<f32> = (0..37).map(|i| 2.5 - 0.11 * i as f32).collect();
+        let mut dispatched = vec![[0.0f32; OUTPUT_COUNT]; 37];
+        let mut portable = vec![[0.0f32; OUTPUT_COUNT]; 37];
+        let mut scratch = LaneScratch::default();
+        evaluate_zone_blend_lanes(&structure, &terms, &x, &y, &mut dispatched, &mut scratch);
+        evaluate_lanes_portable(&structure, &terms, &x, &y, &mut portable, &mut scratch);
+        for (d, p) in dispatched.iter().zip(&portable) {
+            assert_eq!(d.map(f32::to_bits), p.map(f32::to_bits));
         }
     }
 
