@@ -1,6 +1,7 @@
 //! `flarefit fit [LENS] [--config FIT.toml] [--out TABLE]`: lens in, coefficient table out.
 //! With no lens it fits the bundled default lens with the quick preset.
 
+use crate::fitting::flagged_zone_counts::FlaggedZoneCounts;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
@@ -255,7 +256,12 @@ pub fn print_report(
         .iter()
         .map(|(_, g)| g.worst_sensor_rmse_mm)
         .fold(0.0, f64::max);
-    let flagged: usize = report.ghosts.iter().map(|(_, g)| g.flagged_zones).sum();
+    let flagged = report
+        .ghosts
+        .iter()
+        .fold(FlaggedZoneCounts::default(), |sum, (_, g)| {
+            sum.plus(g.flagged_by_cause)
+        });
     let terms = report.mean_terms();
     println!(
         "{name}: {} ghosts × {} zones × {} wavelengths in {:.1} s",
@@ -275,7 +281,7 @@ pub fn print_report(
         worst,
         worst / pixel_mm
     );
-    println!("  flagged zones: {flagged}");
+    println!("  {}", flagged.describe());
     println!(
         "  phases: {}",
         report.phases.summary(rayon::current_num_threads())

@@ -1,6 +1,7 @@
 //! Fitting one ghost: choose each output's monomials on the selection zones, fit every zone,
 //! repair zones without data from their neighbours, and assemble the ghost's table.
 
+use super::flagged_zone_counts::FlaggedZoneCounts;
 use anyhow::{Context, Result};
 use flarefit_schemas::coefficient_table::ZoneFlag;
 use flarefit_schemas::coefficient_table::{
@@ -45,6 +46,8 @@ pub struct GhostFitReport {
     pub worst_sensor_rmse_mm: f64,
     /// Zones flagged for any reason.
     pub flagged_zones: usize,
+    /// The zones by flag.
+    pub flagged_by_cause: FlaggedZoneCounts,
     /// Wall time of choosing the monomials (tracing the selection blocks included), s.
     pub selection_seconds: f64,
     /// Wall time of fitting every zone after the selection (tracing included), s.
@@ -295,7 +298,8 @@ pub fn fit_ghost(
             }
         }
     }
-    let flagged_zones = flags.iter().filter(|f| !matches!(f, ZoneFlag::Ok)).count();
+    let flagged_by_cause = FlaggedZoneCounts::of(&flags);
+    let flagged_zones = flagged_by_cause.flagged();
     let (monomials, output_terms) = merge_monomial_sets(&sets);
     let coefficient_steps: [f32; OUTPUT_COUNT] = std::array::from_fn(|output| {
         let exponents: Vec<[u8; 4]> = output_terms[output]
@@ -357,6 +361,7 @@ pub fn fit_ghost(
         median_sensor_rmse_mm: median,
         worst_sensor_rmse_mm: worst,
         flagged_zones,
+        flagged_by_cause,
         selection_seconds,
         zone_seconds: zones_start.elapsed().as_secs_f64(),
     };

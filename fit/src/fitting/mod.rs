@@ -6,6 +6,7 @@
 pub mod block_source;
 pub mod deterministic_subsample;
 pub mod fit_phases;
+pub mod flagged_zone_counts;
 pub mod ghost_fit;
 pub mod lens_fit;
 pub mod output_systems;
