@@ -23,6 +23,7 @@ use super::work_items::BatchPlan;
 use crate::fitting::{fit_lens_ghost_range, FitProgress};
 use crate::lens_argument::ResolvedLens;
 use crate::output_guard::{fit_inputs, refuse_output_over_inputs};
+use crate::training::TrainingTracer;
 
 /// What happened to one item.
 #[derive(Debug, Clone, PartialEq)]
@@ -230,6 +231,7 @@ impl ShardRun<'_> {
             None,
             range,
             &progress(&resolved.system.name),
+            TrainingTracer::fastest(),
         )?;
         Ok(table)
     }

@@ -44,9 +44,7 @@ pub struct GhostFitReport {
     pub median_sensor_rmse_mm: f64,
     /// Largest sensor RMSE of any zone with valid rays, mm.
     pub worst_sensor_rmse_mm: f64,
-    /// Zones flagged for any reason.
-    pub flagged_zones: usize,
-    /// The zones by flag.
+    /// The zones by flag (`flagged()`: flagged for any reason).
     pub flagged_by_cause: FlaggedZoneCounts,
     /// Wall time of choosing the monomials (tracing the selection blocks included), s.
     pub selection_seconds: f64,
@@ -299,7 +297,6 @@ pub fn fit_ghost(
         }
     }
     let flagged_by_cause = FlaggedZoneCounts::of(&flags);
-    let flagged_zones = flagged_by_cause.flagged();
     let (monomials, output_terms) = merge_monomial_sets(&sets);
     let coefficient_steps: [f32; OUTPUT_COUNT] = std::array::from_fn(|output| {
         let exponents: Vec<[u8; 4]> = output_terms[output]
@@ -360,7 +357,6 @@ pub fn fit_ghost(
         terms: std::array::from_fn(|o| sets[o].len()),
         median_sensor_rmse_mm: median,
         worst_sensor_rmse_mm: worst,
-        flagged_zones,
         flagged_by_cause,
         selection_seconds,
         zone_seconds: zones_start.elapsed().as_secs_f64(),

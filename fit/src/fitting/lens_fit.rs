@@ -164,7 +164,7 @@ pub fn fit_lens_with_tracer(
     tracer: TrainingTracer,
 ) -> Result<(CoefficientTable, LensFitReport)> {
     let ghost_count = fitted_ghosts(system, config).len();
-    fit_lens_ghost_range_with_tracer(
+    fit_lens_ghost_range(
         lens,
         position,
         system,
@@ -177,33 +177,11 @@ pub fn fit_lens_with_tracer(
 }
 
 /// Fits the ghosts `ghost_range` of [`fitted_ghosts`] (indices into that list, half open)
-/// into a table holding only them, with the header of the whole lens. Each ghost's fit
-/// depends on that ghost alone, so the tables of consecutive ranges, their ghosts
-/// concatenated in order, equal the table of the whole lens.
-pub fn fit_lens_ghost_range(
-    lens: &LensFile,
-    position: Option<&str>,
-    system: &OpticalSystem,
-    config: &FitConfig,
-    dataset_dir: Option<&Path>,
-    ghost_range: Range<usize>,
-    progress: &FitProgress,
-) -> Result<(CoefficientTable, LensFitReport)> {
-    fit_lens_ghost_range_with_tracer(
-        lens,
-        position,
-        system,
-        config,
-        dataset_dir,
-        ghost_range,
-        progress,
-        TrainingTracer::fastest(),
-    )
-}
-
-/// [`fit_lens_ghost_range`] tracing the training grids with `tracer`.
+/// into a table holding only them, with the header of the whole lens, tracing the training
+/// grids with `tracer`. Each ghost's fit depends on that ghost alone, so the tables of
+/// consecutive ranges, their ghosts concatenated in order, equal the table of the whole lens.
 #[allow(clippy::too_many_arguments)]
-fn fit_lens_ghost_range_with_tracer(
+pub fn fit_lens_ghost_range(
     lens: &LensFile,
     position: Option<&str>,
     system: &OpticalSystem,
