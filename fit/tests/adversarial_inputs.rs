@@ -359,7 +359,11 @@ fn non_regular_files_and_lying_headers_are_refused() {
         assert!(line.contains("not a regular file"), "{line}");
     }
     let mut header = b"FLRFTBL\0".to_vec();
-    header.extend_from_slice(&2u32.to_le_bytes());
+    header.extend_from_slice(
+        &flarefit_schemas::coefficient_table::TABLE_FRAME
+            .version
+            .to_le_bytes(),
+    );
     header.extend_from_slice(&(1u64 << 30).to_le_bytes());
     header.extend_from_slice(&[0u8; 100]);
     write_atomically(directory.path().join("claims.fft"), &header).unwrap();

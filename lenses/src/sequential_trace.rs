@@ -31,6 +31,8 @@ pub(crate) struct PreparedEvent {
     pub(crate) semi_aperture_mm: f64,
     pub(crate) inverse_semi_aperture_squared: f64,
     pub(crate) is_stop: bool,
+    /// The rim group this interface's height ratio reports to (see [`crate::RimGroups`]).
+    pub(crate) rim_group: usize,
     pub(crate) interaction: Interaction,
     /// Index of the medium the ray arrives in.
     pub(crate) n_incident: f64,
@@ -76,6 +78,7 @@ impl PreparedPath {
                     inverse_semi_aperture_squared: 1.0
                         / (interface.semi_aperture_mm * interface.semi_aperture_mm),
                     is_stop: interface.is_stop,
+                    rim_group: crate::SHARED_RIM_GROUP,
                     interaction: event.interaction,
                     n_incident,
                     n_other,
@@ -102,6 +105,15 @@ impl PreparedPath {
         }
     }
 
+    /// This path with each rim reporting its height ratio to its group in `groups` (by
+    /// default every rim is in the shared group).
+    pub fn with_rim_groups(mut self, groups: &crate::RimGroups) -> PreparedPath {
+        for event in &mut self.events {
+            event.rim_group = groups.group_of(event.interface);
+        }
+        self
+    }
+
     /// The wavelength this path was resolved at, nm.
     pub fn wavelength_nm(&self) -> f64 {
         self.wavelength_nm
@@ -124,7 +136,7 @@ impl PreparedPath {
         let mut position = ray.origin;
         let mut direction = ray.direction.normalized();
         let mut transmittance = 1.0;
-        let mut relative_radius_squared: f64 = 0.0;
+        let mut rim_ratio_squared = [0.0f64; crate::RIM_GROUP_COUNT];
         let mut stop_normalized: Option<[f64; 2]> = None;
         let mut first_clip: Option<usize> = None;
         let ended = |status: RayStatus, first_clip: Option<usize>| RayTrace {
@@ -157,7 +169,8 @@ impl PreparedPath {
                     ]);
                 }
             } else {
-                relative_radius_squared = relative_radius_squared.max(ratio_squared);
+                let group = &mut rim_ratio_squared[event.rim_group];
+                *group = group.max(ratio_squared);
             }
             if ratio_squared > 1.0 && first_clip.is_none() {
                 first_clip = Some(event.interface);
@@ -217,7 +230,11 @@ impl PreparedPath {
             stop_normalized: stop_normalized.unwrap_or([0.0, 0.0]),
             sensor_mm: [end_point.x, end_point.y],
             transmittance,
-            relative_radius: relative_radius_squared.sqrt(),
+            relative_radius: rim_ratio_squared
+                .iter()
+                .fold(0.0f64, |a, &b| a.max(b))
+                .sqrt(),
+            rim_ratios: rim_ratio_squared.map(f64::sqrt),
             end_point,
             end_direction: direction,
         };

@@ -40,8 +40,8 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let monomial_offset = ghost_words[base + 3u];
     let monomial_count = ghost_words[base + 4u];
     let term_offset = ghost_words[base + 5u];
-    let max_exponents = ghost_words[base + 13u];
-    let domain_offset = ghost_words[base + 14u];
+    let max_exponents = ghost_words[base + 15u];
+    let domain_offset = ghost_words[base + 16u];
     let light = lights[light_index];
 
     // The entrance point of this grid ray, on the blended domain (x_min, x_max, y_min, y_max).
@@ -53,7 +53,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let entrance_x = blended_domain.x + (grid_x + 1.0) * (0.5 * (blended_domain.y - blended_domain.x));
     let entrance_y = blended_domain.z + (grid_y + 1.0) * (0.5 * (blended_domain.w - blended_domain.z));
 
-    var outputs = array<f32, 6>(0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    var outputs = array<f32, OUTPUT_COUNT>(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     for (var k = 0u; k < 4u; k = k + 1u) {
         let weight = light.weights[k];
         if (weight == 0.0) {
@@ -83,7 +83,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
                 * powers[3u * POWER_SLOTS + (packed >> 24u)];
         }
         let zone_base = coefficient_base + zone * per_zone;
-        for (var output = 0u; output < 6u; output = output + 1u) {
+        for (var output = 0u; output < OUTPUT_COUNT; output = output + 1u) {
             var sum = 0.0;
             let first = ghost_words[base + 6u + output];
             let last = ghost_words[base + 7u + output];
@@ -99,6 +99,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     ray.stop = vec2<f32>(c * outputs[0] - s * outputs[1], s * outputs[0] + c * outputs[1]);
     ray.sensor_mm = vec2<f32>(c * outputs[2] - s * outputs[3], s * outputs[2] + c * outputs[3]);
     ray.tau = outputs[4];
-    ray.rho = outputs[5];
+    // ρ is the largest rim ratio, taken here rather than fitted (`relative_radius_of`).
+    ray.rho = max(outputs[5], max(outputs[6], outputs[7]));
     rays[(light_index * frame.batch_slot_count + local_slot) * n * n + ray_index] = ray;
 }

@@ -35,7 +35,9 @@ struct Ray {
     rho: f32,
 }
 
-// Per ghost, 16 words: 0 coefficient offset, 1 total terms, 2 blended offset,
-// 3 monomial offset, 4 monomial count, 5 term offset, 6..12 output term starts,
-// 13 packed max exponents, 14 domain offset.
-const GHOST_STRIDE: u32 = 16u;
+// Per ghost, 18 words: 0 coefficient offset, 1 total terms, 2 blended offset,
+// 3 monomial offset, 4 monomial count, 5 term offset, 6..14 output term starts (8 outputs
+// and the end), 15 packed max exponents, 16 domain offset, 17 unused.
+const GHOST_STRIDE: u32 = 18u;
+// Outputs per ray: x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest.
+const OUTPUT_COUNT: u32 = 8u;

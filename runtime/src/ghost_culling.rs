@@ -17,7 +17,7 @@
 //! sampling domains. [`GhostEnergyTable::estimate_with_iris`] narrows the stop to an iris
 //! opened to part of the stop's semi-aperture.
 
-use flarefit_schemas::coefficient_table::{CoefficientTable, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::{relative_radius_of, CoefficientTable, OUTPUT_COUNT};
 
 use crate::flare_table::FlareTable;
 use crate::monomial_evaluation::{evaluate_outputs, polynomial_inputs, EvaluationScratch};
@@ -198,14 +198,24 @@ fn zone_energy(
     area * valid_share * mean_tau_sum / wavelengths.max(1) as f64
 }
 
-/// Whether the runtime draws a ray with predicted outputs `[x_a, y_a, x_s, y_s, tau, rho]`:
-/// it passes the stop (inside the unit disk, round iris fully open), every rim (ρ ≤ 1), and
-/// carries light (τ > 0; zones a ghost never reaches store τ = 0). For a ray of a
-/// [`crate::RayGrid`], [`crate::RaySample::predicted_valid`] applies this rule.
+/// Whether the runtime draws a ray with predicted outputs
+/// `[x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest]`: the rule of [`ray_is_drawn`] on its
+/// stop position, τ and relative radius ρ (the largest rim ratio). For a ray of a
+/// [`crate::RayGrid`], [`crate::RaySample::predicted_valid`] applies the same rule.
 pub fn predicted_valid(outputs: &[f64; OUTPUT_COUNT]) -> bool {
-    outputs[0] * outputs[0] + outputs[1] * outputs[1] <= 1.0
-        && outputs[5] <= 1.0
-        && outputs[4] > 0.0
+    ray_is_drawn(
+        [outputs[0], outputs[1]],
+        outputs[4],
+        relative_radius_of(outputs),
+    )
+}
+
+/// Whether the runtime draws a ray at stop position `stop` (over the stop's semi-aperture)
+/// with transmittance `tau` and relative radius `rho`: it passes the stop (inside the unit
+/// disk, round iris fully open), every rim (ρ ≤ 1), and carries light (τ > 0; zones a ghost
+/// never reaches store τ = 0).
+pub fn ray_is_drawn(stop: [f64; 2], tau: f64, rho: f64) -> bool {
+    stop[0] * stop[0] + stop[1] * stop[1] <= 1.0 && rho <= 1.0 && tau > 0.0
 }
 
 /// Which ghosts a frame draws.
@@ -345,6 +355,8 @@ mod tests {
                 vec![(y, sensor)],
                 tau,
                 vec![([0, 0, 0, 0], rho)],
+                vec![([0, 0, 0, 0], 0.0)],
+                vec![([0, 0, 0, 0], 0.0)],
             ]
         };
         // Stop = 2·(x_p, y_p): inside the unit disk only where r_p ≤ 1/2, where τ = 0.2 r_p

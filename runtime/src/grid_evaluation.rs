@@ -12,7 +12,7 @@ use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot
 use crate::runtime_error::RuntimeError;
 use crate::scalar::EvalScalar;
 use crate::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, DomainPlacement};
-use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
+use flarefit_schemas::coefficient_table::{relative_radius_of, OUTPUT_COUNT};
 
 /// Smallest and largest grid size G.
 pub const GRID_SIZE_RANGE: std::ops::RangeInclusive<usize> = 2..=1024;
@@ -143,14 +143,14 @@ fn grid_coordinate_of<S: EvalScalar>(index: usize, grid_size: usize) -> S {
     }
 }
 
-/// The ray of outputs `[x_a, y_a, x_s, y_s, tau, rho]` with both positions rotated by the
-/// azimuth (cos φ, sin φ) about the axis.
+/// The ray of outputs `[x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest]` with both positions
+/// rotated by the azimuth (cos φ, sin φ) about the axis, and ρ the largest rim ratio.
 fn rotated_sample<S: EvalScalar>(outputs: [S; OUTPUT_COUNT], cos: S, sin: S) -> RaySample<S> {
     let rotate = |x: S, y: S| [cos * x - sin * y, sin * x + cos * y];
     RaySample {
         stop: rotate(outputs[0], outputs[1]),
         sensor_mm: rotate(outputs[2], outputs[3]),
         tau: outputs[4],
-        rho: outputs[5],
+        rho: relative_radius_of(&outputs),
     }
 }

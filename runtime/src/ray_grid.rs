@@ -3,7 +3,7 @@
 //! (row, column) has normalized entrance position
 //! `x_p = −1 + 2·column/(G − 1)`, `y_p = −1 + 2·row/(G − 1)`.
 
-use flarefit_schemas::coefficient_table::{SamplingDomain, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::SamplingDomain;
 
 use crate::ghost_culling;
 use crate::scalar::EvalScalar;
@@ -17,25 +17,22 @@ pub struct RaySample<S> {
     pub stop: [S; 2],
     /// τ: transmitted fraction.
     pub tau: S,
-    /// ρ: relative radius (> 1: clipped by a lens rim).
+    /// ρ: relative radius, the largest of the predicted rim ratios (> 1: clipped by a lens
+    /// rim).
     pub rho: S,
 }
 
 impl<S: EvalScalar> RaySample<S> {
-    /// Whether the runtime draws this ray: the one rule of
-    /// [`ghost_culling::predicted_valid`] (inside the stop's unit disk, ρ ≤ 1, τ > 0),
-    /// applied to this sample's outputs in f64. The azimuth rotation does not change the
-    /// stop radius, so a rotated sample is judged like the unrotated one.
+    /// Whether the runtime draws this ray: the one rule of [`ghost_culling::ray_is_drawn`]
+    /// (inside the stop's unit disk, ρ ≤ 1, τ > 0), applied to this sample in f64. The
+    /// azimuth rotation does not change the stop radius, so a rotated sample is judged like
+    /// the unrotated one.
     pub fn predicted_valid(&self) -> bool {
-        let outputs: [f64; OUTPUT_COUNT] = [
-            self.stop[0].to_f64(),
-            self.stop[1].to_f64(),
-            self.sensor_mm[0].to_f64(),
-            self.sensor_mm[1].to_f64(),
+        ghost_culling::ray_is_drawn(
+            [self.stop[0].to_f64(), self.stop[1].to_f64()],
             self.tau.to_f64(),
             self.rho.to_f64(),
-        ];
-        ghost_culling::predicted_valid(&outputs)
+        )
     }
 }
 

@@ -4,7 +4,7 @@
 use flarefit_schemas::codec::content_hash;
 use flarefit_schemas::coefficient_table::{
     uniform_zone_angles_deg, CoefficientTable, GhostTable, GhostTableParts, SamplingDomain,
-    TableHeader, ZoneFlag,
+    TableHeader, ZoneFlag, NO_RIM_INTERFACE, OUTPUT_COUNT,
 };
 
 use crate::flare_table::FlareTable;
@@ -37,7 +37,7 @@ pub(crate) fn header(
         entrance_plane_z_mm: -1.0,
         stop_semi_aperture_mm: 8.0,
         efl_mm: 50.0,
-        output_count: 6,
+        output_count: OUTPUT_COUNT as u8,
         generator: "flarefit-runtime tests".into(),
     }
 }
@@ -63,7 +63,7 @@ pub(crate) const CONSTANT: Variation = Variation {
 pub(crate) fn ghost(
     header: &TableHeader,
     interfaces: [u16; 2],
-    outputs: [Vec<Term>; 6],
+    outputs: [Vec<Term>; OUTPUT_COUNT],
     variation: Variation,
     domain: SamplingDomain,
 ) -> GhostTable {
@@ -115,6 +115,7 @@ pub(crate) fn ghost(
         .collect();
     let parts = GhostTableParts {
         interfaces,
+        rim_interfaces: [NO_RIM_INTERFACE; 2],
         domains: (0..zones)
             .map(|z| SamplingDomain {
                 x_min_mm: domain.x_min_mm - 0.05 * z as f32 * variation.zone_slope,
@@ -125,8 +126,8 @@ pub(crate) fn ghost(
         monomials,
         output_terms,
         coefficients,
-        coefficient_steps: [0.0; 6],
-        rmse: vec![[1e-4; 6]; zones],
+        coefficient_steps: [0.0; OUTPUT_COUNT],
+        rmse: vec![[1e-4; OUTPUT_COUNT]; zones],
         zone_flags: vec![ZoneFlag::Ok; zones],
         zone_condition: vec![10.0; zones],
         peak_tau: 0.5,
@@ -149,14 +150,14 @@ const Y: [u8; 4] = [0, 1, 0, 0];
 const ONE: [u8; 4] = [0, 0, 0, 0];
 
 /// Outputs of an affine ghost: sensor `(sx·x_p + cx, sy·y_p + cy)` mm, stop
-/// `(a·x_p, a·y_p)`, constant τ and ρ.
+/// `(a·x_p, a·y_p)`, constant τ, and ρ as its first rim ratio (the other two are 0).
 pub(crate) fn affine_outputs(
     scale_mm: [f32; 2],
     centre_mm: [f32; 2],
     stop_scale: f32,
     tau: f32,
     rho: f32,
-) -> [Vec<Term>; 6] {
+) -> [Vec<Term>; OUTPUT_COUNT] {
     [
         vec![(X, stop_scale)],
         vec![(Y, stop_scale)],
@@ -164,6 +165,8 @@ pub(crate) fn affine_outputs(
         vec![(Y, scale_mm[1]), (ONE, centre_mm[1])],
         vec![(ONE, tau)],
         vec![(ONE, rho)],
+        vec![(ONE, 0.0)],
+        vec![(ONE, 0.0)],
     ]
 }
 
@@ -194,8 +197,8 @@ pub(crate) fn random_ghost(
     seed: u64,
 ) -> GhostTable {
     let mut random = Lcg(seed);
-    let scales = [1.0f32, 1.0, 20.0, 20.0, 0.01, 1.0];
-    let outputs: [Vec<Term>; 6] = std::array::from_fn(|o| {
+    let scales = [1.0f32, 1.0, 20.0, 20.0, 0.01, 1.0, 1.0, 1.0];
+    let outputs: [Vec<Term>; OUTPUT_COUNT] = std::array::from_fn(|o| {
         let mut chosen: Vec<Term> = Vec::new();
         while chosen.len() < terms {
             let exponents =

@@ -155,16 +155,8 @@ fn the_f64_evaluator_matches_direct_summation() {
             for (ray, sample) in grid.grid(slot_index).iter().enumerate() {
                 let (x_p, y_p) = (grid_coordinate(ray % 9, 9), grid_coordinate(ray / 9, 9));
                 let [x_mm, y_mm] = domain.denormalize(x_p, y_p);
-                let values = [
-                    sample.stop[0],
-                    sample.stop[1],
-                    sample.sensor_mm[0],
-                    sample.sensor_mm[1],
-                    sample.tau,
-                    sample.rho,
-                ];
-                for (output, value) in values.iter().enumerate() {
-                    let direct: f64 = (0..4)
+                let direct: [f64; OUTPUT_COUNT] = std::array::from_fn(|output| {
+                    (0..4)
                         .map(|k| {
                             let zone = weights.zones[k] as usize;
                             let [u, v, _, _] = ghost.domains[zone].normalized_inputs(x_mm, y_mm);
@@ -178,7 +170,18 @@ fn the_f64_evaluator_matches_direct_summation() {
                                     v,
                                 )
                         })
-                        .sum();
+                        .sum()
+                });
+                // ρ is the largest of the three blended rim ratios.
+                let pairs = [
+                    (sample.stop[0], direct[0]),
+                    (sample.stop[1], direct[1]),
+                    (sample.sensor_mm[0], direct[2]),
+                    (sample.sensor_mm[1], direct[3]),
+                    (sample.tau, direct[4]),
+                    (sample.rho, direct[5].max(direct[6]).max(direct[7])),
+                ];
+                for (output, (value, direct)) in pairs.into_iter().enumerate() {
                     assert!(
                         (value - direct).abs() <= 1e-12 * (1.0 + direct.abs()),
                         "{mode:?} output {output}: {value} vs {direct}"
@@ -363,7 +366,7 @@ fn a_ray_sample_is_valid_by_the_culling_rule_whatever_its_rotation() {
         ([0.1, 0.1], 0.4, 1.01),
     ];
     for (stop, tau, rho) in samples {
-        let outputs = [stop[0], stop[1], 3.0, -2.0, tau, rho];
+        let outputs = [stop[0], stop[1], 3.0, -2.0, tau, 0.5 * rho, rho, 0.25 * rho];
         let expected = predicted_valid(&outputs);
         let sample = RaySample::<f64> {
             sensor_mm: [3.0, -2.0],

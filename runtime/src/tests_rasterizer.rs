@@ -12,6 +12,7 @@ use crate::render_settings::RenderSettings;
 use crate::spectral_weights::SpectralWeights;
 use crate::test_tables::{affine_outputs, ghost, header, table, Term, CONSTANT, DOMAIN};
 use crate::zone_interpolation::InterpolationMode;
+use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 
 const X: [u8; 4] = [1, 0, 0, 0];
 const Y: [u8; 4] = [0, 1, 0, 0];
@@ -39,7 +40,7 @@ fn render(
     (image, stats)
 }
 
-fn one_ghost(wavelengths: &[f32], outputs: [Vec<Term>; 6]) -> FlareTable {
+fn one_ghost(wavelengths: &[f32], outputs: [Vec<Term>; OUTPUT_COUNT]) -> FlareTable {
     let header = header(3, 0.0, 20.0, wavelengths);
     let ghost = ghost(&header, [4, 2], outputs, CONSTANT, DOMAIN);
     table(header, vec![ghost])
@@ -49,7 +50,12 @@ fn settings() -> RenderSettings {
     RenderSettings::new(288, 192, [36.0, 24.0])
 }
 
-fn check_flux(outputs: [Vec<Term>; 6], wavelengths: &[f32], theta_deg: f64, tolerance: f64) {
+fn check_flux(
+    outputs: [Vec<Term>; OUTPUT_COUNT],
+    wavelengths: &[f32],
+    theta_deg: f64,
+    tolerance: f64,
+) {
     let tau = 0.01;
     let intensity = 2.0;
     let table = one_ghost(wavelengths, outputs);
@@ -93,7 +99,7 @@ fn an_affine_ghost_conserves_flux_to_float_precision() {
     );
 }
 
-fn curved_outputs() -> [Vec<Term>; 6] {
+fn curved_outputs() -> [Vec<Term>; OUTPUT_COUNT] {
     [
         vec![(X, 0.4)],
         vec![(Y, 0.4)],
@@ -101,6 +107,8 @@ fn curved_outputs() -> [Vec<Term>; 6] {
         vec![(Y, 3.0), ([2, 0, 0, 0], 0.5), (ONE, -1.0)],
         vec![(ONE, 0.01)],
         vec![([0, 0, 1, 0], 0.2)],
+        vec![(ONE, 0.0)],
+        vec![(ONE, 0.0)],
     ]
 }
 
@@ -247,6 +255,8 @@ fn a_fold_through_the_grid_is_counted_and_bounded() {
         vec![(X, 3.0), (Y, -3.0)],
         vec![(ONE, 0.01)],
         vec![(ONE, 0.2)],
+        vec![(ONE, 0.0)],
+        vec![(ONE, 0.0)],
     ];
     let table = one_ghost(&[550.0], outputs);
     let settings = settings();

@@ -97,7 +97,8 @@ pub struct SearchConfig {
     /// Stop when every system's weighted RMSE of an output is at or below this, in the
     /// output's units, in the order of [`crate::coefficient_table::OUTPUT_NAMES`]: stop
     /// positions in stop semi-apertures, sensor positions in mm, τ relative to the ghost's
-    /// peak τ, ρ absolute. The defaults are what the product needs: 0.1 % of the iris,
+    /// peak τ, ρ absolute; the sixth value (ρ) serves every rim-ratio output (`rho_1`,
+    /// `rho_2`, `rho_rest`). The defaults are what the product needs: 0.1 % of the iris,
     /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.5 %, ρ to
     /// 2e-3 in the band around ρ = 1 where it decides which rays are drawn (a band of δρ at
     /// the rim of a disk holds about 2 δρ of its light: 1e-2 lost or added 2.7 % of heliar
@@ -112,6 +113,15 @@ pub struct SearchConfig {
     pub selection_samples: usize,
     /// Use the mirror symmetry of the lens: x outputs odd in x_p, the others even.
     pub use_symmetry: bool,
+}
+
+impl SearchConfig {
+    /// The stop error of output `output` (storage index into
+    /// [`crate::coefficient_table::OUTPUT_NAMES`]): every rim ratio takes ρ's value, the
+    /// sixth of [`SearchConfig::stop_rmse`].
+    pub fn stop_rmse_of(&self, output: usize) -> f64 {
+        self.stop_rmse[output.min(crate::coefficient_table::FIRST_RIM_RATIO_OUTPUT)]
+    }
 }
 
 impl Default for SearchConfig {

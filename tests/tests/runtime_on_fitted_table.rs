@@ -22,7 +22,7 @@ use flarefit_runtime::{
     evaluate_ray_grids, prepare_lights, FlareTable, HdrImage, InterpolationMode, Iris, Light,
     RaySample, RenderSettings,
 };
-use flarefit_schemas::coefficient_table::OUTPUT_NAMES;
+use flarefit_schemas::coefficient_table::{FIRST_RIM_RATIO_OUTPUT, OUTPUT_COUNT};
 use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
 
 fn fitted_table() -> &'static FlareTable {
@@ -65,6 +65,18 @@ fn gpu_or_skip() -> Option<HeadlessGpu> {
     }
 }
 
+/// What a ray sample carries: the first five outputs and ρ, the largest rim ratio.
+const SAMPLE_NAMES: [&str; 6] = ["x_a", "y_a", "x_s", "y_s", "tau", "rho"];
+
+/// The bound of each quantity of a sample from the per-output bounds: ρ, a maximum of the
+/// rim ratios, is off by at most the largest of their bounds.
+fn sample_bounds(bound: &[f64; OUTPUT_COUNT]) -> [f64; 6] {
+    let rims = bound[FIRST_RIM_RATIO_OUTPUT..]
+        .iter()
+        .fold(0.0f64, |a, &b| a.max(b));
+    [bound[0], bound[1], bound[2], bound[3], bound[4], rims]
+}
+
 fn scientific(values: &[f64]) -> String {
     values
         .iter()
@@ -73,6 +85,7 @@ fn scientific(values: &[f64]) -> String {
         .join(", ")
 }
 
+/// The quantities a ray sample carries, in the order of [`SAMPLE_NAMES`].
 fn outputs(ray: &RaySample<f32>) -> [f32; 6] {
     [
         ray.stop[0],
@@ -104,12 +117,12 @@ fn cpu_f32_matches_f64_within_the_stated_bound_on_every_ghost() {
         let mut largest = [0.0f64; 6];
         let mut worst_ratio = 0.0f64;
         for (slot_index, slot) in grid64.slots.iter().enumerate() {
-            let bound = f32_error_bound(
+            let bound = sample_bounds(&f32_error_bound(
                 &table.ghosts()[slot.ghost],
                 &table.structures()[slot.ghost],
                 &prepared[slot.light].weights,
                 slot.wavelength,
-            );
+            ));
             for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
                 let exact = [
                     b.stop[0],
@@ -125,7 +138,7 @@ fn cpu_f32_matches_f64_within_the_stated_bound_on_every_ghost() {
                         error <= bound[output],
                         "{mode:?} ghost {:?} {}: {error} above {}",
                         table.ghosts()[slot.ghost].interfaces,
-                        OUTPUT_NAMES[output],
+                        SAMPLE_NAMES[output],
                         bound[output]
                     );
                     largest[output] = largest[output].max(error);
@@ -133,7 +146,7 @@ fn cpu_f32_matches_f64_within_the_stated_bound_on_every_ghost() {
                 }
             }
         }
-        eprintln!("{mode:?}: largest |f32 − f64| per output {:?}: {}; at most {worst_ratio:.3} of the bound", OUTPUT_NAMES, scientific(&largest));
+        eprintln!("{mode:?}: largest |f32 − f64| per output {:?}: {}; at most {worst_ratio:.3} of the bound", SAMPLE_NAMES, scientific(&largest));
         assert!(
             largest[2] < 1e-3 && largest[3] < 1e-3,
             "sensor positions within 1 µm: {largest:?}"
@@ -160,12 +173,12 @@ fn gpu_evaluation_matches_cpu_f32_on_every_ghost() {
     let mut largest = [0.0f64; 6];
     let n = cpu.rays_per_grid();
     for (slot_index, slot) in cpu.slots.iter().enumerate() {
-        let bound = f32_error_bound(
+        let bound = sample_bounds(&f32_error_bound(
             &table.ghosts()[slot.ghost],
             &table.structures()[slot.ghost],
             &prepared[slot.light].weights,
             slot.wavelength,
-        );
+        ));
         for (g, c) in gpu_rays[slot_index * n..(slot_index + 1) * n]
             .iter()
             .zip(cpu.grid(slot_index))
@@ -176,7 +189,7 @@ fn gpu_evaluation_matches_cpu_f32_on_every_ghost() {
                     difference <= 2.0 * bound[output],
                     "ghost {:?} {}: GPU {x} vs CPU {y}",
                     table.ghosts()[slot.ghost].interfaces,
-                    OUTPUT_NAMES[output]
+                    SAMPLE_NAMES[output]
                 );
                 largest[output] = largest[output].max(difference);
             }
@@ -185,7 +198,7 @@ fn gpu_evaluation_matches_cpu_f32_on_every_ghost() {
     eprintln!(
         "adapter {}: largest |GPU − CPU f32| per output {:?}: {}",
         gpu.describe(),
-        OUTPUT_NAMES,
+        SAMPLE_NAMES,
         scientific(&largest)
     );
 }

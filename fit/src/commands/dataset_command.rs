@@ -104,6 +104,7 @@ pub fn write_dataset(
             lens_name: header.lens_name.clone(),
             lens_hash: header.lens_hash,
             interfaces: [ghost.a as u16, ghost.b as u16],
+            rim_interfaces: source.rim_interfaces(),
             wavelengths_nm: header.wavelengths_nm.clone(),
             zone_angles_deg: header.zone_angles_deg.clone(),
             blocks,

@@ -31,7 +31,7 @@ pub fn run(path: &Path, as_json: bool) -> Result<()> {
     );
     println!(
         "{:>9} {:>11} {:>9} {:>22} {:>12} {:>8}",
-        "ghost", "energy", "peak tau", "terms x_a..rho", "med. xs/ys mm", "flagged"
+        "ghost", "energy", "peak tau", "terms x_a..rho_rest", "med. xs/ys mm", "flagged"
     );
     let mut order: Vec<usize> = (0..table.ghosts.len()).collect();
     order.sort_by(|&i, &j| {

@@ -14,6 +14,7 @@ use flarefit_runtime::GhostStructure;
 use flarefit_schemas::coefficient_table::{GhostTable, TableHeader, OUTPUT_COUNT};
 use flarefit_schemas::dataset::{DatasetBlock, DatasetSample, SampleClass};
 
+use crate::training::rim_group_selection::rim_groups_of;
 use crate::training::zone_block::traced_sample;
 use crate::training::GhostTracer;
 
@@ -77,7 +78,9 @@ pub fn reference_blocks(
         Reference::Tracer(system) => {
             let [a, b] = ghost.interfaces.map(|i| i as usize);
             let nm: Vec<f64> = header.wavelengths_nm.iter().map(|&w| w as f64).collect();
-            let tracer = GhostTracer::new(system, Ghost { a, b }, &nm);
+            let tracer = GhostTracer::new(system, Ghost { a, b }, &nm).with_rim_groups(
+                rim_groups_of(system.interface_count(), ghost.rim_interfaces),
+            );
             for zone in 0..header.zone_count() {
                 let theta = (header.zone_angles_deg[zone] as f64).to_radians();
                 let domain = ghost.domains[zone];
@@ -160,7 +163,7 @@ pub fn system_coefficients(ghost: &GhostTable, zone: usize, wavelength: usize) -
 }
 
 /// Whether predicted outputs describe a drawn ray (the runtime's rule: stop inside the
-/// unit disk, ρ ≤ 1, τ > 0).
+/// unit disk, the largest rim ratio ρ ≤ 1, τ > 0).
 pub fn predicted_valid(outputs: &[f64; OUTPUT_COUNT]) -> bool {
     flarefit_runtime::ghost_culling::predicted_valid(outputs)
 }

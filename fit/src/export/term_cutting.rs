@@ -220,6 +220,7 @@ mod tests {
     use flarefit_schemas::codec::content_hash;
     use flarefit_schemas::coefficient_table::{
         uniform_zone_angles_deg, GhostTableParts, SamplingDomain, TableHeader, ZoneFlag,
+        NO_RIM_INTERFACE,
     };
 
     const X: [u8; 4] = [1, 0, 0, 0];
@@ -245,7 +246,7 @@ mod tests {
             entrance_plane_z_mm: 0.0,
             stop_semi_aperture_mm: 5.0,
             efl_mm: 50.0,
-            output_count: 6,
+            output_count: OUTPUT_COUNT as u8,
             generator: "test".into(),
         }
     }
@@ -253,7 +254,16 @@ mod tests {
     /// x_s = 10 x_p + 1e-6 x_p³ (a negligible term), y_s = 8 y_p + 0.3 y_p² (a needed one).
     fn ghost(header: &TableHeader) -> GhostTable {
         let monomials = vec![ONE, Y, Y2, X, X3];
-        let output_terms = vec![vec![3], vec![1], vec![3, 4], vec![1, 2], vec![0], vec![0]];
+        let output_terms = vec![
+            vec![3],
+            vec![1],
+            vec![3, 4],
+            vec![1, 2],
+            vec![0],
+            vec![0],
+            vec![0],
+            vec![0],
+        ];
         let per_output = vec![
             vec![0.5],
             vec![0.5],
@@ -261,6 +271,8 @@ mod tests {
             vec![8.0, 0.3],
             vec![0.01],
             vec![0.5],
+            vec![0.25],
+            vec![0.0],
         ];
         let domain = SamplingDomain {
             x_min_mm: -4.0,
@@ -270,6 +282,7 @@ mod tests {
         };
         let parts = GhostTableParts {
             interfaces: [3, 1],
+            rim_interfaces: [NO_RIM_INTERFACE; 2],
             domains: vec![domain; 3],
             monomials,
             output_terms,

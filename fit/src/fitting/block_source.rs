@@ -5,6 +5,7 @@ use flarefit_schemas::coefficient_table::SamplingDomain;
 use flarefit_schemas::dataset::{DatasetBlock, GhostDataset};
 use rayon::prelude::*;
 
+use crate::training::rim_group_selection::{rim_interfaces_of, select_rim_groups};
 use crate::training::sampling_domain_probe::ProbedDomain;
 use crate::training::{probe_sampling_domain, trace_zone_block, GhostTracer};
 
@@ -131,16 +132,32 @@ impl<'a> BlockSource<'a> {
                 domains[zone] = domains[neighbour];
             }
         }
-        let probed_valid = probes
+        let probed_valid: Vec<bool> = probes
             .iter()
             .map(|p| p.valid_probe_fraction > 0.0)
             .collect();
+        // The rims that decide the ghost's clipped edge, over the zones it lights.
+        let lit_zones: Vec<(f64, SamplingDomain)> = (0..zones)
+            .filter(|&zone| probed_valid[zone])
+            .map(|zone| (thetas_rad[zone], domains[zone]))
+            .collect();
+        let groups = select_rim_groups(&tracer, &lit_zones);
+        let tracer = tracer.with_rim_groups(groups);
         BlockSource::Traced {
             tracer,
             domains,
             probed_valid,
             thetas_rad,
             grid,
+        }
+    }
+
+    /// The interface of each dedicated rim-ratio output of the blocks (as
+    /// `GhostTable::rim_interfaces`).
+    pub fn rim_interfaces(&self) -> [u16; 2] {
+        match self {
+            BlockSource::Traced { tracer, .. } => rim_interfaces_of(&tracer.rim_groups),
+            BlockSource::Stored(dataset) => dataset.rim_interfaces,
         }
     }
 

@@ -61,9 +61,9 @@ pub fn solver_configs(config: &FitConfig, peak_tau: f64) -> Vec<GreedyConfig> {
             max_terms: config.search.max_terms,
             max_exponent: config.search.max_exponent,
             stop_rmse: if output == 4 {
-                config.search.stop_rmse[output] * peak_tau
+                config.search.stop_rmse_of(output) * peak_tau
             } else {
-                config.search.stop_rmse[output]
+                config.search.stop_rmse_of(output)
             },
             accept_margin: config.search.accept_margin,
             parity_in_first_input: config.search.use_symmetry.then(|| {
@@ -326,6 +326,7 @@ pub fn fit_ghost(
         .collect::<Result<Vec<_>>>()?;
     let parts = GhostTableParts {
         interfaces,
+        rim_interfaces: source.rim_interfaces(),
         domains,
         monomials,
         output_terms,

@@ -4,6 +4,7 @@
 //! the number of ghosts.
 
 pub mod probe_grid;
+pub mod rim_group_selection;
 pub mod sample_classification;
 pub mod sample_weights;
 pub mod sampling_domain_probe;

@@ -2,7 +2,7 @@
 //! w(r) = w_class if y_min ≤ y(r) ≤ y_max, else `outside_range`, where [y_min, y_max] is the
 //! range of the output over the block's valid rays. Rays without outputs weigh 0.
 
-use flarefit_schemas::coefficient_table::Output;
+use flarefit_schemas::coefficient_table::{relative_radius_of, Output, OUTPUT_COUNT};
 use flarefit_schemas::dataset::{DatasetBlock, SampleClass};
 use flarefit_schemas::fit_config::ClassWeights;
 
@@ -33,8 +33,8 @@ pub fn block_weights(block: &DatasetBlock, output: usize, weights: &ClassWeights
             if w == 0.0 {
                 return 0.0;
             }
-            if output == Output::RelativeRadius.index() {
-                return relative_radius_weight(sample.outputs[output], w, weights);
+            if Output::ALL[output].is_rim_ratio() {
+                return rim_ratio_weight(&sample.outputs, output, w, weights);
             }
             if is_valid_class(sample.class) || (low..=high).contains(&sample.outputs[output]) {
                 w
@@ -45,17 +45,33 @@ pub fn block_weights(block: &DatasetBlock, output: usize, weights: &ClassWeights
         .collect()
 }
 
-/// Half-width of the band around ρ = 1 where the ρ fit decides what the runtime draws.
+/// Half-width of the band around 1 where a rim ratio decides what the runtime draws.
 pub const RELATIVE_RADIUS_BAND: f64 = 0.15;
 
 /// Share of the class weight kept by rays whose ρ lies below the band.
 pub const RELATIVE_RADIUS_INTERIOR_SHARE: f64 = 0.1;
 
-/// The weight of a sample of the ρ output. The runtime only compares ρ with 1, so the fit
-/// spends its terms on the band |ρ − 1| ≤ [`RELATIVE_RADIUS_BAND`]: rays in it weigh as
-/// boundary rays whichever side of 1 they lie (clipped rays included, so that the fit
-/// crosses 1 where the tracer does), rays further inside keep a share of their class
-/// weight, enough to hold ρ below 1 there, and clipped rays beyond the band weigh 0.
+/// The weight of a sample of rim-ratio output `output` (outputs in storage order). The
+/// runtime only compares the largest rim ratio, ρ, with 1: a ray clipped beyond the band by
+/// any rim is not drawn whatever this ratio is, so it weighs 0, and otherwise the ratio's
+/// own value weighs it as in [`relative_radius_weight`].
+fn rim_ratio_weight(
+    outputs: &[f64; OUTPUT_COUNT],
+    output: usize,
+    class_weight: f64,
+    weights: &ClassWeights,
+) -> f64 {
+    if relative_radius_of(outputs) > 1.0 + RELATIVE_RADIUS_BAND {
+        return 0.0;
+    }
+    relative_radius_weight(outputs[output], class_weight, weights)
+}
+
+/// The weight of a rim ratio `rho`. The runtime only compares it with 1, so the fit spends
+/// its terms on the band |ρ − 1| ≤ [`RELATIVE_RADIUS_BAND`]: rays in it weigh as boundary
+/// rays whichever side of 1 they lie (clipped rays included, so that the fit crosses 1
+/// where the tracer does), rays further inside keep a share of their class weight, enough
+/// to hold the ratio below 1 there, and clipped rays beyond the band weigh 0.
 fn relative_radius_weight(rho: f64, class_weight: f64, weights: &ClassWeights) -> f64 {
     if (rho - 1.0).abs() <= RELATIVE_RADIUS_BAND {
         weights.boundary
@@ -80,7 +96,7 @@ mod tests {
                     entrance_mm: [0.0, 0.0],
                     inputs: [0.0, 0.0, 0.0, 1.0],
                     class,
-                    outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho],
+                    outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho, 0.3, 0.2],
                 })
                 .collect(),
             zone: 0,
@@ -96,7 +112,7 @@ mod tests {
     }
 
     #[test]
-    fn rho_is_weighted_by_its_band_around_one_and_other_outputs_by_class() {
+    fn rim_ratios_are_weighted_by_their_band_around_one_and_other_outputs_by_class() {
         let weights = ClassWeights::default();
         let block = block_of(&[
             (SampleClass::Interior, 0.5),
@@ -106,7 +122,7 @@ mod tests {
             (SampleClass::Exterior, 1.4),
             (SampleClass::Invalid(InvalidReason::Missed), 1.05),
         ]);
-        let rho = block_weights(&block, Output::RelativeRadius.index(), &weights);
+        let rho = block_weights(&block, Output::RimRatioFirst.index(), &weights);
         assert_eq!(
             rho,
             vec![
@@ -114,6 +130,20 @@ mod tests {
                 weights.boundary,
                 weights.boundary,
                 weights.boundary,
+                0.0,
+                0.0
+            ]
+        );
+        // The third rim ratio is 0.2 on every ray: below the band it keeps the interior share
+        // of the class weight, unless the first rim clips the ray beyond the band.
+        let rest = block_weights(&block, Output::RimRatioRest.index(), &weights);
+        assert_eq!(
+            rest,
+            vec![
+                RELATIVE_RADIUS_INTERIOR_SHARE * weights.interior,
+                RELATIVE_RADIUS_INTERIOR_SHARE * weights.interior,
+                RELATIVE_RADIUS_INTERIOR_SHARE * weights.boundary,
+                RELATIVE_RADIUS_INTERIOR_SHARE * weights.exterior,
                 0.0,
                 0.0
             ]

@@ -2,12 +2,19 @@
 //! zone's sampling domain, each with its normalized inputs, exact outputs and class.
 
 use flarefit_lenses::collimated_beam::beam_ray;
+use flarefit_lenses::RIM_GROUP_COUNT;
 use flarefit_lenses::{
     trace_packets_with, Ghost, OpticalSystem, PacketLanes, PreparedPath, Ray, RayPath, RayTrace,
+    RimGroups,
 };
-use flarefit_schemas::coefficient_table::SamplingDomain;
+use flarefit_schemas::coefficient_table::RIM_RATIO_COUNT;
+use flarefit_schemas::coefficient_table::{SamplingDomain, OUTPUT_COUNT};
+
+// The tracer reports one ratio per rim group, and the table stores one output per group.
+const _: () = assert!(RIM_GROUP_COUNT == RIM_RATIO_COUNT);
 use flarefit_schemas::dataset::{DatasetBlock, DatasetSample};
 
+use super::rim_group_selection::rim_semi_apertures_mm;
 use super::sample_classification::classify_trace;
 use super::trace_clock::TraceClock;
 
@@ -54,6 +61,12 @@ pub struct GhostTracer {
     pub sensor_half_mm: [f64; 2],
     /// How the training grids are traced.
     pub tracer: TrainingTracer,
+    /// Interfaces in the system.
+    pub interface_count: usize,
+    /// Clear semi-aperture of every interface whose rim clips, mm (`None`: the stop).
+    pub rim_semi_apertures_mm: Vec<Option<f64>>,
+    /// Which rim-ratio output each rim reports to (the paths are prepared with them).
+    pub rim_groups: RimGroups,
     /// Thread-seconds spent tracing training grids so far.
     pub trace_clock: TraceClock,
 }
@@ -88,8 +101,22 @@ impl GhostTracer {
                 0.5 * system.sensor_size_mm[1],
             ],
             tracer,
+            interface_count: system.interface_count(),
+            rim_semi_apertures_mm: rim_semi_apertures_mm(system),
+            rim_groups: RimGroups::shared(system.interface_count()),
             trace_clock: TraceClock::default(),
         }
+    }
+
+    /// This tracer with its paths reporting their rim ratios in `groups`.
+    pub fn with_rim_groups(mut self, groups: RimGroups) -> GhostTracer {
+        self.paths = self
+            .paths
+            .into_iter()
+            .map(|path| path.with_rim_groups(&groups))
+            .collect();
+        self.rim_groups = groups;
+        self
     }
 }
 
@@ -195,9 +222,11 @@ fn sample_of_trace(
             o.sensor_mm[0],
             o.sensor_mm[1],
             o.transmittance,
-            o.relative_radius,
+            o.rim_ratios[0],
+            o.rim_ratios[1],
+            o.rim_ratios[2],
         ],
-        _ => [f64::NAN; 6],
+        _ => [f64::NAN; OUTPUT_COUNT],
     };
     DatasetSample {
         entrance_mm,
@@ -210,11 +239,13 @@ fn sample_of_trace(
 /// The sample of the ray mirrored in x: x inputs and x outputs negated, class unchanged.
 fn mirrored_sample(sample: &DatasetSample, domain: &SamplingDomain) -> DatasetSample {
     let entrance_mm = [-sample.entrance_mm[0], sample.entrance_mm[1]];
-    let o = sample.outputs;
+    let mut outputs = sample.outputs;
+    outputs[0] = -outputs[0];
+    outputs[2] = -outputs[2];
     DatasetSample {
         entrance_mm,
         inputs: domain.normalized_inputs(entrance_mm[0], entrance_mm[1]),
-        outputs: [-o[0], o[1], -o[2], o[3], o[4], o[5]],
+        outputs,
         class: sample.class,
     }
 }

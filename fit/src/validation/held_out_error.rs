@@ -22,7 +22,7 @@ use flarefit_runtime::coefficient_interpolation::interpolate_domain;
 use flarefit_runtime::monomial_evaluation::EvaluationScratch;
 use flarefit_runtime::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, ZoneTerm};
 use flarefit_runtime::{GhostStructure, InterpolationMode, Light, PreparedLight, SensorMapping};
-use flarefit_schemas::coefficient_table::{CoefficientTable, GhostTable};
+use flarefit_schemas::coefficient_table::{relative_radius_of, CoefficientTable, GhostTable};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -333,7 +333,7 @@ fn measure_ghost(
                         flux.lost_inside += lost_flux;
                         let cause = if predicted[0].hypot(predicted[1]) > 1.0 {
                             &mut flux.lost_by_cause.stop
-                        } else if predicted[5] > 1.0 {
+                        } else if relative_radius_of(&predicted) > 1.0 {
                             &mut flux.lost_by_cause.rims
                         } else {
                             &mut flux.lost_by_cause.other
@@ -353,7 +353,7 @@ fn measure_ghost(
                     aperture: (predicted[0] - outputs.stop_normalized[0])
                         .hypot(predicted[1] - outputs.stop_normalized[1]),
                     tau: (predicted[4] - outputs.transmittance).abs(),
-                    rho: (predicted[5] - outputs.relative_radius).abs(),
+                    rho: (relative_radius_of(&predicted) - outputs.relative_radius).abs(),
                 };
                 let error_px = errors.sensor_mm / mm_per_pixel;
                 if worst_ray.is_none_or(|w| !(error_px <= w.sensor_error_px)) {

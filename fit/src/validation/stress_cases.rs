@@ -560,7 +560,8 @@ pub fn f32_high_exponents(table: &CoefficientTable) -> Result<StressOutcome> {
                     (s.sensor_mm[0] as f64, d.sensor_mm[0], bound[2]),
                     (s.sensor_mm[1] as f64, d.sensor_mm[1], bound[3]),
                     (s.tau as f64, d.tau, bound[4]),
-                    (s.rho as f64, d.rho, bound[5]),
+                    // ρ is the largest rim ratio: its error is at most the largest of theirs.
+                    (s.rho as f64, d.rho, bound[5].max(bound[6]).max(bound[7])),
                 ];
                 for (f, d, b) in pairs {
                     compared += 1;

@@ -117,9 +117,9 @@ fn trace_event<L: Lanes>(
             L::select(first, y / semi_aperture, sy).store(&mut columns.stop_normalized[1][start..]);
             L::select(first, one, seen).store(&mut columns.stop_seen[start..]);
         } else {
-            let rho = L::load(&columns.relative_radius_squared[start..]);
-            L::select(hit, lane_max(rho, ratio_squared), rho)
-                .store(&mut columns.relative_radius_squared[start..]);
+            let group = &mut columns.rim_ratio_squared[event.rim_group];
+            let rho = L::load(&group[start..]);
+            L::select(hit, lane_max(rho, ratio_squared), rho).store(&mut group[start..]);
         }
         let clip = L::load(&columns.first_clip[start..]);
         let first_clip = L::and(
@@ -382,7 +382,12 @@ fn finish(path: &PreparedPath, columns: &RayColumns, results: &mut [RayTrace]) {
                     stop_normalized,
                     sensor_mm: [end_point.x, end_point.y],
                     transmittance: columns.transmittance[i],
-                    relative_radius: columns.relative_radius_squared[i].sqrt(),
+                    relative_radius: columns
+                        .rim_ratio_squared
+                        .iter()
+                        .fold(0.0f64, |a, c| a.max(c[i]))
+                        .sqrt(),
+                    rim_ratios: std::array::from_fn(|g| columns.rim_ratio_squared[g][i].sqrt()),
                     end_point,
                     end_direction: direction,
                 }),

@@ -19,8 +19,8 @@ pub(crate) struct RayColumns {
     pub(crate) direction: [Vec<f64>; 3],
     /// τ so far.
     pub(crate) transmittance: Vec<f64>,
-    /// Largest (height / semi-aperture)² over the non-stop interfaces so far.
-    pub(crate) relative_radius_squared: Vec<f64>,
+    /// Largest (height / semi-aperture)² over the non-stop interfaces so far, per rim group.
+    pub(crate) rim_ratio_squared: [Vec<f64>; crate::RIM_GROUP_COUNT],
     /// (x_a, y_a) of the first stop crossing (valid where `stop_seen` is 1).
     pub(crate) stop_normalized: [Vec<f64>; 2],
     /// 1 once the ray has crossed the stop, else 0.
@@ -42,7 +42,7 @@ impl RayColumns {
             position: [column(), column(), column()],
             direction: [column(), column(), column()],
             transmittance: column(),
-            relative_radius_squared: column(),
+            rim_ratio_squared: [column(), column(), column()],
             stop_normalized: [column(), column()],
             stop_seen: column(),
             first_clip: column(),
@@ -64,7 +64,7 @@ impl RayColumns {
             self.direction[1][i] = direction.y;
             self.direction[2][i] = direction.z;
             self.transmittance[i] = 1.0;
-            self.relative_radius_squared[i] = 0.0;
+            self.rim_ratio_squared.iter_mut().for_each(|c| c[i] = 0.0);
             self.stop_normalized[0][i] = 0.0;
             self.stop_normalized[1][i] = 0.0;
             self.stop_seen[i] = 0.0;
@@ -83,10 +83,11 @@ impl RayColumns {
     /// Keeps the live rays whose `alive` flag is set, in order, and updates `live`.
     pub(crate) fn compact(&mut self, alive: &[bool]) {
         let live = self.live;
-        let mut columns: [&mut Vec<f64>; 12] = {
+        let mut columns: [&mut Vec<f64>; 14] = {
             let [px, py, pz] = &mut self.position;
             let [dx, dy, dz] = &mut self.direction;
             let [sx, sy] = &mut self.stop_normalized;
+            let [r0, r1, r2] = &mut self.rim_ratio_squared;
             [
                 px,
                 py,
@@ -95,7 +96,9 @@ impl RayColumns {
                 dy,
                 dz,
                 &mut self.transmittance,
-                &mut self.relative_radius_squared,
+                r0,
+                r1,
+                r2,
                 sx,
                 sy,
                 &mut self.stop_seen,

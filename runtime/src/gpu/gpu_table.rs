@@ -5,13 +5,14 @@ use wgpu::util::DeviceExt;
 
 use crate::flare_table::FlareTable;
 use crate::runtime_error::RuntimeError;
+use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 
 /// Most distinct monomials per ghost the GPU kernel holds (`MAX_MONOMIALS` in
 /// `grid_evaluation.wgsl`).
 pub const MAX_GPU_MONOMIALS: usize = 64;
 
 /// Words per ghost in the ghost word buffer (`GHOST_STRIDE` in the shaders).
-pub(crate) const GHOST_WORDS: usize = 16;
+pub(crate) const GHOST_WORDS: usize = 18;
 
 /// The uploaded table.
 pub(crate) struct GpuTable {
@@ -57,11 +58,14 @@ impl GpuTable {
             entry[3] = monomials.len() as u32;
             entry[4] = structure.monomials.len() as u32;
             entry[5] = term_monomials.len() as u32;
-            for (slot, start) in entry[6..13].iter_mut().zip(structure.output_term_starts) {
+            for (slot, start) in entry[6..6 + OUTPUT_COUNT + 1]
+                .iter_mut()
+                .zip(structure.output_term_starts)
+            {
                 *slot = start as u32;
             }
-            entry[13] = u32::from_le_bytes(structure.max_exponents);
-            entry[14] = domains.len() as u32;
+            entry[15] = u32::from_le_bytes(structure.max_exponents);
+            entry[16] = domains.len() as u32;
             words.extend_from_slice(&entry);
             coefficients.extend_from_slice(&ghost.coefficients);
             domains.extend(

@@ -21,6 +21,7 @@ use crate::tiled::tiled_rasterizer::{build_tiled_quads, rasterize_tiled, TiledRe
 use crate::tiled::tiled_settings::{QuadInterpolation, TiledSettings};
 use crate::tiled::work_counts::per_ghost_work;
 use crate::zone_interpolation::InterpolationMode;
+use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 
 const X: [u8; 4] = [1, 0, 0, 0];
 const Y: [u8; 4] = [0, 1, 0, 0];
@@ -30,15 +31,17 @@ const ONE: [u8; 4] = [0, 0, 0, 0];
 /// fold, one affine.
 pub(crate) fn three_ghosts() -> FlareTable {
     let header = header(3, 0.0, 20.0, &[450.0, 550.0, 650.0]);
-    let curved: [Vec<Term>; 6] = [
+    let curved: [Vec<Term>; OUTPUT_COUNT] = [
         vec![(X, 0.9)],
         vec![(Y, 0.9)],
         vec![(X, 4.0), ([1, 1, 0, 0], 0.6), (ONE, 2.0)],
         vec![(Y, 3.0), ([2, 0, 0, 0], 0.5), (ONE, -1.0)],
         vec![(ONE, 0.01), ([2, 0, 0, 0], 0.004)],
         vec![([0, 0, 1, 0], 1.1)],
+        vec![(ONE, 0.0)],
+        vec![(ONE, 0.0)],
     ];
-    let folded: [Vec<Term>; 6] = [
+    let folded: [Vec<Term>; OUTPUT_COUNT] = [
         vec![(X, 0.3)],
         vec![(Y, 0.3)],
         vec![
@@ -51,6 +54,8 @@ pub(crate) fn three_ghosts() -> FlareTable {
         vec![(X, 3.0), (Y, 3.0)],
         vec![(ONE, 0.02)],
         vec![(ONE, 0.2)],
+        vec![(ONE, 0.0)],
+        vec![(ONE, 0.0)],
     ];
     let variation = Variation {
         zone_slope: 0.05,

@@ -16,7 +16,8 @@ use crate::codec::{self, BoundedReadError, FrameKind, FramedReadError, FRAME_OVE
 /// Magic bytes and format version of coefficient table files.
 pub const TABLE_FRAME: FrameKind = FrameKind {
     magic: *b"FLRFTBL\0",
-    version: 2,
+    // 3: eight outputs per ghost (the rim ratios rho_1, rho_2, rho_rest replace rho).
+    version: 3,
 };
 
 /// Largest payload a table file may declare (1 GiB; a 312-ghost table at the reference

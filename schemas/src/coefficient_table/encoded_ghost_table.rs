@@ -20,6 +20,7 @@ pub struct EncodedGhostTable {
     interfaces: [u16; 2],
     domains: Vec<SamplingDomain>,
     monomials: Vec<[u8; 4]>,
+    rim_interfaces: [u16; 2],
     output_terms: Vec<Vec<u16>>,
     coefficient_steps: Vec<f32>,
     /// Number of coefficients (zones × wavelengths × terms of all outputs).
@@ -90,6 +91,7 @@ impl From<GhostTable> for EncodedGhostTable {
             interfaces: ghost.interfaces,
             domains: ghost.domains,
             monomials: ghost.monomials,
+            rim_interfaces: ghost.rim_interfaces,
             output_terms: ghost.output_terms,
             coefficient_steps: ghost.coefficient_steps,
             coefficient_count: ghost.coefficients.len() as u64,
@@ -139,6 +141,7 @@ impl TryFrom<EncodedGhostTable> for GhostTable {
             interfaces: encoded.interfaces,
             domains: encoded.domains,
             monomials: encoded.monomials,
+            rim_interfaces: encoded.rim_interfaces,
             output_terms: encoded.output_terms,
             coefficients,
             coefficient_steps: encoded.coefficient_steps,

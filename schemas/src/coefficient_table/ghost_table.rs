@@ -17,6 +17,9 @@ use crate::codec::{self, CodecError};
 /// limit is 5).
 pub const MAX_MONOMIAL_EXPONENT: u8 = 15;
 
+/// The entry of [`GhostTable::rim_interfaces`] of a dedicated rim output without a rim.
+pub const NO_RIM_INTERFACE: u16 = u16::MAX;
+
 /// Most distinct monomials per ghost (term indices are `u16`).
 pub const MAX_MONOMIALS: usize = 1 << 16;
 
@@ -40,8 +43,14 @@ pub struct GhostTable {
     /// `(x_p, y_p, r_p, 1 − r_p)`, each at most [`MAX_MONOMIAL_EXPONENT`]; every one is
     /// used by at least one output.
     pub monomials: Vec<[u8; 4]>,
-    /// For each of the 6 outputs (`x_a, y_a, x_s, y_s, tau, rho`), its terms: distinct
-    /// indices into `monomials`, at least one. Term counts may differ between outputs.
+    /// The interface (0-based, as `interfaces`) whose rim ratio each dedicated rim output
+    /// (`rho_1`, `rho_2`) is, or [`NO_RIM_INTERFACE`] for an output without a rim (always 0);
+    /// `rho_rest` covers every other rim the path crosses. A tracer reproduces the fitted
+    /// outputs with `lenses::RimGroups::with_dedicated`.
+    pub rim_interfaces: [u16; 2],
+    /// For each of the 8 outputs (`x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest`), its
+    /// terms: distinct indices into `monomials`, at least one. Term counts may differ
+    /// between outputs.
     pub output_terms: Vec<Vec<u16>>,
     /// Coefficients, flattened in order `[zone][wavelength][output][term]`, where output
     /// `o` has `output_terms[o].len()` terms. Use [`GhostTable::coefficients_of`].
@@ -94,7 +103,7 @@ impl GhostTable {
         self.coefficients.len() / per_wavelength
     }
 
-    /// Coefficients of `output` (storage index 0..6) in `zone` at `wavelength`, one per
+    /// Coefficients of `output` (storage index 0..8) in `zone` at `wavelength`, one per
     /// entry of `output_terms[output]`; `None` when an index is out of range.
     pub fn coefficients_of(&self, zone: usize, wavelength: usize, output: usize) -> Option<&[f32]> {
         if zone >= self.zone_count() || wavelength >= self.wavelength_count() {
@@ -299,6 +308,12 @@ impl GhostTable {
             |value| (0.0..=1.0).contains(&value),
             "[0, 1]",
             || format!("{label}.peak_tau"),
+        )?;
+        let [first, second] = self.rim_interfaces;
+        require(
+            first != second || first == NO_RIM_INTERFACE,
+            || format!("{label}.rim_interfaces"),
+            || format!("names interface {first} twice; expected two different interfaces"),
         )?;
         require_finite_in(
             self.energy_rank as f64,

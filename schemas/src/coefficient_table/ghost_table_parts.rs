@@ -17,7 +17,9 @@ pub struct GhostTableParts {
     pub domains: Vec<SamplingDomain>,
     /// Distinct monomials.
     pub monomials: Vec<[u8; 4]>,
-    /// Six term lists, indices into `monomials`.
+    /// The dedicated rim outputs' interfaces (see [`GhostTable::rim_interfaces`]).
+    pub rim_interfaces: [u16; 2],
+    /// Eight term lists, indices into `monomials`.
     pub output_terms: Vec<Vec<u16>>,
     /// `coefficients[zone][wavelength][output][term]`.
     pub coefficients: Vec<Vec<Vec<Vec<f32>>>>,
@@ -53,6 +55,7 @@ impl GhostTable {
             interfaces: parts.interfaces,
             domains: parts.domains,
             monomials: parts.monomials,
+            rim_interfaces: parts.rim_interfaces,
             output_terms: parts.output_terms,
             coefficients,
             coefficient_steps: vec![0.0; OUTPUT_COUNT],

@@ -54,9 +54,12 @@ pub use coefficient_table_file::{
     CoefficientTable, IN_MEMORY_TABLE_NAME, MAX_TABLE_PAYLOAD_BYTES, TABLE_FILE_EXTENSION,
     TABLE_FRAME,
 };
-pub use ghost_table::{GhostTable, MAX_MONOMIALS, MAX_MONOMIAL_EXPONENT};
+pub use ghost_table::{GhostTable, MAX_MONOMIALS, MAX_MONOMIAL_EXPONENT, NO_RIM_INTERFACE};
 pub use ghost_table_parts::GhostTableParts;
-pub use outputs::{Output, INPUT_NAMES, OUTPUT_COUNT, OUTPUT_NAMES};
+pub use outputs::{
+    relative_radius_of, Output, FIRST_RIM_RATIO_OUTPUT, INPUT_NAMES, OUTPUT_COUNT, OUTPUT_NAMES,
+    RIM_RATIO_COUNT,
+};
 pub use sampling_domain::SamplingDomain;
 pub use table_error::TableError;
 pub use table_header::{

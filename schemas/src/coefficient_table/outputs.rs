@@ -1,10 +1,34 @@
 //! The fixed order of polynomial inputs and outputs in every table and dataset.
 
 /// Number of outputs per ray, in the order of [`Output::ALL`].
-pub const OUTPUT_COUNT: usize = 6;
+pub const OUTPUT_COUNT: usize = 8;
 
-/// Output names in storage order: `x_a, y_a, x_s, y_s, tau, rho`.
-pub const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = ["x_a", "y_a", "x_s", "y_s", "tau", "rho"];
+/// Number of rim-ratio outputs (`rho_1`, `rho_2`, `rho_rest`): a ray is clipped by a lens rim
+/// when any of them exceeds 1, so its relative radius ρ is their maximum.
+pub const RIM_RATIO_COUNT: usize = 3;
+
+/// Storage index of the first rim-ratio output; the others follow it.
+pub const FIRST_RIM_RATIO_OUTPUT: usize = 5;
+
+/// Output names in storage order: `x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest`.
+pub const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = [
+    "x_a", "y_a", "x_s", "y_s", "tau", "rho_1", "rho_2", "rho_rest",
+];
+
+/// The relative radius ρ of a ray from its outputs (in storage order): the largest of its
+/// rim ratios. The maximum is taken here, at run time, rather than fitted: ρ over the pupil
+/// is a kinked maximum of smooth per-rim ratios, and a polynomial fitted to the kink crosses
+/// 1 where the tracer does not.
+pub fn relative_radius_of<S: PartialOrd + Copy>(outputs: &[S; OUTPUT_COUNT]) -> S {
+    let mut largest = outputs[FIRST_RIM_RATIO_OUTPUT];
+    for &ratio in &outputs[FIRST_RIM_RATIO_OUTPUT + 1..] {
+        // NaN stays NaN: a NaN first ratio never compares, and a later one replaces it.
+        if ratio > largest || ratio != ratio {
+            largest = ratio;
+        }
+    }
+    largest
+}
 
 /// Polynomial input names in exponent order: `x_p, y_p, r_p, 1 − r_p` (see
 /// [`super::SamplingDomain::normalized_inputs`]).
@@ -25,9 +49,15 @@ pub enum Output {
     /// `tau`: transmitted fraction (product of Fresnel transmittances and the two
     /// reflectances), unitless in [0, 1].
     Transmittance = 4,
-    /// `rho`: largest ratio of ray height to clear semi-aperture over the interfaces the
-    /// path crosses (unitless; > 1 means clipped).
-    RelativeRadius = 5,
+    /// `rho_1`: largest ratio of ray height to clear semi-aperture over the ghost's first
+    /// rim group, the lens rim that decides most of its clipped edge (unitless; > 1 means
+    /// clipped). Which rims form each group is chosen per ghost when it is fitted.
+    RimRatioFirst = 5,
+    /// `rho_2`: the same over the ghost's second rim group, the rim deciding most of the
+    /// rest of its edge (unitless).
+    RimRatioSecond = 6,
+    /// `rho_rest`: the same over every other rim the path crosses (unitless).
+    RimRatioRest = 7,
 }
 
 impl Output {
@@ -38,10 +68,25 @@ impl Output {
         Output::SensorX,
         Output::SensorY,
         Output::Transmittance,
-        Output::RelativeRadius,
+        Output::RimRatioFirst,
+        Output::RimRatioSecond,
+        Output::RimRatioRest,
     ];
 
-    /// Storage index, 0..6.
+    /// The rim-ratio outputs, in storage order.
+    pub const RIM_RATIOS: [Output; RIM_RATIO_COUNT] = [
+        Output::RimRatioFirst,
+        Output::RimRatioSecond,
+        Output::RimRatioRest,
+    ];
+
+    /// Whether this output is a rim ratio (compared with 1 at run time, through
+    /// [`relative_radius_of`]).
+    pub fn is_rim_ratio(self) -> bool {
+        self.index() >= FIRST_RIM_RATIO_OUTPUT
+    }
+
+    /// Storage index, 0..8.
     pub fn index(self) -> usize {
         self as usize
     }
@@ -56,7 +101,10 @@ impl Output {
         match self {
             Output::ApertureX | Output::ApertureY => "stop semi-apertures",
             Output::SensorX | Output::SensorY => "mm",
-            Output::Transmittance | Output::RelativeRadius => "unitless",
+            Output::Transmittance
+            | Output::RimRatioFirst
+            | Output::RimRatioSecond
+            | Output::RimRatioRest => "unitless",
         }
     }
 }
@@ -68,9 +116,28 @@ mod tests {
     #[test]
     fn storage_order_matches_the_names() {
         let names: Vec<&str> = Output::ALL.iter().map(|output| output.name()).collect();
-        assert_eq!(names, ["x_a", "y_a", "x_s", "y_s", "tau", "rho"]);
+        assert_eq!(
+            names,
+            ["x_a", "y_a", "x_s", "y_s", "tau", "rho_1", "rho_2", "rho_rest"]
+        );
         for (index, output) in Output::ALL.iter().enumerate() {
             assert_eq!(output.index(), index);
+            assert_eq!(output.is_rim_ratio(), Output::RIM_RATIOS.contains(output));
         }
+        assert_eq!(Output::RIM_RATIOS[0].index(), FIRST_RIM_RATIO_OUTPUT);
+    }
+
+    #[test]
+    fn relative_radius_is_the_largest_rim_ratio() {
+        let outputs = |rims: [f64; 3]| {
+            let mut o = [0.5; OUTPUT_COUNT];
+            o[FIRST_RIM_RATIO_OUTPUT..].copy_from_slice(&rims);
+            o
+        };
+        assert_eq!(relative_radius_of(&outputs([0.2, 1.3, 0.9])), 1.3);
+        assert_eq!(relative_radius_of(&outputs([1.1, 0.0, 0.0])), 1.1);
+        assert_eq!(relative_radius_of(&outputs([0.1, 0.2, 0.7])), 0.7);
+        assert!(relative_radius_of(&outputs([f64::NAN, 0.2, 0.7])).is_nan());
+        assert!(relative_radius_of(&outputs([0.2, f64::NAN, 0.7])).is_nan());
     }
 }

@@ -26,9 +26,10 @@ pub const ZONE_ANGLE_TOLERANCE: f32 = 1e-3;
 /// Everything the ghosts of one table share.
 ///
 /// Polynomial inputs, in exponent order: `x_p, y_p, r_p, 1 − r_p` (see
-/// [`super::SamplingDomain`]). Outputs, in storage order (`output_count` = 6):
+/// [`super::SamplingDomain`]). Outputs, in storage order (`output_count` = 8):
 /// `x_a, y_a` (position at the aperture stop over the stop's semi-aperture), `x_s, y_s`
-/// (sensor position, mm), `tau` (transmitted fraction), `rho` (relative radius).
+/// (sensor position, mm), `tau` (transmitted fraction), `rho_1, rho_2, rho_rest` (rim
+/// ratios; the relative radius ρ is their maximum, see [`super::relative_radius_of`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TableHeader {
     /// Name of the lens prescription.

@@ -7,7 +7,7 @@ use serde_json::{json, Map, Value};
 
 use super::coefficient_table_file::IN_MEMORY_TABLE_NAME;
 use super::coefficient_table_file::{CoefficientTable, TABLE_FRAME};
-use super::ghost_table::GhostTable;
+use super::ghost_table::{GhostTable, NO_RIM_INTERFACE};
 use super::outputs::{Output, OUTPUT_NAMES};
 use super::table_error::TableError;
 use crate::atomic_write::write_atomically;
@@ -124,6 +124,7 @@ fn ghost_summary(ghost: &GhostTable) -> Result<Value, TableError> {
         "interfaces": ghost.interfaces,
         "bytes": bytes,
         "monomials": ghost.monomials.len(),
+        "rim_interfaces": ghost.rim_interfaces.map(|i| (i != NO_RIM_INTERFACE).then_some(i)),
         "terms_per_output": terms,
         "rmse": rmse,
         "zone_flags": flags,

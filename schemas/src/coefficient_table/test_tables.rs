@@ -22,7 +22,7 @@ pub(crate) fn header(zones: usize, wavelengths_nm: &[f32]) -> TableHeader {
         entrance_plane_z_mm: -1.0,
         stop_semi_aperture_mm: 8.5,
         efl_mm: 100.0,
-        output_count: 6,
+        output_count: OUTPUT_COUNT as u8,
         generator: "flarefit 0.1.0 (test)".into(),
     }
 }
@@ -58,7 +58,7 @@ pub(crate) fn test_value(key: [usize; 5]) -> f32 {
 pub(crate) fn ghost_parts(
     header: &TableHeader,
     interfaces: [u16; 2],
-    terms_per_output: [usize; 6],
+    terms_per_output: [usize; OUTPUT_COUNT],
 ) -> GhostTableParts {
     let zones = header.zone_count();
     let wavelengths = header.wavelength_count();
@@ -72,7 +72,7 @@ pub(crate) fn ghost_parts(
         .map(|zone| {
             (0..wavelengths)
                 .map(|wavelength| {
-                    (0..6)
+                    (0..OUTPUT_COUNT)
                         .map(|output| {
                             (0..terms_per_output[output])
                                 .map(|term| test_value([seed, zone, wavelength, output, term]))
@@ -107,9 +107,10 @@ pub(crate) fn ghost_parts(
             })
             .collect(),
         monomials: monomial_pool(monomial_count),
+        rim_interfaces: [interfaces[0] + 1, NO_RIM_INTERFACE],
         output_terms,
         coefficients,
-        coefficient_steps: [0.0; 6],
+        coefficient_steps: [0.0; OUTPUT_COUNT],
         rmse: (0..zones)
             .map(|zone| std::array::from_fn(|output| 1e-4 * (1 + zone + output) as f32))
             .collect(),
@@ -127,7 +128,7 @@ pub(crate) fn ghost_parts(
 pub(crate) fn ghost(
     header: &TableHeader,
     interfaces: [u16; 2],
-    terms_per_output: [usize; 6],
+    terms_per_output: [usize; OUTPUT_COUNT],
 ) -> GhostTable {
     GhostTable::from_parts(ghost_parts(header, interfaces, terms_per_output), header)
         .expect("test ghost is valid")
@@ -137,15 +138,15 @@ pub(crate) fn ghost(
 pub(crate) fn small_table() -> CoefficientTable {
     let header = header(3, &[486.13, 656.27]);
     let ghosts = vec![
-        ghost(&header, [4, 1], [2, 2, 3, 3, 1, 2]),
-        ghost(&header, [7, 5], [1, 1, 2, 1, 1, 1]),
+        ghost(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1]),
+        ghost(&header, [7, 5], [1, 1, 2, 1, 1, 1, 1, 1]),
     ];
     CoefficientTable { header, ghosts }
 }
 
 /// One ghost at the reference defaults: 241 zones over 0–60°, 3 wavelengths, the given
 /// term counts per output.
-pub(crate) fn reference_table(terms_per_output: [usize; 6]) -> CoefficientTable {
+pub(crate) fn reference_table(terms_per_output: [usize; OUTPUT_COUNT]) -> CoefficientTable {
     let header = header(241, &[450.0, 550.0, 650.0]);
     let ghosts = vec![ghost(&header, [9, 3], terms_per_output)];
     CoefficientTable { header, ghosts }

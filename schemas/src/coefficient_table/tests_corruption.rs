@@ -186,8 +186,13 @@ fn container_problems_have_their_own_errors() {
             Expected::BadMagic,
         ),
         (
-            "version 3",
-            changed(|bytes| bytes[8] = 3),
+            "version 4",
+            changed(|bytes| bytes[8] = 4),
+            Expected::UnsupportedVersion,
+        ),
+        (
+            "version 2 (one fitted rho instead of three rim ratios)",
+            changed(|bytes| bytes[8] = 2),
             Expected::UnsupportedVersion,
         ),
         (
@@ -377,7 +382,7 @@ fn semantic_problems_name_the_field() {
         (
             "term index u16::MAX",
             |t| t.ghosts[0].output_terms[5][0] = u16::MAX,
-            Expected::OutOfRange("output_terms[5][0] (rho)"),
+            Expected::OutOfRange("output_terms[5][0] (rho_1)"),
         ),
         (
             "repeated term",
@@ -420,9 +425,14 @@ fn semantic_problems_name_the_field() {
             Expected::OutOfRange("rmse[4] (zone 0, output tau)"),
         ),
         (
+            "one rim named by both dedicated rim outputs",
+            |t| t.ghosts[0].rim_interfaces = [3, 3],
+            Expected::Invalid("ghost (4,1).rim_interfaces"),
+        ),
+        (
             "NaN rmse",
-            |t| t.ghosts[0].rmse[6] = f32::NAN,
-            Expected::NonFinite("rmse[6] (zone 1, output x_a)"),
+            |t| t.ghosts[0].rmse[8] = f32::NAN,
+            Expected::NonFinite("rmse[8] (zone 1, output x_a)"),
         ),
         (
             "neighbour out of range",
@@ -653,14 +663,14 @@ fn error_message_reads_as_a_sentence() {
     .unwrap_err();
     assert_eq!(
         error.to_string(),
-        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1446 bytes: \
-         ghost (4,1).coefficient_count 77 is not a multiple of zones 3 × terms 13"
+        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1646 bytes: \
+         ghost (4,1).coefficient_count 89 is not a multiple of zones 3 × terms 15"
     );
     let mut short = small_table();
     short.ghosts[0].coefficients.pop();
     assert_eq!(
         short.to_bytes().unwrap_err().to_string(),
-        "table `in-memory table`: ghost (4,1).coefficients has 77 entries, expected 78 (zones 3 × wavelengths 2 × terms of all outputs 13)"
+        "table `in-memory table`: ghost (4,1).coefficients has 89 entries, expected 90 (zones 3 × wavelengths 2 × terms of all outputs 15)"
     );
 }
 

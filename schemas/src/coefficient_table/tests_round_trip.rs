@@ -35,7 +35,7 @@ fn same_table_gives_the_same_bytes() {
 
 #[test]
 fn byte_size_is_the_length_of_the_bytes() {
-    for table in [small_table(), reference_table([5, 5, 5, 5, 5, 5])] {
+    for table in [small_table(), reference_table([5, 5, 5, 5, 5, 5, 5, 5])] {
         assert_eq!(table.byte_size().unwrap(), table.to_bytes().unwrap().len());
     }
 }
@@ -44,7 +44,7 @@ fn byte_size_is_the_length_of_the_bytes() {
 fn file_starts_with_magic_version_and_payload_length() {
     let bytes = small_table().to_bytes().unwrap();
     assert_eq!(&bytes[..8], b"FLRFTBL\0");
-    assert_eq!(bytes[8..12], 2u32.to_le_bytes());
+    assert_eq!(bytes[8..12], 3u32.to_le_bytes());
     let payload = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
     assert_eq!(payload as usize, bytes.len() - FRAME_OVERHEAD_BYTES);
     let crc = u32::from_le_bytes(bytes[bytes.len() - 4..].try_into().unwrap());
@@ -54,7 +54,7 @@ fn file_starts_with_magic_version_and_payload_length() {
 #[test]
 fn coefficients_of_returns_the_nested_values() {
     let header = header(4, &[450.0, 550.0, 650.0]);
-    let terms = [3, 1, 4, 2, 1, 5];
+    let terms = [3, 1, 4, 2, 1, 5, 2, 1];
     let parts = ghost_parts(&header, [6, 2], terms);
     let nested = parts.coefficients.clone();
     let ghost = GhostTable::from_parts(parts, &header).unwrap();
@@ -72,13 +72,13 @@ fn coefficients_of_returns_the_nested_values() {
     }
     assert_eq!(ghost.coefficients_of(4, 0, 0), None);
     assert_eq!(ghost.coefficients_of(0, 3, 0), None);
-    assert_eq!(ghost.coefficients_of(0, 0, 6), None);
+    assert_eq!(ghost.coefficients_of(0, 0, OUTPUT_COUNT), None);
 }
 
 #[test]
 fn rmse_and_monomials_accessors_follow_the_layout() {
     let header = header(3, &[550.0]);
-    let parts = ghost_parts(&header, [6, 2], [1, 2, 3, 1, 1, 1]);
+    let parts = ghost_parts(&header, [6, 2], [1, 2, 3, 1, 1, 1, 1, 1]);
     let expected_rmse = parts.rmse.clone();
     let ghost = GhostTable::from_parts(parts, &header).unwrap();
     for (zone, per_output) in expected_rmse.iter().enumerate() {
@@ -87,18 +87,18 @@ fn rmse_and_monomials_accessors_follow_the_layout() {
         }
     }
     assert_eq!(ghost.rmse_of(3, 0), None);
-    assert_eq!(ghost.rmse_of(0, 6), None);
+    assert_eq!(ghost.rmse_of(0, OUTPUT_COUNT), None);
     assert_eq!(
         ghost.monomials_of(2),
         Some(vec![[0, 0, 0, 0], [0, 0, 0, 1], [0, 0, 1, 0]])
     );
-    assert_eq!(ghost.monomials_of(6), None);
+    assert_eq!(ghost.monomials_of(OUTPUT_COUNT), None);
 }
 
 #[test]
 fn from_parts_rejects_a_ragged_nested_array() {
     let header = header(3, &[486.13, 656.27]);
-    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2]);
+    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1]);
     parts.coefficients[2][1][3].pop();
     let problem = GhostTable::from_parts(parts, &header).unwrap_err();
     assert!(
@@ -106,7 +106,7 @@ fn from_parts_rejects_a_ragged_nested_array() {
             if field == "ghost (4,1).coefficients[2][1][3]"),
         "{problem}"
     );
-    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2]);
+    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1]);
     parts.coefficients[1].pop();
     assert!(matches!(
         GhostTable::from_parts(parts, &header),
@@ -196,7 +196,7 @@ fn sidecar_summary_describes_the_table() {
     assert_eq!(first["zone_flags"]["few_valid_samples"], 1);
     assert_eq!(first["zone_flags"]["ill_conditioned"], 1);
     assert_eq!(
-        summary["rmse_max_over_ghosts"]["rho"]["max"]
+        summary["rmse_max_over_ghosts"]["rho_1"]["max"]
             .as_f64()
             .unwrap() as f32,
         8e-4
@@ -235,7 +235,7 @@ fn table_without_ghosts_is_valid() {
 fn single_zone_table_has_zero_spacing() {
     let header = header(1, &[550.0]);
     assert_eq!(header.zone_spacing_deg, 0.0);
-    let ghost = ghost(&header, [2, 0], [1, 1, 1, 1, 1, 1]);
+    let ghost = ghost(&header, [2, 0], [1, 1, 1, 1, 1, 1, 1, 1]);
     let table = CoefficientTable {
         header,
         ghosts: vec![ghost],
@@ -247,7 +247,7 @@ fn single_zone_table_has_zero_spacing() {
 fn quantized_tables_round_trip_bit_for_bit_and_stay_within_half_a_step() {
     let exact = small_table();
     let mut quantized = exact.clone();
-    let steps = [1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0];
+    let steps = [1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0, 1e-5, 0.0];
     for ghost in &mut quantized.ghosts {
         ghost.requantize(&steps).unwrap();
         assert_eq!(ghost.coefficient_steps, steps.to_vec());
@@ -283,7 +283,7 @@ fn quantized_tables_round_trip_bit_for_bit_and_stay_within_half_a_step() {
 #[test]
 fn a_coefficient_off_its_grid_is_refused_naming_it() {
     let mut table = small_table();
-    table.ghosts[0].requantize(&[1e-3; 6]).unwrap();
+    table.ghosts[0].requantize(&[1e-3; OUTPUT_COUNT]).unwrap();
     table.ghosts[0].coefficients[0] += 1e-4;
     let message = table.to_bytes().unwrap_err().to_string();
     assert!(
@@ -293,15 +293,15 @@ fn a_coefficient_off_its_grid_is_refused_naming_it() {
 }
 
 /// The SHA-256 of the file bytes of [`small_table`], lossless and quantized, as the table
-/// format 2 encoder wrote them when this test was added: the encoder may be reorganized,
-/// the bytes must not change.
+/// format 3 encoder wrote them (recorded again when format 3 gave every ghost eight
+/// outputs): the encoder may be reorganized, the bytes must not change.
 #[test]
 fn the_encoded_bytes_of_a_known_table_never_change() {
     let lossless = small_table();
     let mut quantized = lossless.clone();
     for ghost in &mut quantized.ghosts {
         ghost
-            .requantize(&[1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0])
+            .requantize(&[1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0, 1e-5, 0.0])
             .unwrap();
     }
     let hash = |table: &CoefficientTable| {
@@ -309,10 +309,10 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "2c452e49d9e9666bacaff8dcc63de78773b50dc2070f48d6a5399e3be0a77d50"
+        "e058382efef5a0d98e2fa79cdff77d12e93289aab8d055e489e14576dcd28a68"
     );
     assert_eq!(
         hash(&quantized),
-        "ac0f5be0aea1fba8c71007cf5cb4b5d921669f3b244dbe102c487a4190ad959a"
+        "b445706cef32ffb6e6427642cd1007551a33bb622cb3f7cf6365278d3178a73a"
     );
 }

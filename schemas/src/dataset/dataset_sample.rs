@@ -48,9 +48,10 @@ pub struct DatasetSample {
     /// Polynomial inputs `[x_p, y_p, r_p, 1 − r_p]`: `entrance_mm` normalized over the
     /// block's domain (`SamplingDomain::normalized_inputs`).
     pub inputs: [f64; 4],
-    /// Exact outputs `[x_a, y_a, x_s, y_s, tau, rho]` (stop semi-apertures, mm, mm,
-    /// unitless, unitless); for clipped rays the unclipped outputs.
-    pub outputs: [f64; 6],
+    /// Exact outputs in the order of [`crate::coefficient_table::OUTPUT_NAMES`]:
+    /// `[x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest]` (stop semi-apertures, mm, mm,
+    /// unitless, unitless × 3); for clipped rays the unclipped outputs.
+    pub outputs: [f64; crate::coefficient_table::OUTPUT_COUNT],
     /// Validity class.
     pub class: SampleClass,
 }

@@ -36,7 +36,7 @@ pub(crate) fn block(zone: u16, wavelength: u16, grid: u16) -> DatasetBlock {
                     (index * 7 + output) as f64 * 0.1 - 1.0 / 3.0 + zone as f64
                 })
             } else {
-                [f64::NAN; 6]
+                [f64::NAN; crate::coefficient_table::OUTPUT_COUNT]
             };
             samples.push(DatasetSample {
                 entrance_mm,
@@ -66,6 +66,10 @@ pub(crate) fn small_dataset(interfaces: [u16; 2]) -> GhostDataset {
         lens_name: "angenieux-double-gauss".into(),
         lens_hash: content_hash(b"angenieux prescription"),
         interfaces,
+        rim_interfaces: [
+            interfaces[0] + 1,
+            crate::coefficient_table::NO_RIM_INTERFACE,
+        ],
         wavelengths_nm,
         zone_angles_deg,
         blocks,

@@ -2,6 +2,7 @@
 
 use super::test_datasets::{block, same_dataset, small_dataset};
 use super::*;
+use crate::coefficient_table::OUTPUT_COUNT;
 
 #[test]
 fn bytes_round_trip_to_the_same_dataset() {
@@ -27,7 +28,7 @@ fn file_round_trip_and_determinism() {
 fn file_layout_is_framed_with_the_dataset_magic() {
     let bytes = small_dataset([3, 1]).to_bytes().unwrap();
     assert_eq!(&bytes[..8], b"FLRFDAT\0");
-    assert_eq!(bytes[8..12], 1u32.to_le_bytes());
+    assert_eq!(bytes[8..12], 2u32.to_le_bytes());
     assert_eq!(
         u64::from_le_bytes(bytes[12..20].try_into().unwrap()) as usize,
         bytes.len() - 24
@@ -45,9 +46,10 @@ fn one_sample_costs_its_f64s_and_class_tags() {
     }
     one.blocks[0] = block(0, 0, 1);
     two.blocks[0] = block(0, 0, 2);
-    // Three more samples: sample 1 is Interior, 2 Boundary, 3 Exterior: 12 f64 and a 4-byte tag each.
+    // Three more samples: sample 1 is Interior, 2 Boundary, 3 Exterior: 2 entrance, 4 input
+    // and 8 output f64 and a 4-byte tag each.
     let difference = two.to_bytes().unwrap().len() - one.to_bytes().unwrap().len();
-    assert_eq!(difference, 3 * (12 * 8 + 4));
+    assert_eq!(difference, 3 * ((2 + 4 + OUTPUT_COUNT) * 8 + 4));
 }
 
 #[test]

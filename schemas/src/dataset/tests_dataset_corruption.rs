@@ -270,7 +270,7 @@ fn undefined_outputs_of_missed_rays_are_not_checked() {
     let mut dataset = small_dataset([3, 1]);
     let sample = &mut dataset.blocks[0].samples[5];
     assert_eq!(sample.class, SampleClass::Invalid(InvalidReason::Missed));
-    sample.outputs = [f64::INFINITY; 6];
+    sample.outputs = [f64::INFINITY; crate::coefficient_table::OUTPUT_COUNT];
     assert!(dataset.to_bytes().is_ok());
 }
 
