@@ -60,9 +60,9 @@ pub struct RayOutputs {
     /// ρ: the largest ratio of ray height to clear semi-aperture over the non-stop
     /// interfaces met (ρ > 1: clipped by a lens rim). The stop is judged by (x_a, y_a).
     pub relative_radius: f64,
-    /// The same largest ratio per rim group of the path (see [`crate::RimGroups`]; 0 for a
-    /// group without rims): ρ is their maximum.
-    pub rim_ratios: [f64; crate::RIM_GROUP_COUNT],
+    /// The square of the same largest ratio per rim group of the path (see
+    /// [`crate::RimGroups`]; 0 for a group without rims): ρ² is their maximum.
+    pub rim_ratios_squared: [f64; crate::RIM_GROUP_COUNT],
     /// The point on the end plane, mm.
     pub end_point: Vector3,
     /// The unit direction on arrival at the end plane.

@@ -234,7 +234,7 @@ impl PreparedPath {
                 .iter()
                 .fold(0.0f64, |a, &b| a.max(b))
                 .sqrt(),
-            rim_ratios: rim_ratio_squared.map(f64::sqrt),
+            rim_ratios_squared: rim_ratio_squared,
             end_point,
             end_direction: direction,
         };

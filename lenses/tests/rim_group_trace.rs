@@ -1,4 +1,4 @@
-//! Rim groups: the tracer's per-group rim ratios against the hit points it reports, the
+//! Rim groups: the tracer's per-group squared rim ratios against the hit points it reports, the
 //! packet tracer against the scalar one, and ρ as their maximum.
 
 use flarefit_lenses::collimated_beam::beam_ray;
@@ -60,25 +60,33 @@ fn check(lens: &str, position: Option<&str>, ghost: Ghost, dedicated: [usize; 2]
             let (Some(outputs), Some(plain)) = (trace.outputs, plain.outputs) else {
                 continue;
             };
-            for (group, (&traced, &observed)) in outputs.rim_ratios.iter().zip(&largest).enumerate()
+            for (group, (&traced, &observed)) in
+                outputs.rim_ratios_squared.iter().zip(&largest).enumerate()
             {
+                let traced = traced.sqrt();
                 assert!(
                     (traced - observed).abs() <= 1e-12 * observed.max(1.0),
                     "{lens} {ghost:?} group {group}: traced {traced}, from the hits {observed}"
                 );
             }
-            let maximum = outputs.rim_ratios.iter().fold(0.0f64, |a, &b| a.max(b));
-            assert_eq!(outputs.relative_radius.to_bits(), maximum.to_bits());
+            let maximum = outputs
+                .rim_ratios_squared
+                .iter()
+                .fold(0.0f64, |a, &b| a.max(b));
+            assert_eq!(outputs.relative_radius.to_bits(), maximum.sqrt().to_bits());
             assert_eq!(
                 outputs.relative_radius.to_bits(),
                 plain.relative_radius.to_bits()
             );
             assert_eq!(
-                plain.rim_ratios[..SHARED_RIM_GROUP],
+                plain.rim_ratios_squared[..SHARED_RIM_GROUP],
                 [0.0; SHARED_RIM_GROUP]
             );
-            assert_eq!(plain.rim_ratios[SHARED_RIM_GROUP], plain.relative_radius);
-            if outputs.rim_ratios[0] > 0.0 && outputs.rim_ratios[1] > 0.0 {
+            assert_eq!(
+                plain.rim_ratios_squared[SHARED_RIM_GROUP].sqrt().to_bits(),
+                plain.relative_radius.to_bits()
+            );
+            if outputs.rim_ratios_squared[0] > 0.0 && outputs.rim_ratios_squared[1] > 0.0 {
                 with_outputs += 1;
             }
         }

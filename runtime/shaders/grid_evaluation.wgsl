@@ -99,7 +99,8 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     ray.stop = vec2<f32>(c * outputs[0] - s * outputs[1], s * outputs[0] + c * outputs[1]);
     ray.sensor_mm = vec2<f32>(c * outputs[2] - s * outputs[3], s * outputs[2] + c * outputs[3]);
     ray.tau = outputs[4];
-    // ρ is the largest rim ratio, taken here rather than fitted (`relative_radius_of`).
-    ray.rho = max(outputs[5], max(outputs[6], outputs[7]));
+    // ρ is the root of the largest squared rim ratio, taken here rather than fitted
+    // (`relative_radius_of`).
+    ray.rho = sqrt(max(max(outputs[5], max(outputs[6], outputs[7])), 0.0));
     rays[(light_index * frame.batch_slot_count + local_slot) * n * n + ray_index] = ray;
 }

@@ -199,8 +199,8 @@ fn zone_energy(
 }
 
 /// Whether the runtime draws a ray with predicted outputs
-/// `[x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest]`: the rule of [`ray_is_drawn`] on its
-/// stop position, τ and relative radius ρ (the largest rim ratio). For a ray of a
+/// `[x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_rest]`: the rule of [`ray_is_drawn`]
+/// on its stop position, τ and relative radius ρ (the root of the largest squared rim ratio). For a ray of a
 /// [`crate::RayGrid`], [`crate::RaySample::predicted_valid`] applies the same rule.
 pub fn predicted_valid(outputs: &[f64; OUTPUT_COUNT]) -> bool {
     ray_is_drawn(

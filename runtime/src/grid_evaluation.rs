@@ -12,7 +12,7 @@ use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot
 use crate::runtime_error::RuntimeError;
 use crate::scalar::EvalScalar;
 use crate::zone_blend_evaluation::{evaluate_zone_blend, zone_terms, DomainPlacement};
-use flarefit_schemas::coefficient_table::{relative_radius_of, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::{largest_rim_ratio_squared, OUTPUT_COUNT};
 
 /// Smallest and largest grid size G.
 pub const GRID_SIZE_RANGE: std::ops::RangeInclusive<usize> = 2..=1024;
@@ -143,14 +143,26 @@ fn grid_coordinate_of<S: EvalScalar>(index: usize, grid_size: usize) -> S {
     }
 }
 
-/// The ray of outputs `[x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest]` with both positions
-/// rotated by the azimuth (cos φ, sin φ) about the axis, and ρ the largest rim ratio.
+/// ρ from the outputs of one ray: √max(ρ²_k, 0), as `relative_radius_of` in f64 and
+/// `grid_evaluation.wgsl` on the GPU.
+fn relative_radius<S: EvalScalar>(outputs: &[S; OUTPUT_COUNT]) -> S {
+    let squared = largest_rim_ratio_squared(outputs);
+    if squared < S::ZERO {
+        S::ZERO
+    } else {
+        squared.sqrt()
+    }
+}
+
+/// The ray of outputs `[x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_rest]` with both
+/// positions rotated by the azimuth (cos φ, sin φ) about the axis, and ρ the root of the
+/// largest squared rim ratio (0 where a fitted square dips below 0; NaN stays NaN).
 fn rotated_sample<S: EvalScalar>(outputs: [S; OUTPUT_COUNT], cos: S, sin: S) -> RaySample<S> {
     let rotate = |x: S, y: S| [cos * x - sin * y, sin * x + cos * y];
     RaySample {
         stop: rotate(outputs[0], outputs[1]),
         sensor_mm: rotate(outputs[2], outputs[3]),
         tau: outputs[4],
-        rho: relative_radius_of(&outputs),
+        rho: relative_radius(&outputs),
     }
 }

@@ -10,6 +10,7 @@ use crate::light::Light;
 use crate::precision_bound::f32_error_bound;
 use crate::prepared_light::{prepare_lights, PreparedLight};
 use crate::ray_grid::{grid_coordinate, RaySample};
+use crate::scalar::EvalScalar;
 use crate::test_tables::{header, random_ghost, table};
 use crate::zone_interpolation::InterpolationMode;
 
@@ -172,14 +173,17 @@ fn the_f64_evaluator_matches_direct_summation() {
                         })
                         .sum()
                 });
-                // ρ is the largest of the three blended rim ratios.
+                // ρ is the root of the largest of the three blended squared rim ratios.
                 let pairs = [
                     (sample.stop[0], direct[0]),
                     (sample.stop[1], direct[1]),
                     (sample.sensor_mm[0], direct[2]),
                     (sample.sensor_mm[1], direct[3]),
                     (sample.tau, direct[4]),
-                    (sample.rho, direct[5].max(direct[6]).max(direct[7])),
+                    (
+                        sample.rho,
+                        direct[5].max(direct[6]).max(direct[7]).max(0.0).sqrt(),
+                    ),
                 ];
                 for (output, (value, direct)) in pairs.into_iter().enumerate() {
                     assert!(
@@ -192,14 +196,15 @@ fn the_f64_evaluator_matches_direct_summation() {
     }
 }
 
-fn outputs_of<S: Copy>(sample: &RaySample<S>) -> [S; 6] {
+/// A sample's first five outputs and ρ² (the largest squared rim ratio, clamped at 0).
+fn outputs_of<S: EvalScalar>(sample: &RaySample<S>) -> [S; 6] {
     [
         sample.stop[0],
         sample.stop[1],
         sample.sensor_mm[0],
         sample.sensor_mm[1],
         sample.tau,
-        sample.rho,
+        sample.rho * sample.rho,
     ]
 }
 
@@ -220,12 +225,18 @@ fn the_f32_evaluator_stays_within_the_stated_bound_of_f64() {
             );
             for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
                 for (output, (x, y)) in outputs_of(a).iter().zip(outputs_of(b)).enumerate() {
-                    let ratio = (*x as f64 - y).abs() / bound[output];
+                    // ρ² is off by at most the largest squared ratio's bound, plus the
+                    // rounding of the f32 square root and square (3 · 2⁻²⁴ of ρ²).
+                    let allowed = if output == 5 {
+                        bound[5].max(bound[6]).max(bound[7]) + 3.0 * 2f64.powi(-24) * y.max(1.0)
+                    } else {
+                        bound[output]
+                    };
+                    let ratio = (*x as f64 - y).abs() / allowed;
                     assert!(
                         ratio <= 1.0,
-                        "{mode:?} {}: |{x} − {y}| above bound {}",
+                        "{mode:?} {}: |{x} − {y}| above bound {allowed}",
                         Output::ALL[output].name(),
-                        bound[output]
                     );
                     worst_ratio = worst_ratio.max(ratio);
                 }
@@ -366,7 +377,17 @@ fn a_ray_sample_is_valid_by_the_culling_rule_whatever_its_rotation() {
         ([0.1, 0.1], 0.4, 1.01),
     ];
     for (stop, tau, rho) in samples {
-        let outputs = [stop[0], stop[1], 3.0, -2.0, tau, 0.5 * rho, rho, 0.25 * rho];
+        let squared = rho * rho;
+        let outputs = [
+            stop[0],
+            stop[1],
+            3.0,
+            -2.0,
+            tau,
+            0.25 * squared,
+            squared,
+            0.0,
+        ];
         let expected = predicted_valid(&outputs);
         let sample = RaySample::<f64> {
             sensor_mm: [3.0, -2.0],

@@ -97,8 +97,9 @@ pub struct SearchConfig {
     /// Stop when every system's weighted RMSE of an output is at or below this, in the
     /// output's units, in the order of [`crate::coefficient_table::OUTPUT_NAMES`]: stop
     /// positions in stop semi-apertures, sensor positions in mm, τ relative to the ghost's
-    /// peak τ, ρ absolute; the sixth value (ρ) serves every rim-ratio output (`rho_1`,
-    /// `rho_2`, `rho_rest`). The defaults are what the product needs: 0.1 % of the iris,
+    /// peak τ, ρ absolute; the sixth value (ρ) serves every squared rim-ratio output
+    /// (`rho_sq_1`, `rho_sq_2`, `rho_sq_rest`) doubled, since δ(ρ²) = 2ρ δρ at the rim. The
+    /// defaults are what the product needs: 0.1 % of the iris,
     /// 1.5 µm on the sensor (0.08 px of a 36 mm sensor at 1920 px), τ within 0.5 %, ρ to
     /// 2e-3 in the band around ρ = 1 where it decides which rays are drawn (a band of δρ at
     /// the rim of a disk holds about 2 δρ of its light: 1e-2 lost or added 2.7 % of heliar
@@ -117,10 +118,16 @@ pub struct SearchConfig {
 
 impl SearchConfig {
     /// The stop error of output `output` (storage index into
-    /// [`crate::coefficient_table::OUTPUT_NAMES`]): every rim ratio takes ρ's value, the
-    /// sixth of [`SearchConfig::stop_rmse`].
+    /// [`crate::coefficient_table::OUTPUT_NAMES`]), in its units: every squared rim ratio
+    /// takes twice ρ's value (the sixth of [`SearchConfig::stop_rmse`]), an error of δρ at
+    /// ρ = 1 being 2 δρ in ρ².
     pub fn stop_rmse_of(&self, output: usize) -> f64 {
-        self.stop_rmse[output.min(crate::coefficient_table::FIRST_RIM_RATIO_OUTPUT)]
+        let first_rim = crate::coefficient_table::FIRST_RIM_RATIO_OUTPUT;
+        if output >= first_rim {
+            2.0 * self.stop_rmse[first_rim]
+        } else {
+            self.stop_rmse[output]
+        }
     }
 }
 

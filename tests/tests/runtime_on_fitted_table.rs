@@ -65,16 +65,27 @@ fn gpu_or_skip() -> Option<HeadlessGpu> {
     }
 }
 
-/// What a ray sample carries: the first five outputs and ρ, the largest rim ratio.
-const SAMPLE_NAMES: [&str; 6] = ["x_a", "y_a", "x_s", "y_s", "tau", "rho"];
+/// What a ray sample carries, compared: the first five outputs and ρ², the largest squared
+/// rim ratio (ρ itself is its square root, which amplifies errors near 0).
+const SAMPLE_NAMES: [&str; 6] = ["x_a", "y_a", "x_s", "y_s", "tau", "rho²"];
 
-/// The bound of each quantity of a sample from the per-output bounds: ρ, a maximum of the
-/// rim ratios, is off by at most the largest of their bounds.
+/// The bound of each quantity of a sample from the per-output bounds: ρ², a maximum of the
+/// squared rim ratios, is off by at most the largest of their bounds, plus the f32 square
+/// root's rounding (relative 2⁻²³ of ρ², at most 2⁻²³ since a drawn ρ² is near or below 1:
+/// the bound adds 2⁻²² to be safe for ρ² up to 2).
 fn sample_bounds(bound: &[f64; OUTPUT_COUNT]) -> [f64; 6] {
     let rims = bound[FIRST_RIM_RATIO_OUTPUT..]
         .iter()
         .fold(0.0f64, |a, &b| a.max(b));
-    [bound[0], bound[1], bound[2], bound[3], bound[4], rims]
+    let rounding = 2f64.powi(-22);
+    [
+        bound[0],
+        bound[1],
+        bound[2],
+        bound[3],
+        bound[4],
+        rims + rounding,
+    ]
 }
 
 fn scientific(values: &[f64]) -> String {
@@ -93,7 +104,7 @@ fn outputs(ray: &RaySample<f32>) -> [f32; 6] {
         ray.sensor_mm[0],
         ray.sensor_mm[1],
         ray.tau,
-        ray.rho,
+        ray.rho * ray.rho,
     ]
 }
 
@@ -130,7 +141,7 @@ fn cpu_f32_matches_f64_within_the_stated_bound_on_every_ghost() {
                     b.sensor_mm[0],
                     b.sensor_mm[1],
                     b.tau,
-                    b.rho,
+                    b.rho * b.rho,
                 ];
                 for (output, (x, y)) in outputs(a).iter().zip(exact).enumerate() {
                     let error = (*x as f64 - y).abs();

@@ -271,7 +271,7 @@ pub fn print_report(
         report.seconds
     );
     println!(
-        "  mean terms per output: x_a {:.1}, y_a {:.1}, x_s {:.1}, y_s {:.1}, tau {:.1}, rim ratios rho_1 {:.1}, rho_2 {:.1}, rho_rest {:.1}",
+        "  mean terms per output: x_a {:.1}, y_a {:.1}, x_s {:.1}, y_s {:.1}, tau {:.1}, squared rim ratios rho_sq_1 {:.1}, rho_sq_2 {:.1}, rho_sq_rest {:.1}",
         terms[0], terms[1], terms[2], terms[3], terms[4], terms[5], terms[6], terms[7]
     );
     println!(

@@ -68,8 +68,8 @@ impl Default for ExportOptions {
     }
 }
 
-/// Per-output budget base of `ghost`, output units: aperture in stop radii and each rim
-/// ratio take the relative τ budget (both scale intensity at the iris and the rims), the sensor outputs
+/// Per-output budget base of `ghost`, output units: aperture in stop radii takes the relative
+/// τ budget, each squared rim ratio twice it (δ(ρ²) = 2 δρ at the rim) (both scale intensity at the iris and the rims), the sensor outputs
 /// share the sensor budget (each 1/√2 of it, so that the position error stays within it),
 /// τ the relative budget times the ghost's peak τ.
 fn output_budgets(scene: &SceneFile, ghost: &GhostTable) -> [f64; OUTPUT_COUNT] {
@@ -81,9 +81,9 @@ fn output_budgets(scene: &SceneFile, ghost: &GhostTable) -> [f64; OUTPUT_COUNT] 
         sensor,
         sensor,
         tau * ghost.peak_tau as f64,
-        tau,
-        tau,
-        tau,
+        2.0 * tau,
+        2.0 * tau,
+        2.0 * tau,
     ]
 }
 

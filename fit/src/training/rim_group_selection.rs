@@ -3,8 +3,9 @@
 //! The runtime draws a ray when its largest rim ratio ρ is at most 1. ρ is a maximum over
 //! the rims a path crosses, kinked where the deciding rim changes; fitting one polynomial
 //! to it misplaces the clipped edge there. Each of the two rims that decide most of the
-//! ghost's clipped edge therefore gets its own smooth output (`rho_1`, `rho_2`), the other
-//! rims share `rho_rest`, and the runtime takes the maximum (see `lenses::RimGroups`).
+//! ghost's clipped edge therefore gets its own smooth output (`rho_sq_1`, `rho_sq_2`: squared
+//! ratios, smooth even where the ray crosses the interface on its axis), the other rims
+//! share `rho_sq_rest`, and the runtime takes the maximum (see `lenses::RimGroups`).
 //!
 //! The choice is per ghost, not per zone: the runtime blends neighbouring zones'
 //! coefficients output by output, so an output must mean the same rim in every zone.

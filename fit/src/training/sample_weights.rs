@@ -51,10 +51,10 @@ pub const RELATIVE_RADIUS_BAND: f64 = 0.15;
 /// Share of the class weight kept by rays whose ρ lies below the band.
 pub const RELATIVE_RADIUS_INTERIOR_SHARE: f64 = 0.1;
 
-/// The weight of a sample of rim-ratio output `output` (outputs in storage order). The
-/// runtime only compares the largest rim ratio, ρ, with 1: a ray clipped beyond the band by
-/// any rim is not drawn whatever this ratio is, so it weighs 0, and otherwise the ratio's
-/// own value weighs it as in [`relative_radius_weight`].
+/// The weight of a sample of squared rim-ratio output `output` (outputs in storage order).
+/// The runtime only compares the largest rim ratio, ρ, with 1: a ray clipped beyond the band
+/// by any rim is not drawn whatever this ratio is, so it weighs 0, and otherwise the ratio's
+/// own value (the root of the output) weighs it as in [`relative_radius_weight`].
 fn rim_ratio_weight(
     outputs: &[f64; OUTPUT_COUNT],
     output: usize,
@@ -64,7 +64,7 @@ fn rim_ratio_weight(
     if relative_radius_of(outputs) > 1.0 + RELATIVE_RADIUS_BAND {
         return 0.0;
     }
-    relative_radius_weight(outputs[output], class_weight, weights)
+    relative_radius_weight(outputs[output].max(0.0).sqrt(), class_weight, weights)
 }
 
 /// The weight of a rim ratio `rho`. The runtime only compares it with 1, so the fit spends
@@ -96,7 +96,7 @@ mod tests {
                     entrance_mm: [0.0, 0.0],
                     inputs: [0.0, 0.0, 0.0, 1.0],
                     class,
-                    outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho, 0.3, 0.2],
+                    outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho * rho, 0.09, 0.04],
                 })
                 .collect(),
             zone: 0,
@@ -134,7 +134,7 @@ mod tests {
                 0.0
             ]
         );
-        // The third rim ratio is 0.2 on every ray: below the band it keeps the interior share
+        // The third rim ratio is 0.2 (its square 0.04) on every ray: below the band it keeps the interior share
         // of the class weight, unless the first rim clips the ray beyond the band.
         let rest = block_weights(&block, Output::RimRatioRest.index(), &weights);
         assert_eq!(

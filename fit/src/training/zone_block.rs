@@ -222,9 +222,9 @@ fn sample_of_trace(
             o.sensor_mm[0],
             o.sensor_mm[1],
             o.transmittance,
-            o.rim_ratios[0],
-            o.rim_ratios[1],
-            o.rim_ratios[2],
+            o.rim_ratios_squared[0],
+            o.rim_ratios_squared[1],
+            o.rim_ratios_squared[2],
         ],
         _ => [f64::NAN; OUTPUT_COUNT],
     };

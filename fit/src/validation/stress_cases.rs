@@ -560,8 +560,13 @@ pub fn f32_high_exponents(table: &CoefficientTable) -> Result<StressOutcome> {
                     (s.sensor_mm[0] as f64, d.sensor_mm[0], bound[2]),
                     (s.sensor_mm[1] as f64, d.sensor_mm[1], bound[3]),
                     (s.tau as f64, d.tau, bound[4]),
-                    // ρ is the largest rim ratio: its error is at most the largest of theirs.
-                    (s.rho as f64, d.rho, bound[5].max(bound[6]).max(bound[7])),
+                    // ρ² is the largest squared rim ratio, off by at most the largest of their
+                    // bounds, plus the f32 square root's rounding (ρ² relative 2⁻²³).
+                    {
+                        let (f, d) = ((s.rho as f64).powi(2), d.rho.powi(2));
+                        let rounding = 2f64.powi(-23) * f.max(d);
+                        (f, d, bound[5].max(bound[6]).max(bound[7]) + rounding)
+                    },
                 ];
                 for (f, d, b) in pairs {
                     compared += 1;

@@ -90,7 +90,10 @@ mod tests {
         assert!(!predicted_valid(&[
             0.0, 0.0, 0.0, 0.0, 1e-4, 1.0001, 0.0, 0.0
         ]));
-        // Any rim ratio above 1 clips the ray.
+        // Any squared rim ratio above 1 clips the ray; one fitted below 0 passes.
+        assert!(predicted_valid(&[
+            0.0, 0.0, 0.0, 0.0, 1e-4, -0.01, 0.2, 0.0
+        ]));
         assert!(!predicted_valid(&[
             0.0, 0.0, 0.0, 0.0, 1e-4, 0.2, 1.0001, 0.0
         ]));

@@ -387,7 +387,7 @@ fn finish(path: &PreparedPath, columns: &RayColumns, results: &mut [RayTrace]) {
                         .iter()
                         .fold(0.0f64, |a, c| a.max(c[i]))
                         .sqrt(),
-                    rim_ratios: std::array::from_fn(|g| columns.rim_ratio_squared[g][i].sqrt()),
+                    rim_ratios_squared: std::array::from_fn(|g| columns.rim_ratio_squared[g][i]),
                     end_point,
                     end_direction: direction,
                 }),

@@ -16,7 +16,8 @@ use crate::codec::{self, BoundedReadError, FrameKind, FramedReadError, FRAME_OVE
 /// Magic bytes and format version of coefficient table files.
 pub const TABLE_FRAME: FrameKind = FrameKind {
     magic: *b"FLRFTBL\0",
-    // 3: eight outputs per ghost (the rim ratios rho_1, rho_2, rho_rest replace rho).
+    // 3: eight outputs per ghost (squared rim ratios rho_sq_1, rho_sq_2, rho_sq_rest replace
+    // rho) and the rims they stand for.
     version: 3,
 };
 

@@ -43,12 +43,12 @@ pub struct GhostTable {
     /// `(x_p, y_p, r_p, 1 − r_p)`, each at most [`MAX_MONOMIAL_EXPONENT`]; every one is
     /// used by at least one output.
     pub monomials: Vec<[u8; 4]>,
-    /// The interface (0-based, as `interfaces`) whose rim ratio each dedicated rim output
-    /// (`rho_1`, `rho_2`) is, or [`NO_RIM_INTERFACE`] for an output without a rim (always 0);
-    /// `rho_rest` covers every other rim the path crosses. A tracer reproduces the fitted
+    /// The interface (0-based, as `interfaces`) whose squared rim ratio each dedicated rim
+    /// output (`rho_sq_1`, `rho_sq_2`) is, or [`NO_RIM_INTERFACE`] for an output without a
+    /// rim (always 0); `rho_sq_rest` covers every other rim the path crosses. A tracer reproduces the fitted
     /// outputs with `lenses::RimGroups::with_dedicated`.
     pub rim_interfaces: [u16; 2],
-    /// For each of the 8 outputs (`x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest`), its
+    /// For each of the 8 outputs (`x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_rest`), its
     /// terms: distinct indices into `monomials`, at least one. Term counts may differ
     /// between outputs.
     pub output_terms: Vec<Vec<u16>>,

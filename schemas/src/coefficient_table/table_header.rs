@@ -28,8 +28,9 @@ pub const ZONE_ANGLE_TOLERANCE: f32 = 1e-3;
 /// Polynomial inputs, in exponent order: `x_p, y_p, r_p, 1 − r_p` (see
 /// [`super::SamplingDomain`]). Outputs, in storage order (`output_count` = 8):
 /// `x_a, y_a` (position at the aperture stop over the stop's semi-aperture), `x_s, y_s`
-/// (sensor position, mm), `tau` (transmitted fraction), `rho_1, rho_2, rho_rest` (rim
-/// ratios; the relative radius ρ is their maximum, see [`super::relative_radius_of`]).
+/// (sensor position, mm), `tau` (transmitted fraction), `rho_sq_1, rho_sq_2, rho_sq_rest`
+/// (squared rim ratios; the relative radius ρ is the root of their maximum, see
+/// [`super::relative_radius_of`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TableHeader {
     /// Name of the lens prescription.

@@ -382,7 +382,7 @@ fn semantic_problems_name_the_field() {
         (
             "term index u16::MAX",
             |t| t.ghosts[0].output_terms[5][0] = u16::MAX,
-            Expected::OutOfRange("output_terms[5][0] (rho_1)"),
+            Expected::OutOfRange("output_terms[5][0] (rho_sq_1)"),
         ),
         (
             "repeated term",
@@ -663,7 +663,7 @@ fn error_message_reads_as_a_sentence() {
     .unwrap_err();
     assert_eq!(
         error.to_string(),
-        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1646 bytes: \
+        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1654 bytes: \
          ghost (4,1).coefficient_count 89 is not a multiple of zones 3 × terms 15"
     );
     let mut short = small_table();

@@ -196,7 +196,7 @@ fn sidecar_summary_describes_the_table() {
     assert_eq!(first["zone_flags"]["few_valid_samples"], 1);
     assert_eq!(first["zone_flags"]["ill_conditioned"], 1);
     assert_eq!(
-        summary["rmse_max_over_ghosts"]["rho_1"]["max"]
+        summary["rmse_max_over_ghosts"]["rho_sq_1"]["max"]
             .as_f64()
             .unwrap() as f32,
         8e-4
@@ -309,10 +309,10 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "e058382efef5a0d98e2fa79cdff77d12e93289aab8d055e489e14576dcd28a68"
+        "4c20e9f9468149dd8f449133ce614d87a5ecf0135378833786a0f45a1b6f4798"
     );
     assert_eq!(
         hash(&quantized),
-        "b445706cef32ffb6e6427642cd1007551a33bb622cb3f7cf6365278d3178a73a"
+        "02883b1fdaf731c981aa2b82041d58954afecc840223994af877af9b75751871"
     );
 }

@@ -49,8 +49,8 @@ pub struct DatasetSample {
     /// block's domain (`SamplingDomain::normalized_inputs`).
     pub inputs: [f64; 4],
     /// Exact outputs in the order of [`crate::coefficient_table::OUTPUT_NAMES`]:
-    /// `[x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest]` (stop semi-apertures, mm, mm,
-    /// unitless, unitless × 3); for clipped rays the unclipped outputs.
+    /// `[x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_rest]` (stop semi-apertures, mm,
+    /// mm, unitless, squared ratios × 3); for clipped rays the unclipped outputs.
     pub outputs: [f64; crate::coefficient_table::OUTPUT_COUNT],
     /// Validity class.
     pub class: SampleClass,

@@ -16,7 +16,7 @@ use crate::coefficient_table::{
 /// Magic bytes and format version of ghost dataset files.
 pub const DATASET_FRAME: FrameKind = FrameKind {
     magic: *b"FLRFDAT\0",
-    // 2: eight outputs per sample (the rim ratios rho_1, rho_2, rho_rest replace rho).
+    // 2: eight outputs per sample (squared rim ratios rho_sq_1, rho_sq_2, rho_sq_rest replace rho).
     version: 2,
 };
 
@@ -39,7 +39,7 @@ pub struct GhostDataset {
     pub lens_hash: [u8; 32],
     /// Reflecting interfaces `[a, b]`, `a > b`, 0-based lens-file indices counting the stop.
     pub interfaces: [u16; 2],
-    /// The interface each dedicated rim-ratio output (`rho_1`, `rho_2`) of the samples
+    /// The interface each dedicated rim-ratio output (`rho_sq_1`, `rho_sq_2`) of the samples
     /// reports, as [`crate::coefficient_table::GhostTable::rim_interfaces`].
     pub rim_interfaces: [u16; 2],
     /// Wavelengths, nm, distinct.
