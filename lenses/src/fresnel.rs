@@ -5,6 +5,7 @@
 //! transmittance of an interface is always `1 − R` (no absorption).
 
 use crate::complex_number::Complex;
+use crate::packet::lane_cosine::scalar_cosine;
 
 /// A single thin film on an interface: index `index`, physical thickness
 /// `design_wavelength_nm / (4 index)` (quarter wave at the design wavelength).
@@ -94,7 +95,8 @@ pub fn film_phase_scale(film: &ThinFilm, wavelength_nm: f64) -> f64 {
 /// The Airy formula when the wave propagates in the film (real cosines everywhere): with
 /// real amplitude coefficients r₀₁, r₁₂ and phase δ = 4π n_c d cos θ_c / λ,
 /// |r|² = (r₀₁² + r₁₂² + 2 r₀₁ r₁₂ cos δ) / (1 + r₀₁² r₁₂² + 2 r₀₁ r₁₂ cos δ).
-/// `n_sin` is the invariant n₁ sin θ₁; `phase_scale` comes from [`film_phase_scale`].
+/// `n_sin` is the invariant n₁ sin θ₁; `phase_scale` comes from [`film_phase_scale`]. cos δ is
+/// [`scalar_cosine`] (within 2 ulp of libm), which the packet tracer's lanes equal bit for bit.
 pub fn coated_reflectance_propagating(
     n1: f64,
     n2: f64,
@@ -105,7 +107,7 @@ pub fn coated_reflectance_propagating(
 ) -> f64 {
     let cos_c = (1.0 - (n_sin / n_c).powi(2)).max(0.0).sqrt();
     let cos_2 = (1.0 - (n_sin / n2).powi(2)).max(0.0).sqrt();
-    let cos_delta = (phase_scale * cos_c).cos();
+    let cos_delta = scalar_cosine(phase_scale * cos_c);
     let airy = |r01: f64, r12: f64| {
         let cross = 2.0 * r01 * r12 * cos_delta;
         (r01 * r01 + r12 * r12 + cross) / (1.0 + r01 * r01 * r12 * r12 + cross)

@@ -30,7 +30,7 @@ pub(crate) trait Lanes:
     fn abs(self) -> Self;
     /// 1 or −1 by the sign bit (`f64::signum` on every non-NaN value).
     fn signum(self) -> Self;
-    /// Applies `f` to each lane (for `cos`, which must stay the scalar tracer's libm call).
+    /// Applies `f` to each lane (scalar fallbacks, and the tests' libm cosine).
     fn map(self, f: impl Fn(f64) -> f64) -> Self;
 
     /// `self < other` (false when either is NaN).

@@ -3,13 +3,18 @@
 //! scalar tracer ([`crate::sequential_trace`]) bit for bit: the same status, unbounded
 //! status and outputs for every ray, terminated rays included. Rays that end are compacted
 //! out of their batch, so they cost the rest of it nothing. `lenses/tests/packet_trace.rs`
-//! holds it against the scalar tracer on every library lens, plain and ghost paths.
+//! holds it against the scalar tracer on every library lens, plain and ghost paths. Both
+//! take the film's cos δ from [`lane_cosine`] (a polynomial within 2 ulp of libm's `cos`);
+//! `tests_phase_cosine.rs` bounds what that changes against libm's cosine (τ only).
 
 #[cfg(target_arch = "x86_64")]
 mod avx2_lanes;
+pub(crate) mod lane_cosine;
 mod lanes;
 mod packet_kernel;
 mod ray_columns;
+#[cfg(test)]
+mod tests_phase_cosine;
 
 use crate::ray_trace_result::RayTrace;
 use crate::sequential_trace::{PreparedPath, Ray};
@@ -65,9 +70,15 @@ pub fn trace_packets_with(path: &PreparedPath, rays: &[Ray], lanes: PacketLanes)
         #[cfg(target_arch = "x86_64")]
         PacketLanes::Avx2 if lanes.is_supported() => {
             // SAFETY: AVX2 was detected on this CPU just above.
-            unsafe { packet_kernel::trace_avx2(path, rays, &mut out) }
+            unsafe {
+                packet_kernel::trace_avx2::<lane_cosine::PolynomialPhaseCosine>(
+                    path, rays, &mut out,
+                )
+            }
         }
-        _ => packet_kernel::trace_portable(path, rays, &mut out),
+        _ => packet_kernel::trace_portable::<lane_cosine::PolynomialPhaseCosine>(
+            path, rays, &mut out,
+        ),
     }
     out
 }

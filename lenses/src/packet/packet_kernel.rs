@@ -13,6 +13,7 @@ use crate::ray_trace_result::{RayOutputs, RayStatus, RayTrace};
 use crate::sequential_trace::{PreparedEvent, PreparedPath, Ray};
 use crate::vector3::Vector3;
 
+use super::lane_cosine::PhaseCosine;
 use super::lanes::{lane_clamp, lane_max, lane_min, Lanes, PortableLanes};
 use super::ray_columns::{RayColumns, LANES, NO_CLIP};
 
@@ -47,7 +48,11 @@ pub(crate) const UNTRACED: RayTrace = RayTrace {
 
 /// Traces `rays` along `path` on this thread with the lanes `L`; `out` has one entry per ray.
 #[inline(always)]
-fn trace_batches<L: Lanes>(path: &PreparedPath, rays: &[Ray], out: &mut [RayTrace]) {
+fn trace_batches<L: Lanes, C: PhaseCosine>(
+    path: &PreparedPath,
+    rays: &[Ray],
+    out: &mut [RayTrace],
+) {
     let mut columns = RayColumns::with_capacity(BATCH_RAYS.min(rays.len()));
     let mut alive = vec![true; BATCH_RAYS];
     for (batch, results) in rays.chunks(BATCH_RAYS).zip(out.chunks_mut(BATCH_RAYS)) {
@@ -57,7 +62,7 @@ fn trace_batches<L: Lanes>(path: &PreparedPath, rays: &[Ray], out: &mut [RayTrac
             if columns.live == 0 {
                 break;
             }
-            if trace_event::<L>(path, event, &mut columns, results, &mut alive) {
+            if trace_event::<L, C>(path, event, &mut columns, results, &mut alive) {
                 columns.compact(&alive);
                 alive[..columns.live].fill(true);
             }
@@ -69,7 +74,7 @@ fn trace_batches<L: Lanes>(path: &PreparedPath, rays: &[Ray], out: &mut [RayTrac
 /// One event for every live ray. Rays that end here get their result in `results` and are
 /// flagged dead in `alive`; returns true when any did.
 #[inline(always)]
-fn trace_event<L: Lanes>(
+fn trace_event<L: Lanes, C: PhaseCosine>(
     path: &PreparedPath,
     event: &PreparedEvent,
     columns: &mut RayColumns,
@@ -150,7 +155,7 @@ fn trace_event<L: Lanes>(
         let ny = L::select(flip, -ny, ny);
         let nz = L::select(flip, -nz, nz);
         let cos = L::select(flip, -cos_raw, cos_raw);
-        let reflectance = reflectance_lanes::<L>(event, cos, hit_bits, path.wavelength_nm);
+        let reflectance = reflectance_lanes::<L, C>(event, cos, hit_bits, path.wavelength_nm);
         let tau = L::load(&columns.transmittance[start..]);
         let (ex, ey, ez, tau) = match event.interaction {
             Interaction::Reflect => {
@@ -280,7 +285,7 @@ fn airy_reflectance<L: Lanes>(r01: L, r12: L, cos_delta: L) -> L {
 /// `reflectance_of` on every lane of `live_bits`); lanes outside the real-film formula take
 /// the scalar function itself.
 #[inline(always)]
-fn reflectance_lanes<L: Lanes>(
+fn reflectance_lanes<L: Lanes, C: PhaseCosine>(
     event: &PreparedEvent,
     cos: L,
     live_bits: u32,
@@ -312,7 +317,7 @@ fn reflectance_lanes<L: Lanes>(
             let s_2 = n_sin / n2;
             let cos_c = lane_max(one - s_c * s_c, zero).sqrt();
             let cos_2 = lane_max(one - s_2 * s_2, zero).sqrt();
-            let cos_delta = (L::splat(event.film_phase_scale) * cos_c).map(f64::cos);
+            let cos_delta = C::cos(L::splat(event.film_phase_scale) * cos_c);
             let r01_s = (n1 * cos_0 - n_c * cos_c) / (n1 * cos_0 + n_c * cos_c);
             let r12_s = (n_c * cos_c - n2 * cos_2) / (n_c * cos_c + n2 * cos_2);
             let r01_p = (n_c * cos_0 - n1 * cos_c) / (n_c * cos_0 + n1 * cos_c);
@@ -399,17 +404,25 @@ fn finish(path: &PreparedPath, columns: &RayColumns, results: &mut [RayTrace]) {
     }
 }
 
-/// Traces `rays` on this thread with the portable lanes.
-pub(crate) fn trace_portable(path: &PreparedPath, rays: &[Ray], out: &mut [RayTrace]) {
-    trace_batches::<PortableLanes>(path, rays, out);
+/// Traces `rays` on this thread with the portable lanes and the film cosine `C`.
+pub(crate) fn trace_portable<C: PhaseCosine>(
+    path: &PreparedPath,
+    rays: &[Ray],
+    out: &mut [RayTrace],
+) {
+    trace_batches::<PortableLanes, C>(path, rays, out);
 }
 
-/// Traces `rays` on this thread with AVX2 lanes.
+/// Traces `rays` on this thread with AVX2 lanes and the film cosine `C`.
 ///
 /// # Safety
 /// The CPU must support AVX2 (`is_x86_feature_detected!("avx2")`).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-pub(crate) unsafe fn trace_avx2(path: &PreparedPath, rays: &[Ray], out: &mut [RayTrace]) {
-    trace_batches::<super::avx2_lanes::Avx2Lanes>(path, rays, out);
+pub(crate) unsafe fn trace_avx2<C: PhaseCosine>(
+    path: &PreparedPath,
+    rays: &[Ray],
+    out: &mut [RayTrace],
+) {
+    trace_batches::<super::avx2_lanes::Avx2Lanes, C>(path, rays, out);
 }

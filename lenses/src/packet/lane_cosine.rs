@@ -1,0 +1,372 @@
+//! cos x for the thin film's Airy phase δ (radians), four lanes at a time, and its scalar
+//! twin: the same IEEE operations in the same order, so both give the same bits and the
+//! scalar and packet tracers stay bit for bit equal (`fresnel` calls the scalar twin).
+//!
+//! Method (Muller, "Elementary Functions: Algorithms and Implementation", 3rd ed. 2016,
+//! ch. 11, after Cody & Waite, "Software Manual for the Elementary Functions", 1980):
+//! - Cody–Waite reduction x = k π/2 + r with π/2 split in three 33-bit parts and a tail
+//!   (fdlibm's `__ieee754_rem_pio2` constants): k π/2₁, k π/2₂ and k π/2₃ are exact for
+//!   k < 2²⁰, x − k π/2₁ is exact (Sterbenz), and the two further subtractions are error-free
+//!   transformations (Knuth's TwoSum), so r comes out as a double-double r + rr with
+//!   |r| ≤ π/4 and a relative error near 2⁻¹⁰⁰, whatever the cancellation.
+//! - The fdlibm/musl kernels `__cos(r, rr)` and `__sin(r, rr)` (Sun Microsystems 1993,
+//!   minimax polynomials of degree 14 and 13 on [−π/4, π/4], both under 1 ulp), picked by
+//!   k mod 4. No fused multiply-add, so the result does not depend on the CPU.
+//!
+//! Range. The phase is δ = 4π n_c d cos θ_c / λ with the quarter-wave film d = λ₀ / (4 n_c),
+//! so 0 ≤ δ ≤ π λ₀ / λ (cos θ_c ∈ [0, 1]). Lens validation keeps λ₀ ≤ 5000 nm, so δ stays
+//! below [`REDUCED_RANGE`] = 10⁵ rad for every wavelength above 0.16 nm (visible light at
+//! λ₀ = 550 nm: δ ≤ 4.6). The reduction is exact there (k ≤ 63 662 < 2²⁰); any other input
+//! (beyond the range, ±∞, NaN) takes libm's `cos` per lane, so no input is ever wrong.
+//!
+//! Accuracy, held by the tests below against libm over the range: at most
+//! 2 ulp from libm's `cos` (measured: 1 ulp, on 3 % of 1.6 million inputs; the rest equal).
+
+use super::lanes::Lanes;
+use std::ops::{Add, Mul, Neg, Sub};
+
+/// |x| below which the reduction is exact, rad; larger inputs take libm's `cos`.
+pub(crate) const REDUCED_RANGE: f64 = 1e5;
+
+/// 2/π rounded (fdlibm `invpio2`).
+const TWO_OVER_PI: f64 = f64::from_bits(0x3FE4_5F30_6DC9_C883);
+/// The first 33 bits of π/2 (fdlibm `pio2_1`).
+const HALF_PI_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
+/// The next 33 bits of π/2 (fdlibm `pio2_2`).
+const HALF_PI_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000);
+/// The next 33 bits of π/2 (fdlibm `pio2_3`).
+const HALF_PI_3: f64 = f64::from_bits(0x3BA3_198A_2E00_0000);
+/// π/2 − (`HALF_PI_1` + `HALF_PI_2` + `HALF_PI_3`) (fdlibm `pio2_3t`).
+const HALF_PI_3_TAIL: f64 = f64::from_bits(0x397B_839A_2520_49C1);
+/// 1.5 · 2⁵²: adding and subtracting it rounds |v| < 2⁵¹ to the nearest integer (ties even).
+const ROUNDING_SHIFTER: f64 = 6_755_399_441_055_744.0;
+
+/// fdlibm's cosine kernel coefficients (`C1`..`C6`).
+const COS_COEFFICIENTS: [f64; 6] = [
+    4.166_666_666_666_660_190_37e-2,
+    -1.388_888_888_887_410_957_49e-3,
+    2.480_158_728_947_672_941_78e-5,
+    -2.755_731_435_139_066_330_35e-7,
+    2.087_572_321_298_174_827_90e-9,
+    -1.135_964_755_778_819_482_65e-11,
+];
+
+/// fdlibm's sine kernel coefficients (`S1`..`S6`).
+const SIN_COEFFICIENTS: [f64; 6] = [
+    -1.666_666_666_666_663_243_48e-1,
+    8.333_333_333_322_489_461_24e-3,
+    -1.984_126_982_985_794_931_34e-4,
+    2.755_731_370_707_006_767_89e-6,
+    -2.505_076_025_340_686_341_95e-8,
+    1.589_690_995_211_550_102_21e-10,
+];
+
+/// The arithmetic the method needs, shared by f64 and the lanes so that both run the same
+/// operations.
+trait PhaseArithmetic:
+    Copy + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Neg<Output = Self>
+{
+    fn constant(value: f64) -> Self;
+}
+
+impl PhaseArithmetic for f64 {
+    #[inline(always)]
+    fn constant(value: f64) -> f64 {
+        value
+    }
+}
+
+impl<L: Lanes> PhaseArithmetic for L {
+    #[inline(always)]
+    fn constant(value: f64) -> L {
+        L::splat(value)
+    }
+}
+
+/// Knuth's TwoSum: s + e = a + b exactly, s = fl(a + b).
+#[inline(always)]
+fn two_sum<T: PhaseArithmetic>(a: T, b: T) -> (T, T) {
+    let s = a + b;
+    let b_virtual = s - a;
+    let a_virtual = s - b_virtual;
+    (s, (a - a_virtual) + (b - b_virtual))
+}
+
+/// Nearest integer of |v| < 2⁵¹ (ties to even), exactly.
+#[inline(always)]
+fn round_to_integer<T: PhaseArithmetic>(v: T) -> T {
+    (v + T::constant(ROUNDING_SHIFTER)) - T::constant(ROUNDING_SHIFTER)
+}
+
+/// For 0 ≤ x ≤ [`REDUCED_RANGE`]: (k mod 4, r, rr) with x = k π/2 + r + rr.
+#[inline(always)]
+fn reduce<T: PhaseArithmetic>(x: T) -> (T, T, T) {
+    let k = round_to_integer(x * T::constant(TWO_OVER_PI));
+    let a = x - k * T::constant(HALF_PI_1);
+    let (h, e1) = two_sum(a, -(k * T::constant(HALF_PI_2)));
+    let (h, e2) = two_sum(h, -(k * T::constant(HALF_PI_3)));
+    let tail = (e1 + e2) - k * T::constant(HALF_PI_3_TAIL);
+    let (r, rr) = two_sum(h, tail);
+    // k = 4 ⌊k/4⌋ + q, and ⌊k/4⌋ is the nearest integer of k/4 − 3/8 (exact for k ≥ 0).
+    let quarter = round_to_integer(k * T::constant(0.25) - T::constant(0.375));
+    (k - T::constant(4.0) * quarter, r, rr)
+}
+
+/// cos(r + rr) for |r| ≤ π/4 (musl's `__cos`).
+#[inline(always)]
+fn cos_kernel<T: PhaseArithmetic>(x: T, y: T) -> T {
+    let [c1, c2, c3, c4, c5, c6] = COS_COEFFICIENTS.map(T::constant);
+    let z = x * x;
+    let w = z * z;
+    let r = z * (c1 + z * (c2 + z * c3)) + w * w * (c4 + z * (c5 + z * c6));
+    let hz = T::constant(0.5) * z;
+    let w = T::constant(1.0) - hz;
+    w + (((T::constant(1.0) - w) - hz) + (z * r - x * y))
+}
+
+/// sin(r + rr) for |r| ≤ π/4 (musl's `__sin` with a tail).
+#[inline(always)]
+fn sin_kernel<T: PhaseArithmetic>(x: T, y: T) -> T {
+    let [s1, s2, s3, s4, s5, s6] = SIN_COEFFICIENTS.map(T::constant);
+    let z = x * x;
+    let w = z * z;
+    let r = s2 + z * (s3 + z * s4) + z * w * (s5 + z * s6);
+    let v = z * x;
+    x - ((z * (T::constant(0.5) * y - v * r) - y) - v * s1)
+}
+
+/// cos x, one value: the lanes' [`lane_cosine`] bit for bit.
+pub(crate) fn scalar_cosine(x: f64) -> f64 {
+    let magnitude = x.abs();
+    if !(magnitude < REDUCED_RANGE) {
+        return x.cos();
+    }
+    let (quadrant, r, rr) = reduce(magnitude);
+    if quadrant == 0.0 {
+        cos_kernel(r, rr)
+    } else if quadrant == 1.0 {
+        -sin_kernel(r, rr)
+    } else if quadrant == 2.0 {
+        -cos_kernel(r, rr)
+    } else {
+        sin_kernel(r, rr)
+    }
+}
+
+/// cos x on every lane: [`scalar_cosine`] of each lane, bit for bit.
+#[inline(always)]
+pub(crate) fn lane_cosine<L: Lanes>(x: L) -> L {
+    let magnitude = x.abs();
+    let in_range = magnitude.lt(L::splat(REDUCED_RANGE));
+    let (quadrant, r, rr) = reduce(magnitude);
+    let cosine = cos_kernel(r, rr);
+    let sine = sin_kernel(r, rr);
+    let odd = L::or(quadrant.eq(L::splat(1.0)), quadrant.eq(L::splat(3.0)));
+    let negative = L::or(quadrant.eq(L::splat(1.0)), quadrant.eq(L::splat(2.0)));
+    let value = L::select(odd, sine, cosine);
+    let value = L::select(negative, -value, value);
+    if L::bits(in_range) == (1 << super::ray_columns::LANES) - 1 {
+        return value;
+    }
+    let mut values = [0.0; super::ray_columns::LANES];
+    let mut inputs = [0.0; super::ray_columns::LANES];
+    value.store(&mut values);
+    x.store(&mut inputs);
+    let in_range_bits = L::bits(in_range);
+    for lane in 0..super::ray_columns::LANES {
+        if in_range_bits & (1 << lane) == 0 {
+            values[lane] = inputs[lane].cos();
+        }
+    }
+    L::load(&values)
+}
+
+/// How the packet kernel evaluates the film's cos δ on its lanes.
+pub(crate) trait PhaseCosine {
+    /// cos x on every lane.
+    fn cos<L: Lanes>(x: L) -> L;
+}
+
+/// [`lane_cosine`]: what the tracers use.
+pub(crate) struct PolynomialPhaseCosine;
+
+impl PhaseCosine for PolynomialPhaseCosine {
+    #[inline(always)]
+    fn cos<L: Lanes>(x: L) -> L {
+        lane_cosine(x)
+    }
+}
+
+/// libm's `cos` per lane: the tracer before the polynomial, which the tests hold it against.
+#[cfg(test)]
+pub(crate) struct LibmPhaseCosine;
+
+#[cfg(test)]
+impl PhaseCosine for LibmPhaseCosine {
+    fn cos<L: Lanes>(x: L) -> L {
+        x.map(f64::cos)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::lanes::PortableLanes;
+    use super::*;
+
+    /// The tested bound on the distance from libm's `cos`, in ulp of the result.
+    const ULP_BOUND_AGAINST_LIBM: u64 = 2;
+
+    /// Distance in ulp between two finite values of the same sign (or both near zero).
+    fn ulp_distance(a: f64, b: f64) -> u64 {
+        let ordered = |v: f64| {
+            let bits = v.to_bits() as i64;
+            if bits < 0 {
+                i64::MIN - bits
+            } else {
+                bits
+            }
+        };
+        ordered(a).abs_diff(ordered(b))
+    }
+
+    /// A deterministic stream of uniform values in [0, 1) (SplitMix64).
+    fn uniform(seed: &mut u64) -> f64 {
+        *seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = *seed;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// The inputs the tests hold: uniform over the coating's visible-light phases [0, 2π],
+    /// over [0, 200] (λ₀ / λ up to 60) and log-uniform up to the range, plus the doubles
+    /// nearest to k π/2 (where the reduction cancels most) and their neighbours.
+    fn test_inputs() -> Vec<f64> {
+        let mut seed = 15;
+        let mut inputs = Vec::new();
+        for _ in 0..400_000 {
+            inputs.push(2.0 * std::f64::consts::PI * uniform(&mut seed));
+        }
+        for _ in 0..200_000 {
+            inputs.push(200.0 * uniform(&mut seed));
+        }
+        for _ in 0..200_000 {
+            inputs.push(REDUCED_RANGE.powf(uniform(&mut seed)) - 1.0 + 1e-300);
+        }
+        for k in 0..2000u32 {
+            let centre = f64::from(k) * std::f64::consts::FRAC_PI_2;
+            let mut v = centre;
+            for _ in 0..4 {
+                inputs.push(v);
+                v = f64::from_bits(v.to_bits() + 1);
+            }
+            let mut v = centre;
+            for _ in 0..4 {
+                v = f64::from_bits(v.to_bits().saturating_sub(1));
+                inputs.push(v);
+            }
+        }
+        inputs.extend([0.0, -0.0, 1e-300, 0.3, 0.78125, std::f64::consts::FRAC_PI_4]);
+        inputs
+    }
+
+    #[test]
+    fn cosine_is_within_the_ulp_bound_of_libm_over_the_range() {
+        let mut worst = (0u64, 0.0f64);
+        let mut differing = 0usize;
+        let inputs = test_inputs();
+        for &x in &inputs {
+            for v in [x, -x] {
+                let ours = scalar_cosine(v);
+                let libm = v.cos();
+                let distance = if (ours - libm).abs() <= f64::MIN_POSITIVE {
+                    0
+                } else {
+                    ulp_distance(ours, libm)
+                };
+                differing += usize::from(distance != 0);
+                if distance > worst.0 {
+                    worst = (distance, v);
+                }
+            }
+        }
+        println!(
+            "worst {} ulp from libm at x = {:e}; {differing} of {} values differ",
+            worst.0,
+            worst.1,
+            2 * inputs.len()
+        );
+        assert!(
+            worst.0 <= ULP_BOUND_AGAINST_LIBM,
+            "{} ulp from libm at x = {:e}",
+            worst.0,
+            worst.1
+        );
+        // The polynomial is not libm: some values must differ, or the test measures nothing.
+        assert!(differing > 0);
+        assert!(inputs.len() > 800_000);
+    }
+
+    #[test]
+    fn lanes_equal_the_scalar_cosine_bit_for_bit_in_and_out_of_range() {
+        let mut inputs = test_inputs();
+        inputs.extend([
+            REDUCED_RANGE,
+            -REDUCED_RANGE,
+            2.5e5,
+            1e22,
+            f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ]);
+        while inputs.len() % 4 != 0 {
+            inputs.push(1.0);
+        }
+        let check = |lanes: &mut dyn FnMut(&[f64]) -> [f64; 4]| {
+            for group in inputs.chunks(4) {
+                let values = lanes(group);
+                for (x, v) in group.iter().zip(values) {
+                    assert_eq!(
+                        v.to_bits(),
+                        scalar_cosine(*x).to_bits(),
+                        "x = {x:e}: lanes {v:e}, scalar {:e}",
+                        scalar_cosine(*x)
+                    );
+                }
+            }
+        };
+        check(&mut |group| {
+            let mut out = [0.0; 4];
+            lane_cosine(PortableLanes::load(group)).store(&mut out);
+            out
+        });
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: AVX2 was detected just above.
+            check(&mut |group| unsafe { avx2_cosine(group) });
+        }
+    }
+
+    /// [`lane_cosine`] on AVX2 lanes.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn avx2_cosine(group: &[f64]) -> [f64; 4] {
+        use super::super::avx2_lanes::Avx2Lanes;
+        let mut out = [0.0; 4];
+        lane_cosine(Avx2Lanes::load(group)).store(&mut out);
+        out
+    }
+
+    #[test]
+    fn inputs_beyond_the_range_are_libm_itself() {
+        for x in [REDUCED_RANGE, 1.5e5, -3e7, 1e300, f64::INFINITY, f64::NAN] {
+            assert_eq!(scalar_cosine(x).to_bits(), x.cos().to_bits(), "x = {x:e}");
+        }
+        assert_eq!(scalar_cosine(0.0), 1.0);
+        assert_eq!(scalar_cosine(-0.0), 1.0);
+    }
+}
