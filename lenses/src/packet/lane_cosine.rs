@@ -3,12 +3,14 @@
 //! scalar and packet tracers stay bit for bit equal (`fresnel` calls the scalar twin).
 //!
 //! Method (Muller, "Elementary Functions: Algorithms and Implementation", 3rd ed. 2016,
-//! ch. 11, after Cody & Waite, "Software Manual for the Elementary Functions", 1980):
-//! - Cody–Waite reduction x = k π/2 + r with π/2 split in three 33-bit parts and a tail
-//!   (fdlibm's `__ieee754_rem_pio2` constants): k π/2₁, k π/2₂ and k π/2₃ are exact for
-//!   k < 2²⁰, x − k π/2₁ is exact (Sterbenz), and the two further subtractions are error-free
-//!   transformations (Knuth's TwoSum), so r comes out as a double-double r + rr with
-//!   |r| ≤ π/4 and a relative error near 2⁻¹⁰⁰, whatever the cancellation.
+//! chapter "Range reduction", after Cody & Waite, "Software Manual for the Elementary
+//! Functions", 1980):
+//! - Cody–Waite reduction x = k π/2 + r + rr with π/2 split in a 33-bit head and a 53-bit
+//!   tail (fdlibm's `__ieee754_rem_pio2` medium case, `pio2_1` and `pio2_1t`): k π/2₁ is
+//!   exact for k < 2²⁰ and x − k π/2₁ is exact (Sterbenz); rr keeps the rounding error of
+//!   the second subtraction. Where the remainder cancels by more than about 30 bits
+//!   (|r| < k 2⁻³⁰, within k 2⁻³⁰ of a multiple of π/2: about k in 10⁹ inputs) the lane
+//!   takes libm's `cos`; elsewhere r + rr is within 2⁻⁵⁶ |r| of the true remainder.
 //! - The fdlibm/musl kernels `__cos(r, rr)` and `__sin(r, rr)` (Sun Microsystems 1993,
 //!   minimax polynomials of degree 14 and 13 on [−π/4, π/4], both under 1 ulp), picked by
 //!   k mod 4. No fused multiply-add, so the result does not depend on the CPU.
@@ -16,7 +18,7 @@
 //! Range. The phase is δ = 4π n_c d cos θ_c / λ with the quarter-wave film d = λ₀ / (4 n_c),
 //! so 0 ≤ δ ≤ π λ₀ / λ (cos θ_c ∈ [0, 1]). Lens validation keeps λ₀ ≤ 5000 nm, so δ stays
 //! below [`REDUCED_RANGE`] = 10⁵ rad for every wavelength above 0.16 nm (visible light at
-//! λ₀ = 550 nm: δ ≤ 4.6). The reduction is exact there (k ≤ 63 662 < 2²⁰); any other input
+//! λ₀ = 550 nm: δ ≤ 4.6). The reduction holds there (k ≤ 63 662 < 2²⁰); any other input
 //! (beyond the range, ±∞, NaN) takes libm's `cos` per lane, so no input is ever wrong.
 //!
 //! Accuracy, held by the tests below against libm over the range: at most
@@ -25,19 +27,18 @@
 use super::lanes::Lanes;
 use std::ops::{Add, Mul, Neg, Sub};
 
-/// |x| below which the reduction is exact, rad; larger inputs take libm's `cos`.
+/// |x| below which the reduction holds, rad; larger inputs take libm's `cos`.
 pub(crate) const REDUCED_RANGE: f64 = 1e5;
 
 /// 2/π rounded (fdlibm `invpio2`).
 const TWO_OVER_PI: f64 = f64::from_bits(0x3FE4_5F30_6DC9_C883);
 /// The first 33 bits of π/2 (fdlibm `pio2_1`).
 const HALF_PI_1: f64 = f64::from_bits(0x3FF9_21FB_5440_0000);
-/// The next 33 bits of π/2 (fdlibm `pio2_2`).
-const HALF_PI_2: f64 = f64::from_bits(0x3DD0_B461_1A60_0000);
-/// The next 33 bits of π/2 (fdlibm `pio2_3`).
-const HALF_PI_3: f64 = f64::from_bits(0x3BA3_198A_2E00_0000);
-/// π/2 − (`HALF_PI_1` + `HALF_PI_2` + `HALF_PI_3`) (fdlibm `pio2_3t`).
-const HALF_PI_3_TAIL: f64 = f64::from_bits(0x397B_839A_2520_49C1);
+/// π/2 − `HALF_PI_1` rounded (fdlibm `pio2_1t`).
+const HALF_PI_1_TAIL: f64 = f64::from_bits(0x3DD0_B461_1A62_6331);
+/// Lanes whose remainder is below k · this (cancellation of more than about 30 bits) take
+/// libm's `cos`: above it the reduction's error is under 2⁻⁵⁶ of r.
+const CANCELLATION_LIMIT: f64 = 1.0 / (1u64 << 30) as f64;
 /// 1.5 · 2⁵²: adding and subtracting it rounds |v| < 2⁵¹ to the nearest integer (ties even).
 const ROUNDING_SHIFTER: f64 = 6_755_399_441_055_744.0;
 
@@ -83,33 +84,23 @@ impl<L: Lanes> PhaseArithmetic for L {
     }
 }
 
-/// Knuth's TwoSum: s + e = a + b exactly, s = fl(a + b).
-#[inline(always)]
-fn two_sum<T: PhaseArithmetic>(a: T, b: T) -> (T, T) {
-    let s = a + b;
-    let b_virtual = s - a;
-    let a_virtual = s - b_virtual;
-    (s, (a - a_virtual) + (b - b_virtual))
-}
-
 /// Nearest integer of |v| < 2⁵¹ (ties to even), exactly.
 #[inline(always)]
 fn round_to_integer<T: PhaseArithmetic>(v: T) -> T {
     (v + T::constant(ROUNDING_SHIFTER)) - T::constant(ROUNDING_SHIFTER)
 }
 
-/// For 0 ≤ x ≤ [`REDUCED_RANGE`]: (k mod 4, r, rr) with x = k π/2 + r + rr.
+/// For 0 ≤ x < [`REDUCED_RANGE`]: (k mod 4, r, rr, k) with x = k π/2 + r + rr.
 #[inline(always)]
-fn reduce<T: PhaseArithmetic>(x: T) -> (T, T, T) {
+fn reduce<T: PhaseArithmetic>(x: T) -> (T, T, T, T) {
     let k = round_to_integer(x * T::constant(TWO_OVER_PI));
     let a = x - k * T::constant(HALF_PI_1);
-    let (h, e1) = two_sum(a, -(k * T::constant(HALF_PI_2)));
-    let (h, e2) = two_sum(h, -(k * T::constant(HALF_PI_3)));
-    let tail = (e1 + e2) - k * T::constant(HALF_PI_3_TAIL);
-    let (r, rr) = two_sum(h, tail);
+    let w = k * T::constant(HALF_PI_1_TAIL);
+    let r = a - w;
+    let rr = (a - r) - w;
     // k = 4 ⌊k/4⌋ + q, and ⌊k/4⌋ is the nearest integer of k/4 − 3/8 (exact for k ≥ 0).
     let quarter = round_to_integer(k * T::constant(0.25) - T::constant(0.375));
-    (k - T::constant(4.0) * quarter, r, rr)
+    (k - T::constant(4.0) * quarter, r, rr, k)
 }
 
 /// cos(r + rr) for |r| ≤ π/4 (musl's `__cos`).
@@ -141,7 +132,10 @@ pub(crate) fn scalar_cosine(x: f64) -> f64 {
     if !(magnitude < REDUCED_RANGE) {
         return x.cos();
     }
-    let (quadrant, r, rr) = reduce(magnitude);
+    let (quadrant, r, rr, k) = reduce(magnitude);
+    if r.abs() < k * CANCELLATION_LIMIT {
+        return x.cos();
+    }
     if quadrant == 0.0 {
         cos_kernel(r, rr)
     } else if quadrant == 1.0 {
@@ -157,8 +151,11 @@ pub(crate) fn scalar_cosine(x: f64) -> f64 {
 #[inline(always)]
 pub(crate) fn lane_cosine<L: Lanes>(x: L) -> L {
     let magnitude = x.abs();
-    let in_range = magnitude.lt(L::splat(REDUCED_RANGE));
-    let (quadrant, r, rr) = reduce(magnitude);
+    let (quadrant, r, rr, k) = reduce(magnitude);
+    let in_range = L::and_not(
+        magnitude.lt(L::splat(REDUCED_RANGE)),
+        r.abs().lt(k * L::splat(CANCELLATION_LIMIT)),
+    );
     let cosine = cos_kernel(r, rr);
     let sine = sin_kernel(r, rr);
     let odd = L::or(quadrant.eq(L::splat(1.0)), quadrant.eq(L::splat(3.0)));
@@ -362,8 +359,13 @@ mod tests {
     }
 
     #[test]
-    fn inputs_beyond_the_range_are_libm_itself() {
+    fn inputs_beyond_the_range_or_cancelling_are_libm_itself() {
         for x in [REDUCED_RANGE, 1.5e5, -3e7, 1e300, f64::INFINITY, f64::NAN] {
+            assert_eq!(scalar_cosine(x).to_bits(), x.cos().to_bits(), "x = {x:e}");
+        }
+        // The doubles nearest the zeros of cos cancel in the reduction and take libm too.
+        for k in [1.0, 3.0, 5.0, 1001.0] {
+            let x = k * std::f64::consts::FRAC_PI_2;
             assert_eq!(scalar_cosine(x).to_bits(), x.cos().to_bits(), "x = {x:e}");
         }
         assert_eq!(scalar_cosine(0.0), 1.0);
