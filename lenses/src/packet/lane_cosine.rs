@@ -42,24 +42,26 @@ const CANCELLATION_LIMIT: f64 = 1.0 / (1u64 << 30) as f64;
 /// 1.5 · 2⁵²: adding and subtracting it rounds |v| < 2⁵¹ to the nearest integer (ties even).
 const ROUNDING_SHIFTER: f64 = 6_755_399_441_055_744.0;
 
-/// fdlibm's cosine kernel coefficients (`C1`..`C6`).
+/// fdlibm's cosine kernel coefficients `C1`..`C6` (4.16666666666666019037e-2, …), by their
+/// bits.
 const COS_COEFFICIENTS: [f64; 6] = [
-    4.166_666_666_666_660_190_37e-2,
-    -1.388_888_888_887_410_957_49e-3,
-    2.480_158_728_947_672_941_78e-5,
-    -2.755_731_435_139_066_330_35e-7,
-    2.087_572_321_298_174_827_90e-9,
-    -1.135_964_755_778_819_482_65e-11,
+    f64::from_bits(0x3FA5_5555_5555_554C),
+    f64::from_bits(0xBF56_C16C_16C1_5177),
+    f64::from_bits(0x3EFA_01A0_19CB_1590),
+    f64::from_bits(0xBE92_7E4F_809C_52AD),
+    f64::from_bits(0x3E21_EE9E_BDB4_B1C4),
+    f64::from_bits(0xBDA8_FAE9_BE88_38D4),
 ];
 
-/// fdlibm's sine kernel coefficients (`S1`..`S6`).
+/// fdlibm's sine kernel coefficients `S1`..`S6` (−1.66666666666666324348e-1, …), by their
+/// bits.
 const SIN_COEFFICIENTS: [f64; 6] = [
-    -1.666_666_666_666_663_243_48e-1,
-    8.333_333_333_322_489_461_24e-3,
-    -1.984_126_982_985_794_931_34e-4,
-    2.755_731_370_707_006_767_89e-6,
-    -2.505_076_025_340_686_341_95e-8,
-    1.589_690_995_211_550_102_21e-10,
+    f64::from_bits(0xBFC5_5555_5555_5549),
+    f64::from_bits(0x3F81_1111_1110_F8A6),
+    f64::from_bits(0xBF2A_01A0_19C1_61D5),
+    f64::from_bits(0x3EC7_1DE3_57B1_FE7D),
+    f64::from_bits(0xBE5A_E5E6_8A2B_9CEB),
+    f64::from_bits(0x3DE5_D93A_5ACF_D57C),
 ];
 
 /// The arithmetic the method needs, shared by f64 and the lanes so that both run the same
@@ -129,7 +131,7 @@ fn sin_kernel<T: PhaseArithmetic>(x: T, y: T) -> T {
 /// cos x, one value: the lanes' [`lane_cosine`] bit for bit.
 pub(crate) fn scalar_cosine(x: f64) -> f64 {
     let magnitude = x.abs();
-    if !(magnitude < REDUCED_RANGE) {
+    if magnitude.is_nan() || magnitude >= REDUCED_RANGE {
         return x.cos();
     }
     let (quadrant, r, rr, k) = reduce(magnitude);
@@ -317,7 +319,7 @@ mod tests {
             f64::NEG_INFINITY,
             f64::NAN,
         ]);
-        while inputs.len() % 4 != 0 {
+        while !inputs.len().is_multiple_of(4) {
             inputs.push(1.0);
         }
         let check = |lanes: &mut dyn FnMut(&[f64]) -> [f64; 4]| {
