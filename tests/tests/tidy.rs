@@ -179,26 +179,34 @@ fn schemas_imports_run_one_way() {
 }
 
 #[test]
-fn runtime_never_depends_on_lenses_or_fit() {
+fn runtime_never_depends_on_lenses_fit_or_bevy() {
     let crates = workspace_crates(&repository_root()).unwrap();
     let closure = dependency_closure(&crates, "flarefit-runtime");
     assert!(
         closure.contains("flarefit-schemas") && closure.contains("wgpu"),
         "{closure:?}"
     );
-    for forbidden in ["flarefit-lenses", "flarefit"] {
+    for forbidden in ["flarefit-lenses", "flarefit", "flarefit-bevy"] {
         assert!(
             !closure.contains(forbidden),
             "runtime reaches {forbidden}: {closure:?}"
         );
     }
+    // A game on another engine must not compile Bevy.
+    let bevy: Vec<&String> = closure.iter().filter(|d| d.starts_with("bevy")).collect();
+    assert!(bevy.is_empty(), "runtime reaches {bevy:?}");
+    let integration = dependency_closure(&crates, "flarefit-bevy");
+    assert!(
+        integration.contains("flarefit-runtime") && integration.contains("bevy_render"),
+        "{integration:?}"
+    );
 }
 
 #[test]
 fn schemas_and_barytrack_depend_on_no_other_workspace_crate() {
     let crates = workspace_crates(&repository_root()).unwrap();
     let members: BTreeSet<String> = crates.iter().map(|c| c.name.clone()).collect();
-    assert_eq!(members.len(), 6, "{members:?}");
+    assert_eq!(members.len(), 7, "{members:?}");
     for name in ["flarefit-schemas", "barytrack"] {
         let reached: Vec<String> = dependency_closure(&crates, name)
             .into_iter()
