@@ -50,7 +50,12 @@ fn run(arguments: &Arguments) -> Result<(), String> {
         .split_once('x')
         .and_then(|(w, h)| Some((w.parse::<u32>().ok()?, h.parse::<u32>().ok()?)))
         .filter(|&(w, h)| (1..=16384).contains(&w) && (1..=16384).contains(&h))
-        .ok_or_else(|| format!("--resolution `{}`: expected WIDTHxHEIGHT, 1 to 16384 each", arguments.resolution))?;
+        .ok_or_else(|| {
+            format!(
+                "--resolution `{}`: expected WIDTHxHEIGHT, 1 to 16384 each",
+                arguments.resolution
+            )
+        })?;
     let name = arguments
         .table
         .file_name()
@@ -64,13 +69,18 @@ fn run(arguments: &Arguments) -> Result<(), String> {
     let frames = (0..arguments.frames)
         .map(|i| {
             let phi = std::f64::consts::TAU * i as f64 / arguments.frames as f64;
-            let toward = [phi.sin() * theta.sin(), -phi.cos() * theta.sin(), -theta.cos()];
+            let toward = [
+                phi.sin() * theta.sin(),
+                -phi.cos() * theta.sin(),
+                -theta.cos(),
+            ];
             let [x, y, z] = toward.map(|c| (1000.0 * c) as f32);
             vec![(FlareLight::white(1.0), Transform::from_xyz(x, y, z))]
         })
         .collect();
     let scene = HeadlessFlareScene {
-        asset_folder: std::path::absolute(&folder).map_err(|e| format!("`{}`: {e}", folder.display()))?,
+        asset_folder: std::path::absolute(&folder)
+            .map_err(|e| format!("`{}`: {e}", folder.display()))?,
         table: name.to_string(),
         width,
         height,

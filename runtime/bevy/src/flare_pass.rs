@@ -52,14 +52,7 @@ pub fn draw_lens_flares(
 ) {
     let (camera, target, frame) = view.into_inner();
     let camera = camera.id();
-    let result = record_flare(
-        camera,
-        target,
-        frame,
-        &queue,
-        &mut renderers,
-        &mut context,
-    );
+    let result = record_flare(camera, target, frame, &queue, &mut renderers, &mut context);
     passes.0 += 1;
     if let Err(error) = result {
         errors.report(format!("camera {camera}: {error}"));

@@ -116,8 +116,7 @@ pub fn render_headless_frames(scene: &HeadlessFlareScene) -> Result<Vec<HdrImage
             lights.push(app.world_mut().spawn((*light, *transform)).id());
         }
         app.update();
-        if let LoadState::Failed(error) = app.world().resource::<AssetServer>().load_state(&table)
-        {
+        if let LoadState::Failed(error) = app.world().resource::<AssetServer>().load_state(&table) {
             return Err(HeadlessError::TableLoad {
                 path: scene.table.clone(),
                 reason: error.to_string(),
@@ -184,12 +183,8 @@ fn spawn_camera(
     app: &mut App,
     scene: &HeadlessFlareScene,
 ) -> (Handle<Image>, Handle<FlareTableAsset>) {
-    let mut target = Image::new_target_texture(
-        scene.width,
-        scene.height,
-        TextureFormat::Rgba16Float,
-        None,
-    );
+    let mut target =
+        Image::new_target_texture(scene.width, scene.height, TextureFormat::Rgba16Float, None);
     target.texture_descriptor.usage |= TextureUsages::COPY_SRC;
     let image = app.world_mut().resource_mut::<Assets<Image>>().add(target);
     let table: Handle<FlareTableAsset> = app

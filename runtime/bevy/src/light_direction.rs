@@ -77,13 +77,14 @@ mod tests {
         // Camera at (3, 1, 2) turned 90° to the left (looking along −x); the light 10 units
         // along −x of it is straight ahead, whatever the world axes say.
         let turn = Quat::from_rotation_y(std::f32::consts::FRAC_PI_2);
-        let camera = GlobalTransform::from(
-            Transform::from_xyz(3.0, 1.0, 2.0).with_rotation(turn),
-        );
+        let camera = GlobalTransform::from(Transform::from_xyz(3.0, 1.0, 2.0).with_rotation(turn));
         let light = GlobalTransform::from(Transform::from_xyz(-7.0, 1.0, 2.0));
         let toward =
             toward_light_in_lens_frame(&camera, &light, FlareLightPlacement::AtPosition).unwrap();
-        assert!(toward[0].abs() < 1e-5 && toward[1].abs() < 1e-5, "{toward:?}");
+        assert!(
+            toward[0].abs() < 1e-5 && toward[1].abs() < 1e-5,
+            "{toward:?}"
+        );
         assert!((toward[2] + 10.0).abs() < 1e-5, "{toward:?}");
         // A light 10 units along +x is behind that camera.
         let behind = GlobalTransform::from(Transform::from_xyz(13.0, 1.0, 2.0));
@@ -102,8 +103,7 @@ mod tests {
         let camera = GlobalTransform::IDENTITY;
         // Shining along −z from anywhere: the beam comes from straight ahead.
         let sun = GlobalTransform::from(Transform::from_xyz(50.0, -20.0, 9.0));
-        let toward =
-            toward_light_in_lens_frame(&camera, &sun, FlareLightPlacement::AlongForward);
+        let toward = toward_light_in_lens_frame(&camera, &sun, FlareLightPlacement::AlongForward);
         assert_eq!(toward, None, "a sun shining along −z is behind the camera");
         let facing = GlobalTransform::from(
             Transform::from_xyz(50.0, -20.0, 9.0).looking_to(Vec3::Z, Vec3::Y),

@@ -139,6 +139,11 @@ mod tests {
         assert_eq!(read.dimensions(), (4, 3));
         let expected = (srgb_encode(1.0 - (-1.0f32).exp()) * 255.0).round() as u8;
         assert_eq!(read.get_pixel(1, 1)[1], expected);
-        assert!(write_png_frames(&[HdrImage::black(1, 1)], &folder.path().join("missing/x"), None).is_err());
+        assert!(write_png_frames(
+            &[HdrImage::black(1, 1)],
+            &folder.path().join("missing/x"),
+            None
+        )
+        .is_err());
     }
 }

@@ -20,10 +20,17 @@ fn adapter_or_skip() -> bool {
 
 /// A white light of intensity 1 at incidence θ and azimuth φ (degrees) for a camera at the
 /// origin looking along −z: the entity sits 1000 units toward the light.
-fn light_at(incidence_deg: f64, azimuth_deg: f64) -> (FlareLight, bevy_transform::components::Transform) {
+fn light_at(
+    incidence_deg: f64,
+    azimuth_deg: f64,
+) -> (FlareLight, bevy_transform::components::Transform) {
     let (theta, phi) = (incidence_deg.to_radians(), azimuth_deg.to_radians());
     // The beam travels along (−sin φ sin θ, cos φ sin θ, cos θ); the light is opposite.
-    let toward = [phi.sin() * theta.sin(), -phi.cos() * theta.sin(), -theta.cos()];
+    let toward = [
+        phi.sin() * theta.sin(),
+        -phi.cos() * theta.sin(),
+        -theta.cos(),
+    ];
     let position = toward.map(|c| (1000.0 * c) as f32);
     (
         FlareLight::white(1.0),
@@ -37,8 +44,11 @@ fn a_table_that_is_not_a_table_is_a_load_error_naming_the_file() {
         return;
     }
     let folder = tempfile::tempdir().unwrap();
-    flarefit_schemas::atomic_write::write_atomically(folder.path().join("broken.fft"), b"not a table")
-        .unwrap();
+    flarefit_schemas::atomic_write::write_atomically(
+        folder.path().join("broken.fft"),
+        b"not a table",
+    )
+    .unwrap();
     let scene = HeadlessFlareScene {
         asset_folder: folder.path().to_path_buf(),
         table: "broken.fft".into(),
