@@ -9,8 +9,15 @@ use std::path::{Path, PathBuf};
 pub const TEXT_EXTENSIONS: &[&str] = &["rs", "md", "toml", "wgsl"];
 
 /// Folders never read, relative to the root: build output and ignored bulk output (as in
-/// `.gitignore`). Hidden folders other than `.ci` are skipped too.
-pub const SKIPPED_FOLDERS: &[&str] = &["target", "datasets/out", "run"];
+/// `.gitignore`), and third-party code the rules are not about (Bevy's shader compiler,
+/// patched for its `rust-version` only: `runtime/bevy/patched-crates/README.md`). Hidden
+/// folders other than `.ci` are skipped too.
+pub const SKIPPED_FOLDERS: &[&str] = &[
+    "target",
+    "datasets/out",
+    "run",
+    "runtime/bevy/patched-crates",
+];
 
 /// One file: its path relative to the repository root (`/`-separated) and its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -106,6 +113,7 @@ mod tests {
         write("target/release/x.rs", "skipped");
         write("a/target/y.md", "skipped");
         write("datasets/out/z.toml", "skipped");
+        write("runtime/bevy/patched-crates/wesl/src/lib.rs", "skipped");
         write(".git/config.toml", "skipped");
         write("picture.png", "skipped");
         let files = repository_files(root.path()).unwrap();
