@@ -21,7 +21,7 @@ use bevy_ecs::entity::Entity;
 use bevy_image::{Image, ImagePlugin};
 use bevy_mesh::MeshPlugin;
 use bevy_render::render_asset::RenderAssets;
-use bevy_render::render_resource::{TextureFormat, TextureUsages};
+use bevy_render::render_resource::{PipelineCache, TextureFormat, TextureUsages};
 use bevy_render::renderer::{RenderDevice, RenderQueue};
 use bevy_render::texture::GpuImage;
 use bevy_render::view::Msaa;
@@ -99,6 +99,13 @@ pub enum HeadlessError {
 
 /// Renders `scene.frames.len()` frames and returns each as linear HDR (the camera's
 /// target after the flare pass).
+///
+/// A frame is read back from an update in which the flare pass ran and after which Bevy's
+/// pipeline cache has no pipeline waiting; otherwise the same frame's lights are drawn
+/// again on the next update. Until Bevy's own shaders have loaded (the first update or
+/// two), the camera's output pass (the blit from the HDR main texture into the target
+/// image) is skipped for want of its pipeline, so the target is never written: reading it
+/// then gave the black (all-zero, alpha 0) frames found before this check.
 pub fn render_headless_frames(scene: &HeadlessFlareScene) -> Result<Vec<HdrImage>, HeadlessError> {
     let mut app = headless_app(scene);
     let (image, table) = spawn_camera(&mut app, scene);
@@ -130,9 +137,17 @@ pub fn render_headless_frames(scene: &HeadlessFlareScene) -> Result<Vec<HdrImage
             .get_resource::<FlarePassCount>()
             .ok_or(HeadlessError::NoRenderer("flare pass"))?
             .0;
+        let pipelines_ready = render_world
+            .get_resource::<PipelineCache>()
+            .ok_or(HeadlessError::NoRenderer("pipeline cache"))?
+            .waiting_pipelines()
+            .next()
+            .is_none();
         if count > passes {
             passes = count;
-            frames.push(read_target(&app, &image)?);
+            if pipelines_ready {
+                frames.push(read_target(&app, &image)?);
+            }
         }
     }
     Err(HeadlessError::Stalled {
