@@ -11,6 +11,11 @@ use bevy_transform::components::Transform;
 use clap::Parser;
 use flarefit_bevy::{render_headless_frames, write_png_frames, FlareLight, HeadlessFlareScene};
 
+/// Irradiance of the light normal to its beam, per mm²: bright enough for the flare to lie in
+/// the `Rgba16Float` target's normal range (above 6.1e-5); the PNGs' automatic exposure
+/// takes the scale out.
+const LIGHT_INTENSITY: f32 = 4096.0;
+
 /// The example's arguments.
 #[derive(Debug, Parser)]
 struct Arguments {
@@ -75,7 +80,10 @@ fn run(arguments: &Arguments) -> Result<(), String> {
                 -theta.cos(),
             ];
             let [x, y, z] = toward.map(|c| (1000.0 * c) as f32);
-            vec![(FlareLight::white(1.0), Transform::from_xyz(x, y, z))]
+            vec![(
+                FlareLight::white(LIGHT_INTENSITY),
+                Transform::from_xyz(x, y, z),
+            )]
         })
         .collect();
     let scene = HeadlessFlareScene {
