@@ -124,6 +124,9 @@ pub enum BenchCommand {
         /// Frames per measurement.
         #[arg(long, default_value_t = 5)]
         frames: usize,
+        /// CPU figures only: no GPU adapter is requested.
+        #[arg(long)]
+        no_gpu: bool,
     },
 }
 
@@ -166,9 +169,11 @@ pub fn run(cli: Cli) -> Result<()> {
                 rays,
                 against,
             }) => commands::bench_trace::run(&lens, rays, against),
-            Some(BenchCommand::Render { tables, frames }) => {
-                commands::bench_render::run(&tables, frames)
-            }
+            Some(BenchCommand::Render {
+                tables,
+                frames,
+                no_gpu,
+            }) => commands::bench_render::run(&tables, frames, no_gpu),
             Some(BenchCommand::Fit(arguments)) => commands::bench_fit::run(&arguments),
             Some(BenchCommand::Raster(arguments)) => commands::bench_raster::run(&arguments),
             Some(BenchCommand::GpuFrame(arguments)) => commands::bench_gpu_frame::run(&arguments),

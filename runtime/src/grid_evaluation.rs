@@ -5,7 +5,9 @@
 
 use crate::coefficient_interpolation::interpolate_domain;
 use crate::flare_table::FlareTable;
-use crate::lane_batch_evaluation::{evaluate_zone_blend_lanes, LaneScratch};
+use crate::lane_batch_evaluation::{
+    evaluate_zone_blend_lanes, evaluate_zone_blend_lanes_unfused, LaneScratch,
+};
 use crate::monomial_evaluation::EvaluationScratch;
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot, RaySample};
@@ -34,12 +36,19 @@ pub fn check_grid_size(grid_size: usize) -> Result<(), RuntimeError> {
     }
 }
 
-/// How the CPU evaluator walks a grid row. Both give the same bits; packets are faster.
+/// How the CPU evaluator walks a grid row. [`RowEvaluation::UnfusedPackets`] and
+/// [`RowEvaluation::OneRayAtATime`] give the same bits; [`RowEvaluation::Packets`] gives
+/// them too, except in `f32` on CPUs with FMA, where it fuses its multiply-adds (other
+/// bits, within the same f32 bound of f64; see [`crate::lane_batch_evaluation`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RowEvaluation {
-    /// [`crate::lane_batch_evaluation::LANES`] rays at a time, structure of arrays.
+    /// [`crate::lane_batch_evaluation::LANES`] rays at a time, structure of arrays, in the
+    /// fastest arithmetic the CPU has ([`evaluate_zone_blend_lanes`]).
     #[default]
     Packets,
+    /// Packets without fused multiply-adds on any CPU
+    /// ([`evaluate_zone_blend_lanes_unfused`]): the one-ray evaluator's bits.
+    UnfusedPackets,
     /// One ray at a time ([`crate::zone_blend_evaluation::evaluate_zone_blend`]): the
     /// reference the packets are measured and tested against.
     OneRayAtATime,
@@ -94,14 +103,21 @@ pub fn evaluate_ray_grids_by<S: EvalScalar>(
                     wavelength,
                     domain,
                 });
-                // One grid row at a time, in packets of rays (`lane_batch_evaluation`),
-                // with the one-ray evaluator's results bit for bit.
+                // One grid row at a time, in packets of rays (`lane_batch_evaluation`).
                 for &y_p in &coordinates {
                     for ((x, y), &x_p) in row_x.iter_mut().zip(&mut row_y).zip(&coordinates) {
                         [*x, *y] = placement.entrance_mm(x_p, y_p);
                     }
                     match method {
                         RowEvaluation::Packets => evaluate_zone_blend_lanes(
+                            structure,
+                            &terms,
+                            &row_x,
+                            &row_y,
+                            &mut row_outputs,
+                            &mut scratch,
+                        ),
+                        RowEvaluation::UnfusedPackets => evaluate_zone_blend_lanes_unfused(
                             structure,
                             &terms,
                             &row_x,

@@ -5,7 +5,7 @@ use flarefit_schemas::coefficient_table::{Output, OUTPUT_COUNT};
 
 use crate::coefficient_interpolation::{interpolate_coefficients, interpolate_domain};
 use crate::flare_table::FlareTable;
-use crate::grid_evaluation::evaluate_ray_grids;
+use crate::grid_evaluation::{evaluate_ray_grids, evaluate_ray_grids_by, RowEvaluation};
 use crate::light::Light;
 use crate::precision_bound::f32_error_bound;
 use crate::prepared_light::{prepare_lights, PreparedLight};
@@ -214,31 +214,34 @@ fn the_f32_evaluator_stays_within_the_stated_bound_of_f64() {
     let mut worst_ratio = 0.0f64;
     for mode in MODES {
         let lights = lights(&table, &[(0.0, 0.0), (17.3, 0.0), (40.0, 0.0)], mode);
-        let grid32 = evaluate_ray_grids::<f32>(&table, &lights, 33).unwrap();
         let grid64 = evaluate_ray_grids::<f64>(&table, &lights, 33).unwrap();
-        for (slot_index, slot) in grid64.slots.iter().enumerate() {
-            let bound = f32_error_bound(
-                &table.ghosts()[slot.ghost],
-                &table.structures()[slot.ghost],
-                &lights[slot.light].weights,
-                slot.wavelength,
-            );
-            for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
-                for (output, (x, y)) in outputs_of(a).iter().zip(outputs_of(b)).enumerate() {
-                    // ρ² is off by at most the largest squared ratio's bound, plus the
-                    // rounding of the f32 square root and square (3 · 2⁻²⁴ of ρ²).
-                    let allowed = if output == 5 {
-                        bound[5].max(bound[6]).max(bound[7]) + 3.0 * 2f64.powi(-24) * y.max(1.0)
-                    } else {
-                        bound[output]
-                    };
-                    let ratio = (*x as f64 - y).abs() / allowed;
-                    assert!(
-                        ratio <= 1.0,
-                        "{mode:?} {}: |{x} − {y}| above bound {allowed}",
-                        Output::ALL[output].name(),
-                    );
-                    worst_ratio = worst_ratio.max(ratio);
+        // The default packets (fused where the CPU has FMA) and the unfused ones.
+        for method in [RowEvaluation::Packets, RowEvaluation::UnfusedPackets] {
+            let grid32 = evaluate_ray_grids_by::<f32>(&table, &lights, 33, method).unwrap();
+            for (slot_index, slot) in grid64.slots.iter().enumerate() {
+                let bound = f32_error_bound(
+                    &table.ghosts()[slot.ghost],
+                    &table.structures()[slot.ghost],
+                    &lights[slot.light].weights,
+                    slot.wavelength,
+                );
+                for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
+                    for (output, (x, y)) in outputs_of(a).iter().zip(outputs_of(b)).enumerate() {
+                        // ρ² is off by at most the largest squared ratio's bound, plus the
+                        // rounding of the f32 square root and square (3 · 2⁻²⁴ of ρ²).
+                        let allowed = if output == 5 {
+                            bound[5].max(bound[6]).max(bound[7]) + 3.0 * 2f64.powi(-24) * y.max(1.0)
+                        } else {
+                            bound[output]
+                        };
+                        let ratio = (*x as f64 - y).abs() / allowed;
+                        assert!(
+                            ratio <= 1.0,
+                            "{mode:?} {method:?} {}: |{x} − {y}| above bound {allowed}",
+                            Output::ALL[output].name(),
+                        );
+                        worst_ratio = worst_ratio.max(ratio);
+                    }
                 }
             }
         }
@@ -314,18 +317,17 @@ fn bad_grid_sizes_and_lights_are_errors() {
     assert!(error.to_string().contains("light.intensity"), "{error}");
 }
 
-/// The packet evaluator gives the one-ray evaluator's bits on whole grids: every light,
+/// The unfused packet evaluator gives the one-ray evaluator's bits on whole grids: every light,
 /// ghost, wavelength and ray, odd grid sizes included (rows that are not a whole number of
 /// packets).
 #[test]
 fn packets_and_one_ray_at_a_time_give_the_same_bits() {
-    use crate::grid_evaluation::{evaluate_ray_grids_by, RowEvaluation};
     let table = random_table();
     for mode in MODES {
         let lights = lights(&table, &[(0.0, 0.0), (13.3, 40.0), (37.9, -120.0)], mode);
         for grid in [2, 9, 16] {
             let packets =
-                evaluate_ray_grids_by::<f32>(&table, &lights, grid, RowEvaluation::Packets)
+                evaluate_ray_grids_by::<f32>(&table, &lights, grid, RowEvaluation::UnfusedPackets)
                     .unwrap();
             let one_ray =
                 evaluate_ray_grids_by::<f32>(&table, &lights, grid, RowEvaluation::OneRayAtATime)
@@ -336,7 +338,7 @@ fn packets_and_one_ray_at_a_time_give_the_same_bits() {
                 assert_eq!(bits(p), bits(o), "{mode:?}, grid {grid}");
             }
             let packets =
-                evaluate_ray_grids_by::<f64>(&table, &lights, grid, RowEvaluation::Packets)
+                evaluate_ray_grids_by::<f64>(&table, &lights, grid, RowEvaluation::UnfusedPackets)
                     .unwrap();
             let one_ray =
                 evaluate_ray_grids_by::<f64>(&table, &lights, grid, RowEvaluation::OneRayAtATime)

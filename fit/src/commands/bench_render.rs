@@ -1,7 +1,10 @@
 //! `flarefit bench render [TABLE...]`: per-frame GPU time split into evaluation (stages 1–3)
 //! and rasterization (stage 4) at 1920×1080 with 64² and 128² grids, on the adapter wgpu
-//! finds (named), for heliar-tronnier, itoh-zoom@mid and canon-zoom@long; and CPU evaluation
-//! ns/ray (f32, f64) next to the exact tracer's ns/ray for the same rays, single thread.
+//! finds (named; none with `--no-gpu`), for heliar-tronnier, itoh-zoom@mid and
+//! canon-zoom@long; and CPU evaluation ns/ray next to the exact tracer's ns/ray for the same
+//! rays, single thread: f32 as a game gets it (fused multiply-adds where the CPU has FMA),
+//! f32 unfused (the one-ray evaluator's bits, the arithmetic before FMA) measured
+//! alternately with it in the same run, and f64.
 //! Grids beyond the device's storage binding limit are drawn in batches (column `batches`).
 //!
 //! A lens without a TABLE given is fitted in-process with a small timing config (5 zones,
@@ -13,26 +16,33 @@ use std::path::PathBuf;
 
 use anyhow::Result;
 use flarefit_runtime::gpu::{request_headless_gpu, HeadlessGpu};
+use flarefit_runtime::lane_batch_evaluation::fused_lanes_available;
 use flarefit_runtime::{
-    evaluate_ray_grids, FlareTable, InterpolationMode, Light, PreparedLight, RenderSettings,
+    evaluate_ray_grids, evaluate_ray_grids_by, FlareTable, InterpolationMode, Light, PreparedLight,
+    RenderSettings, RowEvaluation,
 };
 
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
-use crate::rendering::frame_timing::{mean, run_seconds, GpuFrameTimer, WarmUp};
+use crate::rendering::frame_timing::{mean, median, run_seconds, GpuFrameTimer, WarmUp};
 use crate::rendering::timing_table::{loaded_or_timing_table, BENCH_LENSES};
 use crate::rendering::{RayGridSource, TracedSource};
 
 /// Runs the benchmark over `tables` (matched to the lenses by lens name and position) and
 /// `frames` frames per measurement.
-pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
+pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
     let frames = frames.max(1);
     let loaded: Vec<FlareTable> = tables
         .iter()
         .map(|p| FlareTable::load(p).map_err(anyhow::Error::from))
         .collect::<Result<_>>()?;
-    let gpu = pollster::block_on(request_headless_gpu())?;
+    let gpu = if no_gpu {
+        None
+    } else {
+        pollster::block_on(request_headless_gpu())?
+    };
     match &gpu {
         Some(gpu) => println!("adapter: {}", gpu.describe()),
+        None if no_gpu => println!("adapter: not requested (--no-gpu)"),
         None => println!("adapter: none found (GPU columns skipped)"),
     }
     println!(
@@ -84,17 +94,33 @@ pub fn run(tables: &[PathBuf], frames: usize) -> Result<()> {
     }
     println!();
     println!(
-        "{:<18} {:>14} {:>14} {:>16} {:>18}",
-        "lens", "CPU f32 ns/ray", "CPU f64 ns/ray", "tracer ns/ray", "tracer / CPU f32"
+        "CPU f32 lanes: {}",
+        if fused_lanes_available::<f32>() {
+            "AVX2 + FMA (fused multiply-adds)"
+        } else {
+            "unfused (no FMA on this CPU)"
+        }
     );
-    for (lens_name, [f32_ns, f64_ns, tracer_ns]) in cpu_rows {
+    println!(
+        "{:<18} {:>14} {:>18} {:>14} {:>14} {:>17} {:>22}",
+        "lens",
+        "CPU f32 ns/ray",
+        "f32 unfused ns/ray",
+        "CPU f64 ns/ray",
+        "tracer ns/ray",
+        "tracer / CPU f32",
+        "tracer / f32 unfused"
+    );
+    for (lens_name, timing) in cpu_rows {
         println!(
-            "{:<18} {:>14.1} {:>14.1} {:>16.1} {:>18.1}",
+            "{:<18} {:>14.1} {:>18.1} {:>14.1} {:>14.1} {:>17.1} {:>22.1}",
             lens_name,
-            f32_ns,
-            f64_ns,
-            tracer_ns,
-            tracer_ns / f32_ns
+            timing.f32_ns,
+            timing.f32_unfused_ns,
+            timing.f64_ns,
+            timing.tracer_ns,
+            timing.tracer_ns / timing.f32_ns,
+            timing.tracer_ns / timing.f32_unfused_ns
         );
     }
     Ok(())
@@ -130,14 +156,27 @@ fn time_gpu(
     Ok((mean(&evaluation), raster, timer.batch_count()))
 }
 
-/// ns/ray of the CPU evaluator in f32 and f64 (64² grid) and of the exact tracer over the
-/// same domains and grid, all single thread.
+/// ns/ray of one lens's CPU evaluation and of the exact tracer, single thread.
+struct CpuTiming {
+    /// f32 packets as [`evaluate_ray_grids`] gives them (fused where the CPU has FMA).
+    f32_ns: f64,
+    /// f32 packets without fused multiply-adds.
+    f32_unfused_ns: f64,
+    /// f64 packets.
+    f64_ns: f64,
+    /// The exact tracer over the same domains and grid.
+    tracer_ns: f64,
+}
+
+/// ns/ray of the CPU evaluator (64² grid) and of the exact tracer over the same domains and
+/// grid, all single thread; each evaluator's figure is the median of `frames` runs, the
+/// f32 fused and unfused runs alternating so that both see the same machine load.
 fn time_cpu(
     table: &FlareTable,
     lens: ResolvedLens,
     light: &Light,
     frames: usize,
-) -> Result<[f64; 3]> {
+) -> Result<CpuTiming> {
     let grid = 64;
     let prepared = PreparedLight::new(
         light,
@@ -145,16 +184,25 @@ fn time_cpu(
         InterpolationMode::Linear,
     )?;
     let rays = (table.ghosts().len() * table.wavelength_count() * grid * grid) as f64;
+    let lights = std::slice::from_ref(&prepared);
+    let f32_run = |method: RowEvaluation| -> Result<f64> {
+        let seconds = run_seconds(1, WarmUp::None, || {
+            evaluate_ray_grids_by::<f32>(table, lights, grid, method)
+                .map(drop)
+                .map_err(Into::into)
+        })?;
+        Ok(seconds[0] * 1e9 / rays)
+    };
+    let (mut fused, mut unfused) = (Vec::new(), Vec::new());
+    f32_run(RowEvaluation::Packets)?;
+    for _ in 0..frames {
+        unfused.push(f32_run(RowEvaluation::UnfusedPackets)?);
+        fused.push(f32_run(RowEvaluation::Packets)?);
+    }
     let ns_per_ray = |f: &dyn Fn() -> Result<()>| -> Result<f64> {
         let seconds = run_seconds(frames, WarmUp::None, f)?;
-        Ok(mean(&seconds) * 1e9 / rays)
+        Ok(median(&seconds) * 1e9 / rays)
     };
-    let lights = std::slice::from_ref(&prepared);
-    let f32_ns = ns_per_ray(&|| {
-        evaluate_ray_grids::<f32>(table, lights, grid)
-            .map(drop)
-            .map_err(Into::into)
-    })?;
     let f64_ns = ns_per_ray(&|| {
         evaluate_ray_grids::<f64>(table, lights, grid)
             .map(drop)
@@ -164,5 +212,10 @@ fn time_cpu(
     let single = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let tracer_ns =
         single.install(|| ns_per_ray(&|| source.ray_grid(&prepared, grid).map(drop)))?;
-    Ok([f32_ns, f64_ns, tracer_ns])
+    Ok(CpuTiming {
+        f32_ns: median(&fused),
+        f32_unfused_ns: median(&unfused),
+        f64_ns,
+        tracer_ns,
+    })
 }
