@@ -7,7 +7,7 @@ struct Frame {
     wavelength_count: u32,
     grid_size: u32,
     zone_count: u32,
-    blended_stride: u32,
+    unused: u32,
     slot_count: u32,
     min_quad_area_mm2: f32,
     // This batch of grids: slots slot_base .. slot_base + batch_slot_count; the ray and
@@ -35,7 +35,7 @@ struct Ray {
     rho: f32,
 }
 
-// Per ghost, 18 words: 0 coefficient offset, 1 total terms, 2 blended offset,
+// Per ghost, 18 words: 0 coefficient offset, 1 total terms, 2 unused,
 // 3 monomial offset, 4 monomial count, 5 term offset, 6..14 output term starts (8 outputs
 // and the end), 15 packed max exponents, 16 domain offset, 17 unused.
 const GHOST_STRIDE: u32 = 18u;

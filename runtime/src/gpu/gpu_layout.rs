@@ -11,7 +11,8 @@ pub(crate) struct FrameUniform {
     pub wavelength_count: u32,
     pub grid_size: u32,
     pub zone_count: u32,
-    pub blended_stride: u32,
+    /// Not read (it held the blended coefficients' stride per light).
+    pub unused: u32,
     pub slot_count: u32,
     pub min_quad_area_mm2: f32,
     pub slot_base: u32,

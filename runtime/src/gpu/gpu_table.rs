@@ -21,10 +21,6 @@ pub(crate) struct GpuTable {
     pub domains: wgpu::Buffer,
     pub monomials: wgpu::Buffer,
     pub term_monomials: wgpu::Buffer,
-    /// Blended coefficients per light: Σ over ghosts of wavelengths × terms.
-    pub blended_stride: usize,
-    /// Largest wavelengths × terms of one ghost.
-    pub largest_ghost_block: usize,
 }
 
 impl GpuTable {
@@ -37,12 +33,10 @@ impl GpuTable {
                 "the GPU renderer needs at least one ghost",
             ));
         }
-        let wavelengths = table.wavelength_count();
         let zones = table.header().zone_count();
         let mut words = Vec::with_capacity(table.ghosts().len() * GHOST_WORDS);
         let (mut coefficients, mut domains, mut monomials, mut term_monomials) =
             (Vec::new(), Vec::new(), Vec::new(), Vec::new());
-        let (mut blended_stride, mut largest_ghost_block) = (0usize, 0usize);
         for (ghost, structure) in table.ghosts().iter().zip(table.structures()) {
             if structure.monomials.len() > MAX_GPU_MONOMIALS {
                 return Err(RuntimeError::GpuCapacity {
@@ -54,7 +48,6 @@ impl GpuTable {
             let mut entry = [0u32; GHOST_WORDS];
             entry[0] = coefficients.len() as u32;
             entry[1] = structure.total_terms() as u32;
-            entry[2] = blended_stride as u32;
             entry[3] = monomials.len() as u32;
             entry[4] = structure.monomials.len() as u32;
             entry[5] = term_monomials.len() as u32;
@@ -76,9 +69,6 @@ impl GpuTable {
             );
             monomials.extend(structure.monomials.iter().map(|m| u32::from_le_bytes(*m)));
             term_monomials.extend(structure.term_monomials.iter().map(|&t| t as u32));
-            let block = wavelengths * structure.total_terms();
-            blended_stride += block;
-            largest_ghost_block = largest_ghost_block.max(block);
         }
         debug_assert_eq!(domains.len(), zones * table.ghosts().len());
         let storage = |label: &str, contents: &[u8]| {
@@ -97,8 +87,6 @@ impl GpuTable {
                 "flarefit term monomials",
                 bytemuck::cast_slice(&term_monomials),
             ),
-            blended_stride,
-            largest_ghost_block,
         })
     }
 }

@@ -1,9 +1,10 @@
 //! The GPU path (wgpu, WGSL): the table uploaded once, then per frame four passes recorded
 //! into the engine's command encoder, one shader file per stage under `runtime/shaders/`:
 //!
-//! 1. `coefficient_interpolation.wgsl`: blend each ghost's coefficients (and domain)
-//!    between zones for every light;
-//! 2. `grid_evaluation.wgsl`: evaluate every G × G ray grid, rotated by φ;
+//! 1. `domain_interpolation.wgsl`: blend each ghost's sampling domain between zones for
+//!    every light (what the rasterizers read; coefficients are not blended);
+//! 2. `grid_evaluation.wgsl`: evaluate every G × G ray grid, each zone of the blend in its
+//!    own normalization, outputs blended, rotated by φ;
 //! 3. `quad_setup.wgsl`: the flux-conserving gain of every quad, with counts of degenerate,
 //!    folded and culled quads;
 //! 4. `ghost_raster.wgsl`: draw every quad additively into the engine's HDR texture.

@@ -26,8 +26,8 @@ macro_rules! tiled_stage_source {
     };
 }
 
-/// Stage 1: coefficient and domain interpolation between zones.
-pub const COEFFICIENT_INTERPOLATION: &str = stage_source!("coefficient_interpolation.wgsl");
+/// Stage 1: domain interpolation between zones.
+pub const DOMAIN_INTERPOLATION: &str = stage_source!("domain_interpolation.wgsl");
 /// Stage 2: ray grid evaluation.
 pub const GRID_EVALUATION: &str = stage_source!("grid_evaluation.wgsl");
 /// Stage 3: quad gains and counts.
@@ -69,7 +69,7 @@ pub const ALL: [(&str, &str); 15] = [
     ("tiled_frame_binning.wgsl", TILED_FRAME_BINNING),
     ("tiled_frame_arguments.wgsl", TILED_FRAME_ARGUMENTS),
     ("tiled_frame_resolve.wgsl", TILED_FRAME_RESOLVE),
-    ("coefficient_interpolation.wgsl", COEFFICIENT_INTERPOLATION),
+    ("domain_interpolation.wgsl", DOMAIN_INTERPOLATION),
     ("grid_evaluation.wgsl", GRID_EVALUATION),
     ("quad_setup.wgsl", QUAD_SETUP),
     ("ghost_raster.wgsl", GHOST_RASTER),

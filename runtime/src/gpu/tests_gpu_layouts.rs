@@ -65,7 +65,7 @@ fn shared_layouts_match_their_rust_structs() {
         offset_of!(FrameUniform, wavelength_count),
         offset_of!(FrameUniform, grid_size),
         offset_of!(FrameUniform, zone_count),
-        offset_of!(FrameUniform, blended_stride),
+        offset_of!(FrameUniform, unused),
         offset_of!(FrameUniform, slot_count),
         offset_of!(FrameUniform, min_quad_area_mm2),
         offset_of!(FrameUniform, slot_base),

@@ -3,7 +3,7 @@
 
 use super::super::gpu_layout::{FrameUniform, LightParameters, RasterUniform, RAY_BYTES};
 use super::super::gpu_table::GpuTable;
-use super::coefficient_interpolation_stage::CoefficientInterpolationStage;
+use super::domain_interpolation_stage::DomainInterpolationStage;
 use super::frame_buffers::{BufferSizes, PerGhostBuffers};
 use super::ghost_raster_stage::GhostRasterStage;
 use super::grid_evaluation_stage::GridEvaluationStage;
@@ -57,7 +57,8 @@ impl GpuRendererConfig {
 
 /// The table on the GPU, the buffers the stages share and the four stages.
 pub struct GpuFlareRenderer {
-    table: GpuTable,
+    /// The uploaded table, held for the buffers the stages' bind groups read.
+    _uploaded_table: GpuTable,
     config: GpuRendererConfig,
     ghost_count: u32,
     wavelength_count: u32,
@@ -65,7 +66,7 @@ pub struct GpuFlareRenderer {
     zone_angles_deg: Vec<f32>,
     spectral: SpectralWeights,
     buffers: PerGhostBuffers,
-    interpolation: CoefficientInterpolationStage,
+    interpolation: DomainInterpolationStage,
     evaluation: GridEvaluationStage,
     quad_setup: QuadSetupStage,
     raster: GhostRasterStage,
@@ -89,12 +90,11 @@ impl GpuFlareRenderer {
         let ghost_count = table.ghosts().len() as u32;
         let wavelength_count = table.wavelength_count() as u32;
         let slots = ghost_count as u64 * wavelength_count as u64;
-        let batch_slots = batch_slots(device, &uploaded, &config, ghost_count, slots)?;
+        let batch_slots = batch_slots(device, &config, ghost_count, slots)?;
         let batches = slot_batches(slots, batch_slots);
         let spectral = SpectralWeights::new(&table.header().wavelengths_nm);
         let buffers = PerGhostBuffers::new(
             device,
-            &uploaded,
             &spectral,
             &BufferSizes {
                 grid_size: config.grid_size as u64,
@@ -105,11 +105,11 @@ impl GpuFlareRenderer {
             },
         );
         Ok(GpuFlareRenderer {
-            interpolation: CoefficientInterpolationStage::new(device, &buffers, &uploaded),
+            interpolation: DomainInterpolationStage::new(device, &buffers, &uploaded),
             evaluation: GridEvaluationStage::new(device, &buffers, &uploaded, &batches),
             quad_setup: QuadSetupStage::new(device, &buffers, &batches),
             raster: GhostRasterStage::new(device, &buffers, &batches, config.target_format),
-            table: uploaded,
+            _uploaded_table: uploaded,
             config,
             ghost_count,
             wavelength_count,
@@ -168,7 +168,7 @@ impl GpuFlareRenderer {
                 wavelength_count: self.wavelength_count,
                 grid_size: self.config.grid_size as u32,
                 zone_count: self.zone_count,
-                blended_stride: self.table.blended_stride as u32,
+                unused: 0,
                 slot_count: self.ghost_count * self.wavelength_count,
                 min_quad_area_mm2: settings.min_quad_area_mm2(),
                 slot_base: batch.slot_base,
@@ -216,7 +216,7 @@ impl GpuFlareRenderer {
         }
     }
 
-    /// Records stages 1–3 (interpolation, grid evaluation, quad setup) into `encoder`,
+    /// Records stages 1–3 (domain interpolation, grid evaluation, quad setup) into `encoder`,
     /// leaving every ray grid in [`GpuFlareRenderer::ray_buffer`]; needs a single batch
     /// ([`GpuFlareRenderer::batch_count`] = 1), else use [`GpuFlareRenderer::record_frame`].
     pub fn record_evaluation(
@@ -273,12 +273,8 @@ impl GpuFlareRenderer {
         if self.active_lights == 0 {
             return;
         }
-        self.interpolation.record(
-            encoder,
-            self.table.largest_ghost_block as u32,
-            self.ghost_count,
-            self.active_lights,
-        );
+        self.interpolation
+            .record(encoder, self.ghost_count, self.active_lights);
     }
 
     /// Records stages 1 and 2 (interpolation, grid evaluation) of the single batch, for the
@@ -386,9 +382,10 @@ impl GpuFlareRenderer {
         &self.buffers.lights
     }
 
-    /// The blended coefficient and domain buffers (stage 1's output).
-    pub fn blended_buffers(&self) -> (&wgpu::Buffer, &wgpu::Buffer) {
-        (&self.buffers.blended, &self.buffers.blended_domains)
+    /// The blended domain buffer (stage 1's output): `(x_min, x_max, y_min, y_max)` mm per
+    /// light and ghost, `[light][ghost]`.
+    pub fn blended_domain_buffer(&self) -> &wgpu::Buffer {
+        &self.buffers.blended_domains
     }
 }
 
@@ -401,11 +398,9 @@ fn evaluation_pass(encoder: &mut wgpu::CommandEncoder) -> wgpu::ComputePass<'_> 
 
 /// Grids per batch: as many as the ray buffer of every light holds under the device's
 /// storage binding limit (and `config.max_ray_buffer_bytes`), after checking every
-/// dispatch against the per-dimension workgroup limit and the blended coefficients against
-/// one binding.
+/// dispatch against the per-dimension workgroup limit.
 fn batch_slots(
     device: &wgpu::Device,
-    table: &GpuTable,
     config: &GpuRendererConfig,
     ghost_count: u32,
     slots: u64,
@@ -418,10 +413,6 @@ fn batch_slots(
         ("ghosts × wavelengths", slots),
         ("lights", lights),
         ("workgroups of one grid", (n * n).div_ceil(WORKGROUP as u64)),
-        (
-            "workgroups of one ghost's coefficients",
-            (table.largest_ghost_block as u64).div_ceil(WORKGROUP as u64),
-        ),
     ];
     for (what, value) in dispatch_checks {
         if value > MAX_WORKGROUPS as u64 {
@@ -445,14 +436,6 @@ fn batch_slots(
             what: "ray buffer bytes of one grid for every light".to_string(),
             value: bytes_per_slot,
             limit: ray_limit,
-        });
-    }
-    let blended_bytes = lights * table.blended_stride as u64 * 4;
-    if blended_bytes > limit {
-        return Err(RuntimeError::GpuCapacity {
-            what: "blended coefficient bytes".to_string(),
-            value: blended_bytes,
-            limit,
         });
     }
     Ok(batch_slots)

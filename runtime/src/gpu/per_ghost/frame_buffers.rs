@@ -1,12 +1,11 @@
 //! The buffers the four per-ghost stages share: the per-batch `Frame` uniforms, the
-//! `Raster` uniform, the lights, the spectral weights, stage 1's blended coefficients and
-//! domains, the ray grids, the quad gains and counters; and the bind groups of a stage
+//! `Raster` uniform, the lights, the spectral weights, stage 1's blended domains, the ray
+//! grids, the quad gains and counters; and the bind groups of a stage
 //! over them (binding 0 the batch's `Frame`, then the stage's buffers in order).
 
 use wgpu::util::DeviceExt;
 
 use super::super::gpu_layout::{FrameUniform, LightParameters, RasterUniform, RAY_BYTES};
-use super::super::gpu_table::GpuTable;
 use crate::spectral_weights::SpectralWeights;
 
 /// The shared buffers, sized for `lights` lights and batches of `batch_slots` grids.
@@ -16,7 +15,6 @@ pub(crate) struct PerGhostBuffers {
     pub raster: wgpu::Buffer,
     pub lights: wgpu::Buffer,
     pub spectral_rgb: wgpu::Buffer,
-    pub blended: wgpu::Buffer,
     pub blended_domains: wgpu::Buffer,
     pub rays: wgpu::Buffer,
     pub gains: wgpu::Buffer,
@@ -38,10 +36,9 @@ pub(crate) struct BufferSizes {
 }
 
 impl PerGhostBuffers {
-    /// Allocates every buffer on `device` for `table` (uploaded) and `spectral`.
+    /// Allocates every buffer on `device` for `spectral` and `sizes`.
     pub fn new(
         device: &wgpu::Device,
-        table: &GpuTable,
         spectral: &SpectralWeights,
         sizes: &BufferSizes,
     ) -> PerGhostBuffers {
@@ -87,11 +84,6 @@ impl PerGhostBuffers {
                 contents: bytemuck::cast_slice(&spectral_words),
                 usage: wgpu::BufferUsages::STORAGE,
             }),
-            blended: storage(
-                "flarefit blended coefficients",
-                lights * table.blended_stride as u64 * 4,
-                copy,
-            ),
             blended_domains: storage("flarefit blended domains", lights * sizes.ghosts * 16, copy),
             rays: storage(
                 "flarefit rays",

@@ -1,11 +1,11 @@
 //! The per-ghost GPU renderer ([`flare_renderer::GpuFlareRenderer`]): the buffers its
 //! stages share (`frame_buffers.rs`), its batches of grids (`slot_batch.rs`), and one
 //! object per stage, each named after its shader and mirrored by the CPU code it is tested
-//! against: `coefficient_interpolation_stage.rs`, `grid_evaluation_stage.rs`,
+//! against: `domain_interpolation_stage.rs`, `grid_evaluation_stage.rs`,
 //! `quad_setup_stage.rs`, `ghost_raster_stage.rs`; and its readback
 //! (`per_ghost_readback.rs`).
 
-mod coefficient_interpolation_stage;
+mod domain_interpolation_stage;
 pub mod flare_renderer;
 mod frame_buffers;
 mod ghost_raster_stage;

@@ -310,7 +310,7 @@ impl GpuTiledFrame {
             "flarefit tiled frame image",
             width as u64 * height as u64 * 16,
         );
-        let (_, blended_domains) = renderer.blended_buffers();
+        let blended_domains = renderer.blended_domain_buffer();
         let frame_binding = wgpu::BindingResource::Buffer(wgpu::BufferBinding {
             buffer: renderer.frame_buffer(),
             offset: 0,
