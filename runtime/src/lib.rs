@@ -5,8 +5,9 @@
 //! - [`PreparedLight`] resolves a [`Light`] against the table: incidence clamped to the
 //!   fitted zones (reported, never extrapolated), zone weights ([`InterpolationMode`]).
 //! - [`evaluate_ray_grids`] is the CPU evaluator (f32 or f64): each blended zone evaluated
-//!   at the same entrance point and the outputs blended, packets of rays in SIMD lanes, a
-//!   G × G [`RayGrid`] per light, ghost and wavelength, positions rotated by φ.
+//!   at the same entrance point and the outputs blended, packets of rays in SIMD lanes
+//!   (f32 with fused multiply-adds on CPUs with FMA), a G × G [`RayGrid`] per light, ghost
+//!   and wavelength, positions rotated by φ.
 //! - [`rasterize_ray_grids`] is the CPU rasterizer: every 2 × 2 neighbourhood of a grid is
 //!   a quad drawn additively with flux-conserving irradiance, faded by ρ and the iris, in
 //!   colour through CIE matching.

@@ -6,6 +6,12 @@
 //! products); a blended coefficient c by at most 4u·Σ_k |w_k c_k|; a sum of T terms adds
 //! T·u of each term's magnitude. First order, and doubled for safety:
 //! `|f32 − f64| ≤ 2u · Σ_t C_t · (√2)^{d_t} · (4 d_t + T + 5)`, `C_t = Σ_k |w_k|·|c_t(zone_k)|`.
+//!
+//! The bound holds for both f32 packet arithmetics (`lane_batch_evaluation.rs`): a fused
+//! multiply-add (normalization, r_p², each term, the blend) rounds once where the unfused
+//! product and sum round twice, so fusing only removes rounding errors the bound counts,
+//! and skipping x⁰ = 1 factors of a monomial removes exact products. The tests hold each
+//! arithmetic against f64 within it.
 
 use flarefit_schemas::coefficient_table::{GhostTable, OUTPUT_COUNT};
 

@@ -109,7 +109,7 @@ impl<'gpu> GpuFrameTimer<'gpu> {
         self.renderer.batch_count()
     }
 
-    /// Milliseconds of the evaluation stages of every batch (coefficient interpolation,
+    /// Milliseconds of the evaluation stages of every batch (domain interpolation,
     /// grid evaluation, quad setup), one submit.
     pub fn evaluation_ms(&self) -> Result<f64> {
         self.submit_ms(&|encoder| self.renderer.record_evaluation_of_every_batch(encoder))
