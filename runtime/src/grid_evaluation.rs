@@ -70,18 +70,36 @@ pub fn evaluate_ray_grids_by<S: EvalScalar>(
     grid_size: usize,
     method: RowEvaluation,
 ) -> Result<RayGrid<S>, RuntimeError> {
+    let mut grid = RayGrid {
+        grid_size,
+        slots: Vec::new(),
+        samples: Vec::new(),
+    };
+    evaluate_ray_grids_into(table, lights, grid_size, method, &mut grid)?;
+    Ok(grid)
+}
+
+/// [`evaluate_ray_grids_by`] into `grid`, replacing what it held and reusing its storage:
+/// once it has grown to a frame's size, a frame loop allocates nothing (and touches no
+/// fresh memory) for its samples. The same bits as a fresh grid. On an error `grid` is
+/// left as it was.
+pub fn evaluate_ray_grids_into<S: EvalScalar>(
+    table: &FlareTable,
+    lights: &[PreparedLight],
+    grid_size: usize,
+    method: RowEvaluation,
+    grid: &mut RayGrid<S>,
+) -> Result<(), RuntimeError> {
     check_grid_size(grid_size)?;
     let wavelengths = table.wavelength_count();
     let coordinates: Vec<S> = (0..grid_size)
         .map(|index| grid_coordinate_of::<S>(index, grid_size))
         .collect();
-    let mut grid = RayGrid {
-        grid_size,
-        slots: Vec::new(),
-        samples: Vec::with_capacity(
-            lights.len() * table.ghosts().len() * wavelengths * grid_size * grid_size,
-        ),
-    };
+    grid.grid_size = grid_size;
+    grid.slots.clear();
+    grid.samples.clear();
+    grid.samples
+        .reserve(lights.len() * table.ghosts().len() * wavelengths * grid_size * grid_size);
     let mut terms = Vec::new();
     let mut scratch = LaneScratch::default();
     let mut one_ray_scratch = EvaluationScratch::default();
@@ -147,7 +165,7 @@ pub fn evaluate_ray_grids_by<S: EvalScalar>(
             }
         }
     }
-    Ok(grid)
+    Ok(())
 }
 
 /// The grid coordinate in the precision of `S` (f32 computed as the GPU does).

@@ -72,7 +72,8 @@ pub use ghost_raster::{rasterize_ray_grids, RasterStats};
 /// (`shaders/grid_evaluation.wgsl`); kept so that engine code naming it still builds.
 pub use grid_evaluation as cpu_evaluator;
 pub use grid_evaluation::{
-    evaluate_ray_grids, evaluate_ray_grids_by, RowEvaluation, GRID_SIZE_RANGE,
+    evaluate_ray_grids, evaluate_ray_grids_by, evaluate_ray_grids_into, RowEvaluation,
+    GRID_SIZE_RANGE,
 };
 pub use hdr_image::HdrImage;
 pub use iris::Iris;

@@ -418,3 +418,39 @@ fn a_ray_sample_is_valid_by_the_culling_rule_whatever_its_rotation() {
         }
     }
 }
+
+/// A grid evaluated into storage that held another frame (other lights and grid size)
+/// gives a fresh grid's bits, and a second frame of the same size reuses the storage.
+#[test]
+fn evaluating_into_a_used_grid_gives_a_fresh_grids_bits_without_reallocating() {
+    use crate::grid_evaluation::evaluate_ray_grids_into;
+    let table = random_table();
+    let mode = InterpolationMode::Linear;
+    let earlier = lights(&table, &[(3.0, 10.0), (25.0, 0.0), (31.0, 90.0)], mode);
+    let now = lights(&table, &[(13.3, 40.0), (37.9, -120.0)], mode);
+    let fresh = evaluate_ray_grids::<f32>(&table, &now, 11).unwrap();
+    let mut reused = evaluate_ray_grids::<f32>(&table, &earlier, 17).unwrap();
+    evaluate_ray_grids_into(&table, &now, 11, RowEvaluation::Packets, &mut reused).unwrap();
+    assert_eq!(reused.grid_size, fresh.grid_size);
+    assert_eq!(reused.slots.len(), fresh.slots.len());
+    assert_eq!(reused.samples.len(), fresh.samples.len());
+    for (a, b) in reused.samples.iter().zip(&fresh.samples) {
+        assert_eq!(
+            outputs_of(a).map(f32::to_bits),
+            outputs_of(b).map(f32::to_bits)
+        );
+    }
+    let storage = reused.samples.as_ptr();
+    evaluate_ray_grids_into(&table, &now, 11, RowEvaluation::Packets, &mut reused).unwrap();
+    assert_eq!(
+        reused.samples.as_ptr(),
+        storage,
+        "the second frame reallocated"
+    );
+    assert!(evaluate_ray_grids_into(&table, &now, 1, RowEvaluation::Packets, &mut reused).is_err());
+    assert_eq!(
+        reused.samples.len(),
+        fresh.samples.len(),
+        "an error left the grid as it was"
+    );
+}

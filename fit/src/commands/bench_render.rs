@@ -3,8 +3,9 @@
 //! finds (named; none with `--no-gpu`), for heliar-tronnier, itoh-zoom@mid and
 //! canon-zoom@long; and CPU evaluation ns/ray next to the exact tracer's ns/ray for the same
 //! rays, single thread: f32 as a game gets it (fused multiply-adds where the CPU has FMA),
-//! f32 unfused (the one-ray evaluator's bits, the arithmetic before FMA) measured
-//! alternately with it in the same run, and f64.
+//! f32 unfused (the one-ray evaluator's bits, the arithmetic before FMA) and f32 into one
+//! grid reused from frame to frame (no allocation, as a game's frame loop calls it),
+//! measured alternately in the same run, and f64.
 //! Grids beyond the device's storage binding limit are drawn in batches (column `batches`).
 //!
 //! A lens without a TABLE given is fitted in-process with a small timing config (5 zones,
@@ -18,8 +19,8 @@ use anyhow::Result;
 use flarefit_runtime::gpu::{request_headless_gpu, HeadlessGpu};
 use flarefit_runtime::lane_batch_evaluation::fused_lanes_available;
 use flarefit_runtime::{
-    evaluate_ray_grids, evaluate_ray_grids_by, FlareTable, InterpolationMode, Light, PreparedLight,
-    RenderSettings, RowEvaluation,
+    evaluate_ray_grids, evaluate_ray_grids_by, evaluate_ray_grids_into, FlareTable,
+    InterpolationMode, Light, PreparedLight, RenderSettings, RowEvaluation,
 };
 
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
@@ -102,25 +103,29 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
         }
     );
     println!(
-        "{:<18} {:>14} {:>18} {:>14} {:>14} {:>17} {:>22}",
+        "{:<18} {:>14} {:>18} {:>17} {:>14} {:>14} {:>17} {:>22} {:>21}",
         "lens",
         "CPU f32 ns/ray",
         "f32 unfused ns/ray",
+        "f32 reused ns/ray",
         "CPU f64 ns/ray",
         "tracer ns/ray",
         "tracer / CPU f32",
-        "tracer / f32 unfused"
+        "tracer / f32 unfused",
+        "tracer / f32 reused"
     );
     for (lens_name, timing) in cpu_rows {
         println!(
-            "{:<18} {:>14.1} {:>18.1} {:>14.1} {:>14.1} {:>17.1} {:>22.1}",
+            "{:<18} {:>14.1} {:>18.1} {:>17.1} {:>14.1} {:>14.1} {:>17.1} {:>22.1} {:>21.1}",
             lens_name,
             timing.f32_ns,
             timing.f32_unfused_ns,
+            timing.f32_reused_ns,
             timing.f64_ns,
             timing.tracer_ns,
             timing.tracer_ns / timing.f32_ns,
-            timing.tracer_ns / timing.f32_unfused_ns
+            timing.tracer_ns / timing.f32_unfused_ns,
+            timing.tracer_ns / timing.f32_reused_ns
         );
     }
     Ok(())
@@ -162,6 +167,9 @@ struct CpuTiming {
     f32_ns: f64,
     /// f32 packets without fused multiply-adds.
     f32_unfused_ns: f64,
+    /// f32 packets as `f32_ns`, into one grid reused from frame to frame
+    /// ([`evaluate_ray_grids_into`]): no allocation.
+    f32_reused_ns: f64,
     /// f64 packets.
     f64_ns: f64,
     /// The exact tracer over the same domains and grid.
@@ -193,11 +201,20 @@ fn time_cpu(
         })?;
         Ok(seconds[0] * 1e9 / rays)
     };
-    let (mut fused, mut unfused) = (Vec::new(), Vec::new());
+    let mut frame_grid = evaluate_ray_grids::<f32>(table, lights, grid)?;
+    let mut reused_run = || -> Result<f64> {
+        let seconds = run_seconds(1, WarmUp::None, || {
+            evaluate_ray_grids_into(table, lights, grid, RowEvaluation::Packets, &mut frame_grid)
+                .map_err(Into::into)
+        })?;
+        Ok(seconds[0] * 1e9 / rays)
+    };
+    let (mut fused, mut unfused, mut reused) = (Vec::new(), Vec::new(), Vec::new());
     f32_run(RowEvaluation::Packets)?;
     for _ in 0..frames {
         unfused.push(f32_run(RowEvaluation::UnfusedPackets)?);
         fused.push(f32_run(RowEvaluation::Packets)?);
+        reused.push(reused_run()?);
     }
     let ns_per_ray = |f: &dyn Fn() -> Result<()>| -> Result<f64> {
         let seconds = run_seconds(frames, WarmUp::None, f)?;
@@ -215,6 +232,7 @@ fn time_cpu(
     Ok(CpuTiming {
         f32_ns: median(&fused),
         f32_unfused_ns: median(&unfused),
+        f32_reused_ns: median(&reused),
         f64_ns,
         tracer_ns,
     })
