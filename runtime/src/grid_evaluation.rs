@@ -5,7 +5,9 @@
 
 use crate::coefficient_interpolation::interpolate_domain;
 use crate::flare_table::FlareTable;
-use crate::lane_batch_evaluation::{evaluate_zone_blend_lanes, LaneScratch};
+use crate::lane_batch_evaluation::{
+    evaluate_zone_blend_lanes, evaluate_zone_blend_lanes_unfused, LaneScratch,
+};
 use crate::monomial_evaluation::EvaluationScratch;
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot, RaySample};
@@ -34,12 +36,19 @@ pub fn check_grid_size(grid_size: usize) -> Result<(), RuntimeError> {
     }
 }
 
-/// How the CPU evaluator walks a grid row. Both give the same bits; packets are faster.
+/// How the CPU evaluator walks a grid row. [`RowEvaluation::UnfusedPackets`] and
+/// [`RowEvaluation::OneRayAtATime`] give the same bits; [`RowEvaluation::Packets`] gives
+/// them too, except in `f32` on CPUs with FMA, where it fuses its multiply-adds (other
+/// bits, within the same f32 bound of f64; see [`crate::lane_batch_evaluation`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RowEvaluation {
-    /// [`crate::lane_batch_evaluation::LANES`] rays at a time, structure of arrays.
+    /// [`crate::lane_batch_evaluation::LANES`] rays at a time, structure of arrays, in the
+    /// fastest arithmetic the CPU has ([`evaluate_zone_blend_lanes`]).
     #[default]
     Packets,
+    /// Packets without fused multiply-adds on any CPU
+    /// ([`evaluate_zone_blend_lanes_unfused`]): the one-ray evaluator's bits.
+    UnfusedPackets,
     /// One ray at a time ([`crate::zone_blend_evaluation::evaluate_zone_blend`]): the
     /// reference the packets are measured and tested against.
     OneRayAtATime,
@@ -61,18 +70,36 @@ pub fn evaluate_ray_grids_by<S: EvalScalar>(
     grid_size: usize,
     method: RowEvaluation,
 ) -> Result<RayGrid<S>, RuntimeError> {
+    let mut grid = RayGrid {
+        grid_size,
+        slots: Vec::new(),
+        samples: Vec::new(),
+    };
+    evaluate_ray_grids_into(table, lights, grid_size, method, &mut grid)?;
+    Ok(grid)
+}
+
+/// [`evaluate_ray_grids_by`] into `grid`, replacing what it held and reusing its storage:
+/// once it has grown to a frame's size, a frame loop allocates nothing (and touches no
+/// fresh memory) for its samples. The same bits as a fresh grid. On an error `grid` is
+/// left as it was.
+pub fn evaluate_ray_grids_into<S: EvalScalar>(
+    table: &FlareTable,
+    lights: &[PreparedLight],
+    grid_size: usize,
+    method: RowEvaluation,
+    grid: &mut RayGrid<S>,
+) -> Result<(), RuntimeError> {
     check_grid_size(grid_size)?;
     let wavelengths = table.wavelength_count();
     let coordinates: Vec<S> = (0..grid_size)
         .map(|index| grid_coordinate_of::<S>(index, grid_size))
         .collect();
-    let mut grid = RayGrid {
-        grid_size,
-        slots: Vec::new(),
-        samples: Vec::with_capacity(
-            lights.len() * table.ghosts().len() * wavelengths * grid_size * grid_size,
-        ),
-    };
+    grid.grid_size = grid_size;
+    grid.slots.clear();
+    grid.samples.clear();
+    grid.samples
+        .reserve(lights.len() * table.ghosts().len() * wavelengths * grid_size * grid_size);
     let mut terms = Vec::new();
     let mut scratch = LaneScratch::default();
     let mut one_ray_scratch = EvaluationScratch::default();
@@ -94,14 +121,21 @@ pub fn evaluate_ray_grids_by<S: EvalScalar>(
                     wavelength,
                     domain,
                 });
-                // One grid row at a time, in packets of rays (`lane_batch_evaluation`),
-                // with the one-ray evaluator's results bit for bit.
+                // One grid row at a time, in packets of rays (`lane_batch_evaluation`).
                 for &y_p in &coordinates {
                     for ((x, y), &x_p) in row_x.iter_mut().zip(&mut row_y).zip(&coordinates) {
                         [*x, *y] = placement.entrance_mm(x_p, y_p);
                     }
                     match method {
                         RowEvaluation::Packets => evaluate_zone_blend_lanes(
+                            structure,
+                            &terms,
+                            &row_x,
+                            &row_y,
+                            &mut row_outputs,
+                            &mut scratch,
+                        ),
+                        RowEvaluation::UnfusedPackets => evaluate_zone_blend_lanes_unfused(
                             structure,
                             &terms,
                             &row_x,
@@ -131,7 +165,7 @@ pub fn evaluate_ray_grids_by<S: EvalScalar>(
             }
         }
     }
-    Ok(grid)
+    Ok(())
 }
 
 /// The grid coordinate in the precision of `S` (f32 computed as the GPU does).
