@@ -299,7 +299,7 @@ fn validity_causes_add_up_and_follow_the_outputs_that_decide() {
     // With every rim ratio and the stop position predicted as 0, the runtime passes every
     // rim and the stop: nothing is lost to them, and light the tracer clips there is drawn.
     let mut open = table.clone();
-    zero_outputs(&mut open, &[0, 1, 5, 6, 7]);
+    zero_outputs(&mut open, &[0, 1, 5, 6, 7, 8]);
     let errors = measure_held_out_error(&lens.system, &open, &held_out).unwrap();
     for e in &errors {
         let v = e.sensor_validity;

@@ -9,7 +9,7 @@
 //! fitted group ratios, which keeps the kink between the dedicated rims exact.
 
 /// Number of rim groups, and of the rim-ratio outputs of a traced ray.
-pub const RIM_GROUP_COUNT: usize = 3;
+pub const RIM_GROUP_COUNT: usize = 4;
 
 /// Index of the group every rim without a dedicated group reports to.
 pub const SHARED_RIM_GROUP: usize = RIM_GROUP_COUNT - 1;
@@ -75,17 +75,18 @@ mod tests {
 
     #[test]
     fn dedicated_rims_take_the_first_groups_and_the_rest_share_the_last() {
-        let groups = RimGroups::with_dedicated(6, &[4, 4, 9, 1, 2]);
+        let groups = RimGroups::with_dedicated(6, &[4, 4, 9, 1, 2, 3]);
         assert_eq!(groups.group_of(4), 0);
         assert_eq!(groups.group_of(1), 1);
-        for interface in [0, 2, 3, 5, 9] {
+        assert_eq!(groups.group_of(2), 2);
+        for interface in [0, 3, 5, 9] {
             assert_eq!(groups.group_of(interface), SHARED_RIM_GROUP);
         }
-        assert_eq!(groups.dedicated(), [Some(4), Some(1)]);
-        assert_eq!(RimGroups::shared(3).dedicated(), [None, None]);
+        assert_eq!(groups.dedicated(), [Some(4), Some(1), Some(2)]);
+        assert_eq!(RimGroups::shared(3).dedicated(), [None; SHARED_RIM_GROUP]);
         assert_eq!(
             RimGroups::with_dedicated(3, &[2]).dedicated(),
-            [Some(2), None]
+            [Some(2), None, None]
         );
     }
 }

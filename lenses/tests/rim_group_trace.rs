@@ -18,9 +18,9 @@ fn beam(system: &OpticalSystem, theta_deg: f64, n: usize) -> Vec<Ray> {
         .collect()
 }
 
-/// Checks one lens, ghost and pair of dedicated rims; returns the rays with outputs whose
+/// Checks one lens, ghost and three dedicated rims; returns the rays with outputs whose
 /// two dedicated ratios are both non-zero.
-fn check(lens: &str, position: Option<&str>, ghost: Ghost, dedicated: [usize; 2]) -> usize {
+fn check(lens: &str, position: Option<&str>, ghost: Ghost, dedicated: [usize; 3]) -> usize {
     let file = load_library_lens(lens).unwrap();
     let system = OpticalSystem::from_lens_file(&file, position).unwrap();
     let count = system.interface_count();
@@ -96,7 +96,14 @@ fn check(lens: &str, position: Option<&str>, ghost: Ghost, dedicated: [usize; 2]
 
 #[test]
 fn group_ratios_are_the_largest_hit_ratios_of_their_rims() {
-    let heliar = check("heliar-tronnier", None, Ghost { a: 3, b: 0 }, [1, 7]);
+    let heliar = check("heliar-tronnier", None, Ghost { a: 3, b: 0 }, [1, 7, 2]);
     assert!(heliar > 300, "{heliar}");
-    assert!(check("canon-zoom", Some("long"), Ghost { a: 21, b: 2 }, [3, 17]) > 100);
+    assert!(
+        check(
+            "canon-zoom",
+            Some("long"),
+            Ghost { a: 21, b: 2 },
+            [3, 17, 5]
+        ) > 100
+    );
 }

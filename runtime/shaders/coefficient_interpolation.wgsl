@@ -33,7 +33,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
         blended[light_index * frame.blended_stride + ghost_words[base + 2u] + k] = value;
     }
     if (k == 0u) {
-        let domain_offset = ghost_words[base + 16u];
+        let domain_offset = ghost_words[base + 17u];
         let first = domains[domain_offset + light.domain_zones.x];
         let second = domains[domain_offset + light.domain_zones.y];
         blended_domains[light_index * frame.ghost_count + ghost] =

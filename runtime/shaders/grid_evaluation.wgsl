@@ -40,8 +40,8 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let monomial_offset = ghost_words[base + 3u];
     let monomial_count = ghost_words[base + 4u];
     let term_offset = ghost_words[base + 5u];
-    let max_exponents = ghost_words[base + 15u];
-    let domain_offset = ghost_words[base + 16u];
+    let max_exponents = ghost_words[base + 16u];
+    let domain_offset = ghost_words[base + 17u];
     let light = lights[light_index];
 
     // The entrance point of this grid ray, on the blended domain (x_min, x_max, y_min, y_max).
@@ -53,7 +53,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let entrance_x = blended_domain.x + (grid_x + 1.0) * (0.5 * (blended_domain.y - blended_domain.x));
     let entrance_y = blended_domain.z + (grid_y + 1.0) * (0.5 * (blended_domain.w - blended_domain.z));
 
-    var outputs = array<f32, OUTPUT_COUNT>(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    var outputs = array<f32, OUTPUT_COUNT>(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
     for (var k = 0u; k < 4u; k = k + 1u) {
         let weight = light.weights[k];
         if (weight == 0.0) {
@@ -101,6 +101,6 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     ray.tau = outputs[4];
     // ρ is the root of the largest squared rim ratio, taken here rather than fitted
     // (`relative_radius_of`).
-    ray.rho = sqrt(max(max(outputs[5], max(outputs[6], outputs[7])), 0.0));
+    ray.rho = sqrt(max(max(max(outputs[5], outputs[6]), max(outputs[7], outputs[8])), 0.0));
     rays[(light_index * frame.batch_slot_count + local_slot) * n * n + ray_index] = ray;
 }

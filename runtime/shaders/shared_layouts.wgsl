@@ -36,8 +36,8 @@ struct Ray {
 }
 
 // Per ghost, 18 words: 0 coefficient offset, 1 total terms, 2 blended offset,
-// 3 monomial offset, 4 monomial count, 5 term offset, 6..14 output term starts (8 outputs
-// and the end), 15 packed max exponents, 16 domain offset, 17 unused.
+// 3 monomial offset, 4 monomial count, 5 term offset, 6..15 output term starts (9 outputs
+// and the end), 16 packed max exponents, 17 domain offset.
 const GHOST_STRIDE: u32 = 18u;
-// Outputs per ray: x_a, y_a, x_s, y_s, tau, rho_1, rho_2, rho_rest.
-const OUTPUT_COUNT: u32 = 8u;
+// Outputs per ray: x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_3, rho_sq_rest.
+const OUTPUT_COUNT: u32 = 9u;

@@ -357,6 +357,7 @@ mod tests {
                 vec![([0, 0, 0, 0], rho)],
                 vec![([0, 0, 0, 0], 0.0)],
                 vec![([0, 0, 0, 0], 0.0)],
+                vec![([0, 0, 0, 0], 0.0)],
             ]
         };
         // Stop = 2·(x_p, y_p): inside the unit disk only where r_p ≤ 1/2, where τ = 0.2 r_p

@@ -4,7 +4,7 @@
 use flarefit_schemas::codec::content_hash;
 use flarefit_schemas::coefficient_table::{
     uniform_zone_angles_deg, CoefficientTable, GhostTable, GhostTableParts, SamplingDomain,
-    TableHeader, ZoneFlag, NO_RIM_INTERFACE, OUTPUT_COUNT,
+    TableHeader, ZoneFlag, DEDICATED_RIM_COUNT, NO_RIM_INTERFACE, OUTPUT_COUNT,
 };
 
 use crate::flare_table::FlareTable;
@@ -115,7 +115,7 @@ pub(crate) fn ghost(
         .collect();
     let parts = GhostTableParts {
         interfaces,
-        rim_interfaces: [NO_RIM_INTERFACE; 2],
+        rim_interfaces: [NO_RIM_INTERFACE; DEDICATED_RIM_COUNT],
         domains: (0..zones)
             .map(|z| SamplingDomain {
                 x_min_mm: domain.x_min_mm - 0.05 * z as f32 * variation.zone_slope,
@@ -150,7 +150,8 @@ const Y: [u8; 4] = [0, 1, 0, 0];
 const ONE: [u8; 4] = [0, 0, 0, 0];
 
 /// Outputs of an affine ghost: sensor `(sx·x_p + cx, sy·y_p + cy)` mm, stop
-/// `(a·x_p, a·y_p)`, constant τ, and ρ as its first rim ratio (the other two are 0).
+/// `(a·x_p, a·y_p)`, constant τ, and ρ² = `rho` as its first squared rim ratio (the others
+/// are 0).
 pub(crate) fn affine_outputs(
     scale_mm: [f32; 2],
     centre_mm: [f32; 2],
@@ -165,6 +166,7 @@ pub(crate) fn affine_outputs(
         vec![(Y, scale_mm[1]), (ONE, centre_mm[1])],
         vec![(ONE, tau)],
         vec![(ONE, rho)],
+        vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
     ]
@@ -197,7 +199,7 @@ pub(crate) fn random_ghost(
     seed: u64,
 ) -> GhostTable {
     let mut random = Lcg(seed);
-    let scales = [1.0f32, 1.0, 20.0, 20.0, 0.01, 1.0, 1.0, 1.0];
+    let scales = [1.0f32, 1.0, 20.0, 20.0, 0.01, 1.0, 1.0, 1.0, 1.0];
     let outputs: [Vec<Term>; OUTPUT_COUNT] = std::array::from_fn(|o| {
         let mut chosen: Vec<Term> = Vec::new();
         while chosen.len() < terms {

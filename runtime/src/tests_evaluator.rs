@@ -173,7 +173,8 @@ fn the_f64_evaluator_matches_direct_summation() {
                         })
                         .sum()
                 });
-                // ρ is the root of the largest of the three blended squared rim ratios.
+                // ρ² is the largest of the blended squared rim ratios, clamped at 0
+                // (compared squared: the root amplifies rounding near 0).
                 let pairs = [
                     (sample.stop[0], direct[0]),
                     (sample.stop[1], direct[1]),
@@ -181,8 +182,11 @@ fn the_f64_evaluator_matches_direct_summation() {
                     (sample.sensor_mm[1], direct[3]),
                     (sample.tau, direct[4]),
                     (
-                        sample.rho,
-                        direct[5].max(direct[6]).max(direct[7]).max(0.0).sqrt(),
+                        sample.rho * sample.rho,
+                        direct[5..]
+                            .iter()
+                            .fold(f64::NEG_INFINITY, |a, &b| a.max(b))
+                            .max(0.0),
                     ),
                 ];
                 for (output, (value, direct)) in pairs.into_iter().enumerate() {
@@ -228,7 +232,8 @@ fn the_f32_evaluator_stays_within_the_stated_bound_of_f64() {
                     // ρ² is off by at most the largest squared ratio's bound, plus the
                     // rounding of the f32 square root and square (3 · 2⁻²⁴ of ρ²).
                     let allowed = if output == 5 {
-                        bound[5].max(bound[6]).max(bound[7]) + 3.0 * 2f64.powi(-24) * y.max(1.0)
+                        bound[5..].iter().fold(0.0f64, |a, &b| a.max(b))
+                            + 3.0 * 2f64.powi(-24) * y.max(1.0)
                     } else {
                         bound[output]
                     };
@@ -387,6 +392,7 @@ fn a_ray_sample_is_valid_by_the_culling_rule_whatever_its_rotation() {
             0.25 * squared,
             squared,
             0.0,
+            0.5 * squared,
         ];
         let expected = predicted_valid(&outputs);
         let sample = RaySample::<f64> {

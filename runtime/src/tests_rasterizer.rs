@@ -109,6 +109,7 @@ fn curved_outputs() -> [Vec<Term>; OUTPUT_COUNT] {
         vec![([0, 0, 1, 0], 0.2)],
         vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
+        vec![(ONE, 0.0)],
     ]
 }
 
@@ -255,6 +256,7 @@ fn a_fold_through_the_grid_is_counted_and_bounded() {
         vec![(X, 3.0), (Y, -3.0)],
         vec![(ONE, 0.01)],
         vec![(ONE, 0.2)],
+        vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
     ];

@@ -271,8 +271,8 @@ pub fn print_report(
         report.seconds
     );
     println!(
-        "  mean terms per output: x_a {:.1}, y_a {:.1}, x_s {:.1}, y_s {:.1}, tau {:.1}, squared rim ratios rho_sq_1 {:.1}, rho_sq_2 {:.1}, rho_sq_rest {:.1}",
-        terms[0], terms[1], terms[2], terms[3], terms[4], terms[5], terms[6], terms[7]
+        "  mean terms per output: x_a {:.1}, y_a {:.1}, x_s {:.1}, y_s {:.1}, tau {:.1}, squared rim ratios rho_sq_1 {:.1}, rho_sq_2 {:.1}, rho_sq_3 {:.1}, rho_sq_rest {:.1}",
+        terms[0], terms[1], terms[2], terms[3], terms[4], terms[5], terms[6], terms[7], terms[8]
     );
     println!(
         "  sensor RMSE (valid rays): median {:.2e} mm ({:.3} px at 1920 px across), worst zone {:.2e} mm ({:.2} px)",

@@ -84,6 +84,7 @@ fn output_budgets(scene: &SceneFile, ghost: &GhostTable) -> [f64; OUTPUT_COUNT] 
         2.0 * tau,
         2.0 * tau,
         2.0 * tau,
+        2.0 * tau,
     ]
 }
 

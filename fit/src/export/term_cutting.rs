@@ -220,7 +220,7 @@ mod tests {
     use flarefit_schemas::codec::content_hash;
     use flarefit_schemas::coefficient_table::{
         uniform_zone_angles_deg, GhostTableParts, SamplingDomain, TableHeader, ZoneFlag,
-        NO_RIM_INTERFACE,
+        DEDICATED_RIM_COUNT, NO_RIM_INTERFACE,
     };
 
     const X: [u8; 4] = [1, 0, 0, 0];
@@ -263,6 +263,7 @@ mod tests {
             vec![0],
             vec![0],
             vec![0],
+            vec![0],
         ];
         let per_output = vec![
             vec![0.5],
@@ -273,6 +274,7 @@ mod tests {
             vec![0.5],
             vec![0.25],
             vec![0.0],
+            vec![0.0],
         ];
         let domain = SamplingDomain {
             x_min_mm: -4.0,
@@ -282,7 +284,7 @@ mod tests {
         };
         let parts = GhostTableParts {
             interfaces: [3, 1],
-            rim_interfaces: [NO_RIM_INTERFACE; 2],
+            rim_interfaces: [NO_RIM_INTERFACE; DEDICATED_RIM_COUNT],
             domains: vec![domain; 3],
             monomials,
             output_terms,

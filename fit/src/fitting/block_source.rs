@@ -154,7 +154,9 @@ impl<'a> BlockSource<'a> {
 
     /// The interface of each dedicated rim-ratio output of the blocks (as
     /// `GhostTable::rim_interfaces`).
-    pub fn rim_interfaces(&self) -> [u16; 2] {
+    pub fn rim_interfaces(
+        &self,
+    ) -> [u16; flarefit_schemas::coefficient_table::DEDICATED_RIM_COUNT] {
         match self {
             BlockSource::Traced { tracer, .. } => rim_interfaces_of(&tracer.rim_groups),
             BlockSource::Stored(dataset) => dataset.rim_interfaces,

@@ -2,17 +2,17 @@
 //!
 //! The runtime draws a ray when its largest rim ratio ρ is at most 1. ρ is a maximum over
 //! the rims a path crosses, kinked where the deciding rim changes; fitting one polynomial
-//! to it misplaces the clipped edge there. Each of the two rims that decide most of the
-//! ghost's clipped edge therefore gets its own smooth output (`rho_sq_1`, `rho_sq_2`: squared
-//! ratios, smooth even where the ray crosses the interface on its axis), the other rims
-//! share `rho_sq_rest`, and the runtime takes the maximum (see `lenses::RimGroups`).
+//! to it misplaces the clipped edge there. Each of the three rims that decide most of the
+//! ghost's clipped edge therefore gets its own smooth output (`rho_sq_1` … `rho_sq_3`:
+//! squared ratios, smooth even where the ray crosses the interface on its axis), the other
+//! rims share `rho_sq_rest`, and the runtime takes the maximum (see `lenses::RimGroups`).
 //!
 //! The choice is per ghost, not per zone: the runtime blends neighbouring zones'
 //! coefficients output by output, so an output must mean the same rim in every zone.
 
 use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::{OpticalSystem, RimGroups, SHARED_RIM_GROUP};
-use flarefit_schemas::coefficient_table::{SamplingDomain, NO_RIM_INTERFACE};
+use flarefit_schemas::coefficient_table::{SamplingDomain, DEDICATED_RIM_COUNT, NO_RIM_INTERFACE};
 use rayon::prelude::*;
 
 use super::sample_classification::FITTED_SENSOR_MARGIN;
@@ -107,7 +107,7 @@ pub fn rims_by_edge_count(counts: &[u64]) -> Vec<usize> {
 }
 
 /// The rim groups of `tracer`'s ghost over the lit `zones` ((beam angle in rad, domain)):
-/// the rims deciding most of its clipped edge get a group each.
+/// the three rims deciding most of its clipped edge get a group each.
 pub fn select_rim_groups(tracer: &GhostTracer, zones: &[(f64, SamplingDomain)]) -> RimGroups {
     let counts = rim_edge_counts(tracer, zones);
     RimGroups::with_dedicated(counts.len(), &rims_by_edge_count(&counts))
@@ -115,7 +115,7 @@ pub fn select_rim_groups(tracer: &GhostTracer, zones: &[(f64, SamplingDomain)]) 
 
 /// The table's record of `groups` ([`flarefit_schemas::coefficient_table::GhostTable`]'s
 /// `rim_interfaces`).
-pub fn rim_interfaces_of(groups: &RimGroups) -> [u16; 2] {
+pub fn rim_interfaces_of(groups: &RimGroups) -> [u16; DEDICATED_RIM_COUNT] {
     let dedicated = groups.dedicated();
     std::array::from_fn(|k| {
         dedicated
@@ -128,7 +128,10 @@ pub fn rim_interfaces_of(groups: &RimGroups) -> [u16; 2] {
 
 /// The rim groups a table or dataset records as `rim_interfaces`, for a system of
 /// `interface_count` interfaces.
-pub fn rim_groups_of(interface_count: usize, rim_interfaces: [u16; 2]) -> RimGroups {
+pub fn rim_groups_of(
+    interface_count: usize,
+    rim_interfaces: [u16; DEDICATED_RIM_COUNT],
+) -> RimGroups {
     let dedicated: Vec<usize> = rim_interfaces
         .iter()
         .take_while(|&&i| i != NO_RIM_INTERFACE)
@@ -145,17 +148,19 @@ mod tests {
 
     #[test]
     fn the_most_frequent_edge_rims_are_chosen_and_recorded_both_ways() {
-        assert_eq!(rims_by_edge_count(&[0, 5, 9, 5, 0]), vec![2, 1]);
+        assert_eq!(rims_by_edge_count(&[0, 5, 9, 5, 0]), vec![2, 1, 3]);
+        assert_eq!(rims_by_edge_count(&[7, 5, 9, 5, 8]), vec![2, 4, 0]);
         assert_eq!(rims_by_edge_count(&[0, 0, 3]), vec![2]);
         assert!(rims_by_edge_count(&[0, 0]).is_empty());
-        let groups = RimGroups::with_dedicated(6, &[4, 1]);
-        assert_eq!(rim_interfaces_of(&groups), [4, 1]);
-        assert_eq!(rim_groups_of(6, [4, 1]), groups);
+        let groups = RimGroups::with_dedicated(6, &[4, 1, 5]);
+        assert_eq!(rim_interfaces_of(&groups), [4, 1, 5]);
+        assert_eq!(rim_groups_of(6, [4, 1, 5]), groups);
         let one = RimGroups::with_dedicated(6, &[3]);
-        assert_eq!(rim_interfaces_of(&one), [3, NO_RIM_INTERFACE]);
-        assert_eq!(rim_groups_of(6, [3, NO_RIM_INTERFACE]), one);
+        let only_three = [3, NO_RIM_INTERFACE, NO_RIM_INTERFACE];
+        assert_eq!(rim_interfaces_of(&one), only_three);
+        assert_eq!(rim_groups_of(6, only_three), one);
         assert_eq!(
-            rim_groups_of(6, [NO_RIM_INTERFACE; 2]),
+            rim_groups_of(6, [NO_RIM_INTERFACE; DEDICATED_RIM_COUNT]),
             RimGroups::shared(6)
         );
     }

@@ -96,7 +96,7 @@ mod tests {
                     entrance_mm: [0.0, 0.0],
                     inputs: [0.0, 0.0, 0.0, 1.0],
                     class,
-                    outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho * rho, 0.09, 0.04],
+                    outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho * rho, 0.09, 0.01, 0.04],
                 })
                 .collect(),
             zone: 0,

@@ -225,6 +225,7 @@ fn sample_of_trace(
             o.rim_ratios_squared[0],
             o.rim_ratios_squared[1],
             o.rim_ratios_squared[2],
+            o.rim_ratios_squared[3],
         ],
         _ => [f64::NAN; OUTPUT_COUNT],
     };

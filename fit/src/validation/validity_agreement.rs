@@ -83,22 +83,28 @@ mod tests {
         }
         assert_eq!(counts.predicted_valid_traced_clipped_rate(), 0.25);
         assert_eq!(counts.predicted_invalid_traced_valid_rate(), 0.25);
-        assert!(predicted_valid(&[0.6, 0.8, 0.0, 0.0, 1e-4, 1.0, 0.3, 0.9]));
-        assert!(!predicted_valid(&[
-            0.6, 0.81, 0.0, 0.0, 1e-4, 0.5, 0.5, 0.5
+        assert!(predicted_valid(&[
+            0.6, 0.8, 0.0, 0.0, 1e-4, 1.0, 0.3, 0.9, 0.0
         ]));
         assert!(!predicted_valid(&[
-            0.0, 0.0, 0.0, 0.0, 1e-4, 1.0001, 0.0, 0.0
+            0.6, 0.81, 0.0, 0.0, 1e-4, 0.5, 0.5, 0.5, 0.0
+        ]));
+        assert!(!predicted_valid(&[
+            0.0, 0.0, 0.0, 0.0, 1e-4, 1.0001, 0.0, 0.0, 0.0
         ]));
         // Any squared rim ratio above 1 clips the ray; one fitted below 0 passes.
         assert!(predicted_valid(&[
-            0.0, 0.0, 0.0, 0.0, 1e-4, -0.01, 0.2, 0.0
+            0.0, 0.0, 0.0, 0.0, 1e-4, -0.01, 0.2, 0.0, 0.0
         ]));
         assert!(!predicted_valid(&[
-            0.0, 0.0, 0.0, 0.0, 1e-4, 0.2, 1.0001, 0.0
+            0.0, 0.0, 0.0, 0.0, 1e-4, 0.2, 1.0001, 0.0, 0.0
         ]));
-        assert!(!predicted_valid(&[0.0, 0.0, 0.0, 0.0, 1e-4, 0.2, 0.3, 1.2]));
-        assert!(!predicted_valid(&[0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.5]));
+        assert!(!predicted_valid(&[
+            0.0, 0.0, 0.0, 0.0, 1e-4, 0.2, 0.3, 1.2, 0.0
+        ]));
+        assert!(!predicted_valid(&[
+            0.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.5, 0.0
+        ]));
         assert_eq!(
             ValidityCounts::default().predicted_invalid_traced_valid_rate(),
             0.0

@@ -42,7 +42,7 @@ impl RayColumns {
             position: [column(), column(), column()],
             direction: [column(), column(), column()],
             transmittance: column(),
-            rim_ratio_squared: [column(), column(), column()],
+            rim_ratio_squared: std::array::from_fn(|_| column()),
             stop_normalized: [column(), column()],
             stop_seen: column(),
             first_clip: column(),
@@ -83,11 +83,11 @@ impl RayColumns {
     /// Keeps the live rays whose `alive` flag is set, in order, and updates `live`.
     pub(crate) fn compact(&mut self, alive: &[bool]) {
         let live = self.live;
-        let mut columns: [&mut Vec<f64>; 14] = {
+        let mut columns: [&mut Vec<f64>; 15] = {
             let [px, py, pz] = &mut self.position;
             let [dx, dy, dz] = &mut self.direction;
             let [sx, sy] = &mut self.stop_normalized;
-            let [r0, r1, r2] = &mut self.rim_ratio_squared;
+            let [r0, r1, r2, r3] = &mut self.rim_ratio_squared;
             [
                 px,
                 py,
@@ -99,6 +99,7 @@ impl RayColumns {
                 r0,
                 r1,
                 r2,
+                r3,
                 sx,
                 sy,
                 &mut self.stop_seen,

@@ -12,7 +12,7 @@ use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 pub const MAX_GPU_MONOMIALS: usize = 64;
 
 /// Words per ghost in the ghost word buffer (`GHOST_STRIDE` in the shaders).
-pub(crate) const GHOST_WORDS: usize = 18;
+pub(crate) const GHOST_WORDS: usize = 6 + OUTPUT_COUNT + 3;
 
 /// The uploaded table.
 pub(crate) struct GpuTable {
@@ -64,8 +64,8 @@ impl GpuTable {
             {
                 *slot = start as u32;
             }
-            entry[15] = u32::from_le_bytes(structure.max_exponents);
-            entry[16] = domains.len() as u32;
+            entry[6 + OUTPUT_COUNT + 1] = u32::from_le_bytes(structure.max_exponents);
+            entry[6 + OUTPUT_COUNT + 2] = domains.len() as u32;
             words.extend_from_slice(&entry);
             coefficients.extend_from_slice(&ghost.coefficients);
             domains.extend(
@@ -100,5 +100,24 @@ impl GpuTable {
             blended_stride,
             largest_ghost_block,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shaders' ghost stride and output count are the Rust ones.
+    #[test]
+    fn the_shaders_ghost_layout_constants_match() {
+        let layouts = include_str!("../../shaders/shared_layouts.wgsl");
+        assert!(
+            layouts.contains(&format!("const GHOST_STRIDE: u32 = {GHOST_WORDS}u;")),
+            "GHOST_STRIDE is not {GHOST_WORDS}"
+        );
+        assert!(
+            layouts.contains(&format!("const OUTPUT_COUNT: u32 = {OUTPUT_COUNT}u;")),
+            "OUTPUT_COUNT is not {OUTPUT_COUNT}"
+        );
     }
 }

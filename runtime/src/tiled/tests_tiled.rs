@@ -40,6 +40,7 @@ pub(crate) fn three_ghosts() -> FlareTable {
         vec![([0, 0, 1, 0], 1.1)],
         vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
+        vec![(ONE, 0.0)],
     ];
     let folded: [Vec<Term>; OUTPUT_COUNT] = [
         vec![(X, 0.3)],
@@ -54,6 +55,7 @@ pub(crate) fn three_ghosts() -> FlareTable {
         vec![(X, 3.0), (Y, 3.0)],
         vec![(ONE, 0.02)],
         vec![(ONE, 0.2)],
+        vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
         vec![(ONE, 0.0)],
     ];

@@ -20,7 +20,7 @@ pub struct EncodedGhostTable {
     interfaces: [u16; 2],
     domains: Vec<SamplingDomain>,
     monomials: Vec<[u8; 4]>,
-    rim_interfaces: [u16; 2],
+    rim_interfaces: [u16; crate::coefficient_table::DEDICATED_RIM_COUNT],
     output_terms: Vec<Vec<u16>>,
     coefficient_steps: Vec<f32>,
     /// Number of coefficients (zones × wavelengths × terms of all outputs).

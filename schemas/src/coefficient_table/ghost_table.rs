@@ -44,11 +44,11 @@ pub struct GhostTable {
     /// used by at least one output.
     pub monomials: Vec<[u8; 4]>,
     /// The interface (0-based, as `interfaces`) whose squared rim ratio each dedicated rim
-    /// output (`rho_sq_1`, `rho_sq_2`) is, or [`NO_RIM_INTERFACE`] for an output without a
+    /// output (`rho_sq_1` … `rho_sq_3`) is, or [`NO_RIM_INTERFACE`] for an output without a
     /// rim (always 0); `rho_sq_rest` covers every other rim the path crosses. A tracer reproduces the fitted
     /// outputs with `lenses::RimGroups::with_dedicated`.
-    pub rim_interfaces: [u16; 2],
-    /// For each of the 8 outputs (`x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_rest`), its
+    pub rim_interfaces: [u16; crate::coefficient_table::DEDICATED_RIM_COUNT],
+    /// For each of the 9 outputs (`x_a, y_a, x_s, y_s, tau`, the squared rim ratios), its
     /// terms: distinct indices into `monomials`, at least one. Term counts may differ
     /// between outputs.
     pub output_terms: Vec<Vec<u16>>,
@@ -103,7 +103,7 @@ impl GhostTable {
         self.coefficients.len() / per_wavelength
     }
 
-    /// Coefficients of `output` (storage index 0..8) in `zone` at `wavelength`, one per
+    /// Coefficients of `output` (storage index 0..9) in `zone` at `wavelength`, one per
     /// entry of `output_terms[output]`; `None` when an index is out of range.
     pub fn coefficients_of(&self, zone: usize, wavelength: usize, output: usize) -> Option<&[f32]> {
         if zone >= self.zone_count() || wavelength >= self.wavelength_count() {
@@ -309,12 +309,15 @@ impl GhostTable {
             "[0, 1]",
             || format!("{label}.peak_tau"),
         )?;
-        let [first, second] = self.rim_interfaces;
-        require(
-            first != second || first == NO_RIM_INTERFACE,
-            || format!("{label}.rim_interfaces"),
-            || format!("names interface {first} twice; expected two different interfaces"),
-        )?;
+        for (k, &interface) in self.rim_interfaces.iter().enumerate() {
+            let repeated =
+                interface != NO_RIM_INTERFACE && self.rim_interfaces[..k].contains(&interface);
+            require(
+                !repeated,
+                || format!("{label}.rim_interfaces"),
+                || format!("names interface {interface} twice; expected different interfaces"),
+            )?;
+        }
         require_finite_in(
             self.energy_rank as f64,
             |value| value >= 0.0,

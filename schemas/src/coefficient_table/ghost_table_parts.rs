@@ -18,7 +18,7 @@ pub struct GhostTableParts {
     /// Distinct monomials.
     pub monomials: Vec<[u8; 4]>,
     /// The dedicated rim outputs' interfaces (see [`GhostTable::rim_interfaces`]).
-    pub rim_interfaces: [u16; 2],
+    pub rim_interfaces: [u16; crate::coefficient_table::DEDICATED_RIM_COUNT],
     /// Eight term lists, indices into `monomials`.
     pub output_terms: Vec<Vec<u16>>,
     /// `coefficients[zone][wavelength][output][term]`.

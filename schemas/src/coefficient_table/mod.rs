@@ -57,8 +57,8 @@ pub use coefficient_table_file::{
 pub use ghost_table::{GhostTable, MAX_MONOMIALS, MAX_MONOMIAL_EXPONENT, NO_RIM_INTERFACE};
 pub use ghost_table_parts::GhostTableParts;
 pub use outputs::{
-    largest_rim_ratio_squared, relative_radius_of, Output, FIRST_RIM_RATIO_OUTPUT, INPUT_NAMES,
-    OUTPUT_COUNT, OUTPUT_NAMES, RIM_RATIO_COUNT,
+    largest_rim_ratio_squared, relative_radius_of, Output, DEDICATED_RIM_COUNT,
+    FIRST_RIM_RATIO_OUTPUT, INPUT_NAMES, OUTPUT_COUNT, OUTPUT_NAMES, RIM_RATIO_COUNT,
 };
 pub use sampling_domain::SamplingDomain;
 pub use table_error::TableError;

@@ -1,17 +1,21 @@
 //! The fixed order of polynomial inputs and outputs in every table and dataset.
 
 /// Number of outputs per ray, in the order of [`Output::ALL`].
-pub const OUTPUT_COUNT: usize = 8;
+pub const OUTPUT_COUNT: usize = 9;
 
-/// Number of rim-ratio outputs (`rho_sq_1`, `rho_sq_2`, `rho_sq_rest`, squared ratios of ray
+/// Number of rim-ratio outputs (`rho_sq_1` … `rho_sq_3`, `rho_sq_rest`, squared ratios of ray
 /// height to clear semi-aperture): a ray is clipped by a lens rim when any of them exceeds 1,
 /// so its relative radius ρ is the square root of their maximum.
-pub const RIM_RATIO_COUNT: usize = 3;
+pub const RIM_RATIO_COUNT: usize = 4;
+
+/// Number of rim-ratio outputs with one rim each (all but `rho_sq_rest`).
+pub const DEDICATED_RIM_COUNT: usize = RIM_RATIO_COUNT - 1;
 
 /// Storage index of the first rim-ratio output; the others follow it.
 pub const FIRST_RIM_RATIO_OUTPUT: usize = 5;
 
-/// Output names in storage order: `x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_rest`.
+/// Output names in storage order: `x_a, y_a, x_s, y_s, tau, rho_sq_1, rho_sq_2, rho_sq_3,
+/// rho_sq_rest`.
 pub const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = [
     "x_a",
     "y_a",
@@ -20,6 +24,7 @@ pub const OUTPUT_NAMES: [&str; OUTPUT_COUNT] = [
     "tau",
     "rho_sq_1",
     "rho_sq_2",
+    "rho_sq_3",
     "rho_sq_rest",
 ];
 
@@ -78,8 +83,10 @@ pub enum Output {
     /// `rho_sq_2`: the same over the ghost's second rim group, the rim deciding most of the
     /// rest of its edge (unitless).
     RimRatioSecond = 6,
+    /// `rho_sq_3`: the same over the ghost's third rim group (unitless).
+    RimRatioThird = 7,
     /// `rho_sq_rest`: the same over every other rim the path crosses (unitless).
-    RimRatioRest = 7,
+    RimRatioRest = 8,
 }
 
 impl Output {
@@ -92,6 +99,7 @@ impl Output {
         Output::Transmittance,
         Output::RimRatioFirst,
         Output::RimRatioSecond,
+        Output::RimRatioThird,
         Output::RimRatioRest,
     ];
 
@@ -99,6 +107,7 @@ impl Output {
     pub const RIM_RATIOS: [Output; RIM_RATIO_COUNT] = [
         Output::RimRatioFirst,
         Output::RimRatioSecond,
+        Output::RimRatioThird,
         Output::RimRatioRest,
     ];
 
@@ -108,7 +117,7 @@ impl Output {
         self.index() >= FIRST_RIM_RATIO_OUTPUT
     }
 
-    /// Storage index, 0..8.
+    /// Storage index, 0..9.
     pub fn index(self) -> usize {
         self as usize
     }
@@ -126,6 +135,7 @@ impl Output {
             Output::Transmittance
             | Output::RimRatioFirst
             | Output::RimRatioSecond
+            | Output::RimRatioThird
             | Output::RimRatioRest => "unitless",
         }
     }
@@ -148,6 +158,7 @@ mod tests {
                 "tau",
                 "rho_sq_1",
                 "rho_sq_2",
+                "rho_sq_3",
                 "rho_sq_rest"
             ]
         );
@@ -160,17 +171,20 @@ mod tests {
 
     #[test]
     fn relative_radius_is_the_root_of_the_largest_squared_rim_ratio() {
-        let outputs = |rims: [f64; 3]| {
+        let outputs = |rims: [f64; RIM_RATIO_COUNT]| {
             let mut o = [0.5; OUTPUT_COUNT];
             o[FIRST_RIM_RATIO_OUTPUT..].copy_from_slice(&rims);
             o
         };
-        assert_eq!(largest_rim_ratio_squared(&outputs([0.2, 1.69, 0.81])), 1.69);
-        assert_eq!(relative_radius_of(&outputs([0.2, 1.69, 0.81])), 1.3);
-        assert_eq!(relative_radius_of(&outputs([1.21, 0.0, 0.0])), 1.1);
-        assert_eq!(relative_radius_of(&outputs([0.01, 0.04, 0.49])), 0.7);
-        assert_eq!(relative_radius_of(&outputs([-0.01, -0.02, -0.5])), 0.0);
-        assert!(relative_radius_of(&outputs([f64::NAN, 0.2, 0.7])).is_nan());
-        assert!(relative_radius_of(&outputs([0.2, f64::NAN, 0.7])).is_nan());
+        assert_eq!(
+            largest_rim_ratio_squared(&outputs([0.2, 1.69, 0.81, 0.0])),
+            1.69
+        );
+        assert_eq!(relative_radius_of(&outputs([0.2, 1.69, 0.81, 0.0])), 1.3);
+        assert_eq!(relative_radius_of(&outputs([1.21, 0.0, 0.0, 0.0])), 1.1);
+        assert_eq!(relative_radius_of(&outputs([0.01, 0.04, 0.49, 0.0])), 0.7);
+        assert_eq!(relative_radius_of(&outputs([-0.01, -0.02, -0.5, 0.0])), 0.0);
+        assert!(relative_radius_of(&outputs([f64::NAN, 0.2, 0.7, 0.0])).is_nan());
+        assert!(relative_radius_of(&outputs([0.2, f64::NAN, 0.7, 0.0])).is_nan());
     }
 }

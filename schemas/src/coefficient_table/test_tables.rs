@@ -107,7 +107,7 @@ pub(crate) fn ghost_parts(
             })
             .collect(),
         monomials: monomial_pool(monomial_count),
-        rim_interfaces: [interfaces[0] + 1, NO_RIM_INTERFACE],
+        rim_interfaces: [interfaces[0] + 1, interfaces[1] + 1, NO_RIM_INTERFACE],
         output_terms,
         coefficients,
         coefficient_steps: [0.0; OUTPUT_COUNT],
@@ -138,8 +138,8 @@ pub(crate) fn ghost(
 pub(crate) fn small_table() -> CoefficientTable {
     let header = header(3, &[486.13, 656.27]);
     let ghosts = vec![
-        ghost(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1]),
-        ghost(&header, [7, 5], [1, 1, 2, 1, 1, 1, 1, 1]),
+        ghost(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1, 1]),
+        ghost(&header, [7, 5], [1, 1, 2, 1, 1, 1, 1, 1, 1]),
     ];
     CoefficientTable { header, ghosts }
 }

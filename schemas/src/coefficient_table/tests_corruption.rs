@@ -426,13 +426,13 @@ fn semantic_problems_name_the_field() {
         ),
         (
             "one rim named by both dedicated rim outputs",
-            |t| t.ghosts[0].rim_interfaces = [3, 3],
+            |t| t.ghosts[0].rim_interfaces = [3, NO_RIM_INTERFACE, 3],
             Expected::Invalid("ghost (4,1).rim_interfaces"),
         ),
         (
             "NaN rmse",
-            |t| t.ghosts[0].rmse[8] = f32::NAN,
-            Expected::NonFinite("rmse[8] (zone 1, output x_a)"),
+            |t| t.ghosts[0].rmse[9] = f32::NAN,
+            Expected::NonFinite("rmse[9] (zone 1, output x_a)"),
         ),
         (
             "neighbour out of range",
@@ -663,14 +663,14 @@ fn error_message_reads_as_a_sentence() {
     .unwrap_err();
     assert_eq!(
         error.to_string(),
-        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1654 bytes: \
-         ghost (4,1).coefficient_count 89 is not a multiple of zones 3 × terms 15"
+        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1758 bytes: \
+         ghost (4,1).coefficient_count 95 is not a multiple of zones 3 × terms 16"
     );
     let mut short = small_table();
     short.ghosts[0].coefficients.pop();
     assert_eq!(
         short.to_bytes().unwrap_err().to_string(),
-        "table `in-memory table`: ghost (4,1).coefficients has 89 entries, expected 90 (zones 3 × wavelengths 2 × terms of all outputs 15)"
+        "table `in-memory table`: ghost (4,1).coefficients has 95 entries, expected 96 (zones 3 × wavelengths 2 × terms of all outputs 16)"
     );
 }
 

@@ -35,7 +35,7 @@ fn same_table_gives_the_same_bytes() {
 
 #[test]
 fn byte_size_is_the_length_of_the_bytes() {
-    for table in [small_table(), reference_table([5, 5, 5, 5, 5, 5, 5, 5])] {
+    for table in [small_table(), reference_table([5, 5, 5, 5, 5, 5, 5, 5, 5])] {
         assert_eq!(table.byte_size().unwrap(), table.to_bytes().unwrap().len());
     }
 }
@@ -54,7 +54,7 @@ fn file_starts_with_magic_version_and_payload_length() {
 #[test]
 fn coefficients_of_returns_the_nested_values() {
     let header = header(4, &[450.0, 550.0, 650.0]);
-    let terms = [3, 1, 4, 2, 1, 5, 2, 1];
+    let terms = [3, 1, 4, 2, 1, 5, 2, 1, 1];
     let parts = ghost_parts(&header, [6, 2], terms);
     let nested = parts.coefficients.clone();
     let ghost = GhostTable::from_parts(parts, &header).unwrap();
@@ -78,7 +78,7 @@ fn coefficients_of_returns_the_nested_values() {
 #[test]
 fn rmse_and_monomials_accessors_follow_the_layout() {
     let header = header(3, &[550.0]);
-    let parts = ghost_parts(&header, [6, 2], [1, 2, 3, 1, 1, 1, 1, 1]);
+    let parts = ghost_parts(&header, [6, 2], [1, 2, 3, 1, 1, 1, 1, 1, 1]);
     let expected_rmse = parts.rmse.clone();
     let ghost = GhostTable::from_parts(parts, &header).unwrap();
     for (zone, per_output) in expected_rmse.iter().enumerate() {
@@ -98,7 +98,7 @@ fn rmse_and_monomials_accessors_follow_the_layout() {
 #[test]
 fn from_parts_rejects_a_ragged_nested_array() {
     let header = header(3, &[486.13, 656.27]);
-    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1]);
+    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1, 1]);
     parts.coefficients[2][1][3].pop();
     let problem = GhostTable::from_parts(parts, &header).unwrap_err();
     assert!(
@@ -106,7 +106,7 @@ fn from_parts_rejects_a_ragged_nested_array() {
             if field == "ghost (4,1).coefficients[2][1][3]"),
         "{problem}"
     );
-    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1]);
+    let mut parts = ghost_parts(&header, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1, 1]);
     parts.coefficients[1].pop();
     assert!(matches!(
         GhostTable::from_parts(parts, &header),
@@ -235,7 +235,7 @@ fn table_without_ghosts_is_valid() {
 fn single_zone_table_has_zero_spacing() {
     let header = header(1, &[550.0]);
     assert_eq!(header.zone_spacing_deg, 0.0);
-    let ghost = ghost(&header, [2, 0], [1, 1, 1, 1, 1, 1, 1, 1]);
+    let ghost = ghost(&header, [2, 0], [1, 1, 1, 1, 1, 1, 1, 1, 1]);
     let table = CoefficientTable {
         header,
         ghosts: vec![ghost],
@@ -247,7 +247,7 @@ fn single_zone_table_has_zero_spacing() {
 fn quantized_tables_round_trip_bit_for_bit_and_stay_within_half_a_step() {
     let exact = small_table();
     let mut quantized = exact.clone();
-    let steps = [1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0, 1e-5, 0.0];
+    let steps = [1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0, 1e-5, 2e-5, 0.0];
     for ghost in &mut quantized.ghosts {
         ghost.requantize(&steps).unwrap();
         assert_eq!(ghost.coefficient_steps, steps.to_vec());
@@ -301,7 +301,7 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     let mut quantized = lossless.clone();
     for ghost in &mut quantized.ghosts {
         ghost
-            .requantize(&[1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0, 1e-5, 0.0])
+            .requantize(&[1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 0.0, 1e-5, 2e-5, 0.0])
             .unwrap();
     }
     let hash = |table: &CoefficientTable| {
@@ -309,10 +309,10 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "4c20e9f9468149dd8f449133ce614d87a5ecf0135378833786a0f45a1b6f4798"
+        "136e454b56ee927e6afe70a8d36ffccfbc38f21fb4cb5a8c5e34df1d07a6c14b"
     );
     assert_eq!(
         hash(&quantized),
-        "02883b1fdaf731c981aa2b82041d58954afecc840223994af877af9b75751871"
+        "33f442734d944059d6e67c1ba418fb887a3ee1e3c6852ce8e0ad7400ebe9792c"
     );
 }

@@ -9,8 +9,8 @@ fn ghost_bytes(table: &CoefficientTable) -> usize {
 
 #[test]
 fn one_more_term_costs_one_f32_per_zone_and_wavelength_and_one_index() {
-    let base = reference_table([5, 5, 5, 5, 4, 3, 2, 1]);
-    let longer = reference_table([5, 5, 5, 5, 5, 3, 2, 1]);
+    let base = reference_table([5, 5, 5, 5, 4, 3, 2, 1, 1]);
+    let longer = reference_table([5, 5, 5, 5, 5, 3, 2, 1, 1]);
     let zones_times_wavelengths = 241 * 3;
     assert_eq!(
         ghost_bytes(&longer) - ghost_bytes(&base),
@@ -20,8 +20,8 @@ fn one_more_term_costs_one_f32_per_zone_and_wavelength_and_one_index() {
 
 #[test]
 fn a_new_monomial_costs_its_four_exponents_once() {
-    let base = reference_table([5, 4, 4, 4, 4, 4, 4, 4]);
-    let with_new_monomial = reference_table([6, 4, 4, 4, 4, 4, 4, 4]);
+    let base = reference_table([5, 4, 4, 4, 4, 4, 4, 4, 4]);
+    let with_new_monomial = reference_table([6, 4, 4, 4, 4, 4, 4, 4, 4]);
     assert_eq!(
         ghost_bytes(&with_new_monomial) - ghost_bytes(&base),
         241 * 3 * 4 + 2 + 4
@@ -45,10 +45,10 @@ fn one_more_zone_costs_its_coefficients_and_fifty_two_bytes() {
 fn reference_defaults_bytes_per_ghost() {
     let coefficient_bytes = |terms: usize| 241 * 3 * terms * 4;
     for terms_per_output in [
-        [5, 5, 5, 5, 5, 5, 5, 5],
-        [5, 5, 5, 5, 3, 3, 3, 3],
-        [4, 4, 4, 4, 4, 4, 4, 4],
-        [3, 3, 3, 3, 3, 3, 3, 3],
+        [5, 5, 5, 5, 5, 5, 5, 5, 5],
+        [5, 5, 5, 5, 3, 3, 3, 3, 3],
+        [4, 4, 4, 4, 4, 4, 4, 4, 4],
+        [3, 3, 3, 3, 3, 3, 3, 3, 3],
     ] {
         let table = reference_table(terms_per_output);
         let terms: usize = terms_per_output.iter().sum();

@@ -41,7 +41,7 @@ pub struct GhostDataset {
     pub interfaces: [u16; 2],
     /// The interface each dedicated rim-ratio output (`rho_sq_1`, `rho_sq_2`) of the samples
     /// reports, as [`crate::coefficient_table::GhostTable::rim_interfaces`].
-    pub rim_interfaces: [u16; 2],
+    pub rim_interfaces: [u16; crate::coefficient_table::DEDICATED_RIM_COUNT],
     /// Wavelengths, nm, distinct.
     pub wavelengths_nm: Vec<f32>,
     /// Zone centre angles of incidence, degrees, strictly increasing, in [0, 90).

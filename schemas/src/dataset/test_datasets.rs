@@ -69,6 +69,7 @@ pub(crate) fn small_dataset(interfaces: [u16; 2]) -> GhostDataset {
         rim_interfaces: [
             interfaces[0] + 1,
             crate::coefficient_table::NO_RIM_INTERFACE,
+            crate::coefficient_table::NO_RIM_INTERFACE,
         ],
         wavelengths_nm,
         zone_angles_deg,

@@ -107,7 +107,7 @@ fn container_problems_have_their_own_errors() {
 fn damaged_payloads_are_decode_errors() {
     let payload = codec::encode(&small_dataset([3, 1])).unwrap();
     let mut huge_blocks = payload.clone();
-    let blocks_length_at = 8 + "angenieux-double-gauss".len() + 32 + 4 + 4 + (8 + 8) + (8 + 8);
+    let blocks_length_at = 8 + "angenieux-double-gauss".len() + 32 + 4 + 6 + (8 + 8) + (8 + 8);
     assert_eq!(
         u64::from_le_bytes(
             huge_blocks[blocks_length_at..blocks_length_at + 8]
