@@ -20,7 +20,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
         return;
     }
     let light = lights[light_index];
-    let domain_offset = ghost_words[ghost * GHOST_STRIDE + 16u];
+    let domain_offset = ghost_words[ghost * GHOST_STRIDE + 17u];
     let first = domains[domain_offset + light.domain_zones.x];
     let second = domains[domain_offset + light.domain_zones.y];
     blended_domains[light_index * frame.ghost_count + ghost] =
