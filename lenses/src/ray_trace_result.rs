@@ -57,16 +57,26 @@ pub struct RayOutputs {
     /// τ: product of the transmittances of every refraction and the reflectances of the
     /// two ghost bounces.
     pub transmittance: f64,
-    /// ρ: the largest ratio of ray height to clear semi-aperture over the non-stop
-    /// interfaces met (ρ > 1: clipped by a lens rim). The stop is judged by (x_a, y_a).
-    pub relative_radius: f64,
-    /// The square of the same largest ratio per rim group of the path (see
-    /// [`crate::RimGroups`]; 0 for a group without rims): ρ² is their maximum.
+    /// The largest squared ratio of ray height to clear semi-aperture per rim group of the
+    /// path (see [`crate::RimGroups`]; 0 for a group without rims), over the non-stop
+    /// interfaces met. The stop is judged by (x_a, y_a).
     pub rim_ratios_squared: [f64; crate::RIM_GROUP_COUNT],
     /// The point on the end plane, mm.
     pub end_point: Vector3,
     /// The unit direction on arrival at the end plane.
     pub end_direction: Vector3,
+}
+
+impl RayOutputs {
+    /// ρ: the largest ratio of ray height to clear semi-aperture over the non-stop
+    /// interfaces met (ρ > 1: clipped by a lens rim), the root of the largest group's
+    /// squared ratio.
+    pub fn relative_radius(&self) -> f64 {
+        self.rim_ratios_squared
+            .iter()
+            .fold(0.0f64, |a, &b| a.max(b))
+            .sqrt()
+    }
 }
 
 /// The result of tracing one ray.

@@ -230,10 +230,6 @@ impl PreparedPath {
             stop_normalized: stop_normalized.unwrap_or([0.0, 0.0]),
             sensor_mm: [end_point.x, end_point.y],
             transmittance,
-            relative_radius: rim_ratio_squared
-                .iter()
-                .fold(0.0f64, |a, &b| a.max(b))
-                .sqrt(),
             rim_ratios_squared: rim_ratio_squared,
             end_point,
             end_direction: direction,

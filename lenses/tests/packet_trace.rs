@@ -16,7 +16,7 @@ fn same_bits(a: &RayTrace, b: &RayTrace) -> bool {
             o.sensor_mm[0],
             o.sensor_mm[1],
             o.transmittance,
-            o.relative_radius,
+            o.relative_radius(),
             o.end_point.x,
             o.end_point.y,
             o.end_point.z,

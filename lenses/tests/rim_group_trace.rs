@@ -73,10 +73,13 @@ fn check(lens: &str, position: Option<&str>, ghost: Ghost, dedicated: [usize; 3]
                 .rim_ratios_squared
                 .iter()
                 .fold(0.0f64, |a, &b| a.max(b));
-            assert_eq!(outputs.relative_radius.to_bits(), maximum.sqrt().to_bits());
             assert_eq!(
-                outputs.relative_radius.to_bits(),
-                plain.relative_radius.to_bits()
+                outputs.relative_radius().to_bits(),
+                maximum.sqrt().to_bits()
+            );
+            assert_eq!(
+                outputs.relative_radius().to_bits(),
+                plain.relative_radius().to_bits()
             );
             assert_eq!(
                 plain.rim_ratios_squared[..SHARED_RIM_GROUP],
@@ -84,7 +87,7 @@ fn check(lens: &str, position: Option<&str>, ghost: Ghost, dedicated: [usize; 3]
             );
             assert_eq!(
                 plain.rim_ratios_squared[SHARED_RIM_GROUP].sqrt().to_bits(),
-                plain.relative_radius.to_bits()
+                plain.relative_radius().to_bits()
             );
             if outputs.rim_ratios_squared[0] > 0.0 && outputs.rim_ratios_squared[1] > 0.0 {
                 with_outputs += 1;

@@ -269,7 +269,7 @@ fn clipped_rays_keep_their_unbounded_outputs() {
     assert!(trace.valid_outputs().is_none());
     let inside = prepared.trace(beam_ray(0.0, -5.0, 0.0, 5.0));
     assert_eq!(inside.status, RayStatus::ReachedSensor);
-    assert!(inside.outputs.unwrap().relative_radius < 1.0);
+    assert!(inside.outputs.unwrap().relative_radius() < 1.0);
 }
 
 #[test]

@@ -42,6 +42,7 @@ pub mod runtime_error;
 pub mod scalar;
 pub mod spectral_weights;
 pub mod tiled;
+pub mod tone_mapping;
 pub mod zone_blend_evaluation;
 pub mod zone_interpolation;
 

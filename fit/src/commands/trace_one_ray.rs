@@ -96,7 +96,7 @@ pub fn run(arguments: &TraceArguments) -> Result<()> {
             "sensor": outputs.map(|o| o.sensor_mm),
             "stop": outputs.map(|o| o.stop_normalized),
             "tau": outputs.map(|o| o.transmittance),
-            "rho": outputs.map(|o| o.relative_radius),
+            "rho": outputs.map(|o| o.relative_radius()),
             "hits": hits,
             "hit_interfaces": met,
             "sensor_point": outputs.map(|o| o.end_point.to_array()),
@@ -134,7 +134,8 @@ pub fn run(arguments: &TraceArguments) -> Result<()> {
             );
             println!(
                 "  tau {:.6e}, rho {:.6}",
-                o.transmittance, o.relative_radius
+                o.transmittance,
+                o.relative_radius()
             );
         }
         None => {

@@ -46,7 +46,7 @@ pub fn traced_ray_grid(
                                 sensor_mm: rotate(o.sensor_mm),
                                 stop: rotate(o.stop_normalized),
                                 tau: o.transmittance as f32,
-                                rho: o.relative_radius as f32,
+                                rho: o.relative_radius() as f32,
                             },
                             None => RaySample {
                                 sensor_mm: [f32::NAN; 2],

@@ -50,7 +50,7 @@ pub fn classify_trace(trace: &RayTrace, sensor_half_mm: [f64; 2]) -> SampleClass
             _ => SampleClass::Invalid(InvalidReason::Missed),
         };
     };
-    let ratio = aperture_ratio(outputs.stop_normalized, outputs.relative_radius);
+    let ratio = aperture_ratio(outputs.stop_normalized, outputs.relative_radius());
     let on_sensor = outputs.sensor_mm[0].abs() <= FITTED_SENSOR_MARGIN * sensor_half_mm[0]
         && outputs.sensor_mm[1].abs() <= FITTED_SENSOR_MARGIN * sensor_half_mm[1];
     match trace.status {

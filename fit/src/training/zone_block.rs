@@ -61,8 +61,6 @@ pub struct GhostTracer {
     pub sensor_half_mm: [f64; 2],
     /// How the training grids are traced.
     pub tracer: TrainingTracer,
-    /// Interfaces in the system.
-    pub interface_count: usize,
     /// Clear semi-aperture of every interface whose rim clips, mm (`None`: the stop).
     pub rim_semi_apertures_mm: Vec<Option<f64>>,
     /// Which rim-ratio output each rim reports to (the paths are prepared with them).
@@ -101,7 +99,6 @@ impl GhostTracer {
                 0.5 * system.sensor_size_mm[1],
             ],
             tracer,
-            interface_count: system.interface_count(),
             rim_semi_apertures_mm: rim_semi_apertures_mm(system),
             rim_groups: RimGroups::shared(system.interface_count()),
             trace_clock: TraceClock::default(),

@@ -66,7 +66,7 @@ pub fn trace_non_finite(trace: &RayTrace) -> usize {
             o.sensor_mm[0],
             o.sensor_mm[1],
             o.transmittance,
-            o.relative_radius,
+            o.relative_radius(),
         ]
         .into_iter()
         .filter(|v| !v.is_finite())

@@ -353,7 +353,7 @@ fn measure_ghost(
                     aperture: (predicted[0] - outputs.stop_normalized[0])
                         .hypot(predicted[1] - outputs.stop_normalized[1]),
                     tau: (predicted[4] - outputs.transmittance).abs(),
-                    rho: (relative_radius_of(&predicted) - outputs.relative_radius).abs(),
+                    rho: (relative_radius_of(&predicted) - outputs.relative_radius()).abs(),
                 };
                 let error_px = errors.sensor_mm / mm_per_pixel;
                 if worst_ray.is_none_or(|w| !(error_px <= w.sensor_error_px)) {

@@ -299,7 +299,7 @@ pub fn aperture_edges(lens: &ResolvedLens, table: &CoefficientTable) -> Result<S
                     if predicted_valid(&p) != traced {
                         disagreements += 1;
                         if let Some(o) = trace.outputs {
-                            let ratio = aperture_ratio(o.stop_normalized, o.relative_radius);
+                            let ratio = aperture_ratio(o.stop_normalized, o.relative_radius());
                             if (0.9..=1.1).contains(&ratio) {
                                 near_edge += 1;
                             }

@@ -387,11 +387,6 @@ fn finish(path: &PreparedPath, columns: &RayColumns, results: &mut [RayTrace]) {
                     stop_normalized,
                     sensor_mm: [end_point.x, end_point.y],
                     transmittance: columns.transmittance[i],
-                    relative_radius: columns
-                        .rim_ratio_squared
-                        .iter()
-                        .fold(0.0f64, |a, c| a.max(c[i]))
-                        .sqrt(),
                     rim_ratios_squared: std::array::from_fn(|g| columns.rim_ratio_squared[g][i]),
                     end_point,
                     end_direction: direction,

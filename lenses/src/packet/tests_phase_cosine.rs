@@ -33,7 +33,7 @@ fn bits_but_tau(o: &RayOutputs) -> [u64; 11] {
         o.stop_normalized[1],
         o.sensor_mm[0],
         o.sensor_mm[1],
-        o.relative_radius,
+        o.relative_radius(),
         o.end_point.x,
         o.end_point.y,
         o.end_point.z,

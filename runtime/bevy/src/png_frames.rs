@@ -1,7 +1,6 @@
-//! Headless frames to PNG, tone mapped as `flarefit render` maps its PNGs:
-//! `1 − exp(−exposure · v)` per channel, sRGB encoded, 8 bits; the automatic exposure maps
-//! the 99th percentile of the lit pixels' luminance (over every frame together) to 1. Files
-//! are written atomically.
+//! Headless frames to PNG, tone mapped by the runtime's `tone_mapping`, as `flarefit render`
+//! maps its PNGs (the automatic exposure is taken over every frame together). Files are
+//! written atomically.
 
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
@@ -30,47 +29,7 @@ pub enum PngFrameError {
     },
 }
 
-/// Rec. 709 luminance of linear RGB.
-fn luminance(pixel: &[f32; 4]) -> f32 {
-    0.2126 * pixel[0] + 0.7152 * pixel[1] + 0.0722 * pixel[2]
-}
-
-/// The exposure mapping the 99th percentile of lit pixels' luminance over all `frames` to
-/// 1 (1 when nothing is lit).
-pub fn automatic_exposure(frames: &[HdrImage]) -> f32 {
-    let mut lit: Vec<f32> = frames
-        .iter()
-        .flat_map(|frame| frame.pixels.iter().map(luminance))
-        .filter(|&l| l > 0.0 && l.is_finite())
-        .collect();
-    if lit.is_empty() {
-        return 1.0;
-    }
-    let index = ((lit.len() - 1) as f64 * 0.99).round() as usize;
-    let (_, percentile, _) = lit.select_nth_unstable_by(index, f32::total_cmp);
-    1.0 / *percentile
-}
-
-/// sRGB transfer function of a linear value in [0, 1].
-fn srgb_encode(linear: f32) -> f32 {
-    if linear <= 0.0031308 {
-        12.92 * linear
-    } else {
-        1.055 * linear.powf(1.0 / 2.4) - 0.055
-    }
-}
-
-/// The tone-mapped 8-bit sRGB RGB bytes of `frame`, row-major.
-pub fn tone_mapped_rgb(frame: &HdrImage, exposure: f32) -> Vec<u8> {
-    let mut rgb = Vec::with_capacity(frame.pixels.len() * 3);
-    for pixel in &frame.pixels {
-        for channel in &pixel[..3] {
-            let mapped = 1.0 - (-exposure * channel.max(0.0)).exp();
-            rgb.push((srgb_encode(mapped.clamp(0.0, 1.0)) * 255.0).round() as u8);
-        }
-    }
-    rgb
-}
+pub use flarefit_runtime::tone_mapping::{automatic_exposure, tone_mapped_rgb};
 
 /// Writes `frames` as `folder/frame-0000.png`, `frame-0001.png`, ... with one exposure
 /// (`exposure`, else [`automatic_exposure`]); returns the paths.
@@ -106,6 +65,7 @@ pub fn write_png_frames(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use flarefit_runtime::tone_mapping::srgb_encode;
 
     #[test]
     fn exposure_spans_every_frame_and_the_mapping_matches_flarefit_render() {
