@@ -9,7 +9,7 @@
 // Largest exponent + 1 (the table format's bound is 15).
 const POWER_SLOTS: u32 = 16u;
 // Most distinct monomials per ghost on the GPU (checked when the table is uploaded).
-const MAX_MONOMIALS: u32 = 64u;
+const MAX_MONOMIALS: u32 = 144u;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<storage, read> lights: array<LightParameters>;
@@ -74,7 +74,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
                 powers[input * POWER_SLOTS + e] = powers[input * POWER_SLOTS + e - 1u] * inputs[input];
             }
         }
-        var values: array<f32, 64>;
+        var values: array<f32, 144>;
         for (var m = 0u; m < monomial_count; m = m + 1u) {
             let packed = monomials[monomial_offset + m];
             values[m] = powers[packed & 0xffu]

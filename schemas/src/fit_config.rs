@@ -90,8 +90,21 @@ impl Default for ClassWeights {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct SearchConfig {
-    /// Most terms per output.
+    /// Most terms per output, except the sensor position and `rho_sq_rest` (see
+    /// `max_sensor_terms` and `max_rest_rim_terms`).
     pub max_terms: usize,
+    /// Most terms of each sensor-position output (`x_s`, `y_s`): they decide where a ghost
+    /// is drawn, in pixels, and a strongly aberrated ghost needs more of them than the other
+    /// outputs do. heliar-tronnier's (4,0) at the reference preset, held out below 21°:
+    /// 0.38 px RMSE with 12 terms, 0.05–0.10 px with 20 (its sensor outputs use all 20).
+    pub max_sensor_terms: usize,
+    /// Most terms of `rho_sq_rest`, the largest squared ratio over the rims without an
+    /// output of their own: a maximum over many rims, kinked where the binding rim changes,
+    /// it takes more terms than one rim's ratio does to keep ρ on the right side of 1.
+    /// double-gauss-angenieux at the reference preset, held out: the share of energy in
+    /// bright ghosts within 0.5 % validity went from 55.5 % with 12 terms to 93.9 % with 20
+    /// (where it used all 20).
+    pub max_rest_rim_terms: usize,
     /// Largest exponent of any input in any term.
     pub max_exponent: u8,
     /// Stop when every system's weighted RMSE of an output is at or below this, in the
@@ -117,6 +130,19 @@ pub struct SearchConfig {
 }
 
 impl SearchConfig {
+    /// Most terms of output `output` (storage index into
+    /// [`crate::coefficient_table::OUTPUT_NAMES`]): [`SearchConfig::max_sensor_terms`] for
+    /// `x_s` and `y_s`, [`SearchConfig::max_rest_rim_terms`] for `rho_sq_rest`,
+    /// [`SearchConfig::max_terms`] for every other output.
+    pub fn max_terms_of(&self, output: usize) -> usize {
+        use crate::coefficient_table::Output;
+        match Output::ALL.get(output) {
+            Some(Output::SensorX | Output::SensorY) => self.max_sensor_terms,
+            Some(Output::RimRatioRest) => self.max_rest_rim_terms,
+            _ => self.max_terms,
+        }
+    }
+
     /// The stop error of output `output` (storage index into
     /// [`crate::coefficient_table::OUTPUT_NAMES`]), in its units: every squared rim ratio
     /// takes twice ρ's value (the sixth of [`SearchConfig::stop_rmse`]), an error of δρ at
@@ -135,6 +161,8 @@ impl Default for SearchConfig {
     fn default() -> Self {
         SearchConfig {
             max_terms: 12,
+            max_sensor_terms: 20,
+            max_rest_rim_terms: 20,
             max_exponent: 5,
             stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 5e-3, 2e-3],
             accept_margin: 1e-3,
@@ -372,6 +400,20 @@ impl FitConfig {
                 "must be 1..=64",
             ));
         }
+        if !(1..=64).contains(&s.max_sensor_terms) {
+            return Err(RuleViolation::new(
+                "search.max_sensor_terms",
+                s.max_sensor_terms,
+                "must be 1..=64",
+            ));
+        }
+        if !(1..=64).contains(&s.max_rest_rim_terms) {
+            return Err(RuleViolation::new(
+                "search.max_rest_rim_terms",
+                s.max_rest_rim_terms,
+                "must be 1..=64",
+            ));
+        }
         if !(1..=15).contains(&s.max_exponent) {
             return Err(RuleViolation::new(
                 "search.max_exponent",
@@ -441,6 +483,16 @@ mod tests {
     fn bad_values_name_their_field_and_line() {
         check_error("grid = 2\n", "grid", 1);
         check_error("seed = 3\n[search]\nmax_terms = 0\n", "search.max_terms", 3);
+        check_error(
+            "[search]\nmax_sensor_terms = 65\n",
+            "search.max_sensor_terms",
+            2,
+        );
+        check_error(
+            "\n[search]\nmax_rest_rim_terms = 0\n",
+            "search.max_rest_rim_terms",
+            3,
+        );
         check_error("wavelengths_nm = [550.0, nan]\n", "wavelengths_nm[1]", 1);
         check_error(
             "[zones]\nmin_deg = 10.0\nmax_deg = 5.0\n",

@@ -135,6 +135,35 @@ fn fitted_heliar_predicts_held_out_rays_of_the_exact_tracer() {
     assert!(rmse < 5e-3, "held-out sensor RMSE {rmse} mm");
 }
 
+/// The sensor outputs take `max_sensor_terms`, `rho_sq_rest` `max_rest_rim_terms`, every
+/// other output `max_terms`; heliar's sensor positions and rest rims need more than four
+/// terms, so a budget that was not applied shows.
+#[test]
+fn sensor_and_rest_rim_outputs_use_their_own_term_budgets() {
+    let mut config = small_config();
+    config.search.max_terms = 4;
+    config.search.max_sensor_terms = 9;
+    config.search.max_rest_rim_terms = 7;
+    let table = fit_heliar(&config);
+    let mut most = [0usize; 9];
+    for ghost in &table.ghosts {
+        for (output, terms) in ghost.output_terms.iter().enumerate() {
+            let budget = match output {
+                2 | 3 => 9,
+                8 => 7,
+                _ => 4,
+            };
+            assert!(
+                terms.len() <= budget,
+                "{:?} output {output}",
+                ghost.interfaces
+            );
+            most[output] = most[output].max(terms.len());
+        }
+    }
+    assert!(most[2].max(most[3]) > 4 && most[8] > 4, "{most:?}");
+}
+
 #[test]
 fn tables_are_byte_identical_across_thread_counts() {
     let config = small_config();

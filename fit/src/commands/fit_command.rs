@@ -42,9 +42,15 @@ pub struct FitOptions {
     /// Starting point when no config file is given (default: quick without a lens, reference with one).
     #[arg(long, value_enum)]
     pub preset: Option<Preset>,
-    /// Most terms per output.
+    /// Most terms per output, the sensor position and rho_sq_rest excepted.
     #[arg(long)]
     pub max_terms: Option<usize>,
+    /// Most terms of each sensor-position output (x_s, y_s).
+    #[arg(long)]
+    pub max_sensor_terms: Option<usize>,
+    /// Most terms of rho_sq_rest (the squared ratio over the rims without their own output).
+    #[arg(long)]
+    pub max_rest_rim_terms: Option<usize>,
     /// Largest exponent per input.
     #[arg(long)]
     pub max_exponent: Option<u8>,
@@ -86,6 +92,12 @@ impl FitOptions {
         if let Some(v) = self.max_terms {
             config.search.max_terms = v;
         }
+        if let Some(v) = self.max_sensor_terms {
+            config.search.max_sensor_terms = v;
+        }
+        if let Some(v) = self.max_rest_rim_terms {
+            config.search.max_rest_rim_terms = v;
+        }
         if let Some(v) = self.max_exponent {
             config.search.max_exponent = v;
         }
@@ -108,6 +120,12 @@ impl FitOptions {
             let field = violation.field.split('[').next().unwrap_or_default();
             let flag = match field {
                 "search.max_terms" if self.max_terms.is_some() => Some("--max-terms"),
+                "search.max_sensor_terms" if self.max_sensor_terms.is_some() => {
+                    Some("--max-sensor-terms")
+                }
+                "search.max_rest_rim_terms" if self.max_rest_rim_terms.is_some() => {
+                    Some("--max-rest-rim-terms")
+                }
                 "search.max_exponent" if self.max_exponent.is_some() => Some("--max-exponent"),
                 "zones.count" if self.zones.is_some() => Some("--zones"),
                 "zones.max_deg" if self.max_angle.is_some() => Some("--max-angle"),

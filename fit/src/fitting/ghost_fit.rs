@@ -58,7 +58,7 @@ pub struct GhostFitReport {
 pub fn solver_configs(config: &FitConfig, peak_tau: f64) -> Vec<GreedyConfig> {
     (0..OUTPUT_COUNT)
         .map(|output| GreedyConfig {
-            max_terms: config.search.max_terms,
+            max_terms: config.search.max_terms_of(output),
             max_exponent: config.search.max_exponent,
             stop_rmse: if output == 4 {
                 config.search.stop_rmse_of(output) * peak_tau
@@ -363,4 +363,41 @@ pub fn fit_ghost(
         zone_seconds: zones_start.elapsed().as_secs_f64(),
     };
     Ok((parts, report))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use flarefit_schemas::coefficient_table::Output;
+
+    #[test]
+    fn sensor_and_rest_rim_outputs_take_their_own_term_budgets() {
+        let mut config = FitConfig::default();
+        config.search.max_terms = 3;
+        config.search.max_sensor_terms = 7;
+        config.search.max_rest_rim_terms = 5;
+        for (output, solver) in solver_configs(&config, 1.0).iter().enumerate() {
+            let budget = match Output::ALL[output] {
+                Output::SensorX | Output::SensorY => 7,
+                Output::RimRatioRest => 5,
+                _ => 3,
+            };
+            assert_eq!(solver.max_terms, budget, "{}", OUTPUT_NAMES[output]);
+        }
+    }
+
+    /// Even with no monomial shared between outputs, a ghost fitted at a preset's budgets
+    /// fits the GPU kernel's monomial array (the upload refuses a ghost with more).
+    #[test]
+    fn preset_term_budgets_fit_the_gpu_monomial_array() {
+        for config in [FitConfig::default(), FitConfig::quick_preset()] {
+            let most: usize = (0..OUTPUT_COUNT)
+                .map(|output| config.search.max_terms_of(output))
+                .sum();
+            assert!(
+                most <= flarefit_runtime::gpu::MAX_GPU_MONOMIALS,
+                "{most} monomials"
+            );
+        }
+    }
 }

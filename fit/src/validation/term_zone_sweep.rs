@@ -95,7 +95,10 @@ pub fn run_sweeps(
     let mut points = Vec::new();
     for &budget in &options.term_budgets {
         let mut config = options.base_config.clone();
+        // A budget bounds every output, the sensor position and rho_sq_rest included.
         config.search.max_terms = budget;
+        config.search.max_sensor_terms = budget;
+        config.search.max_rest_rim_terms = budget;
         config.grid = options.grid;
         progress.set_message(format!("≤{budget} terms"));
         points.push(sweep_point(lens, options, config, SweepKind::Terms, gpu)?);

@@ -8,8 +8,10 @@ use crate::runtime_error::RuntimeError;
 use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
 
 /// Most distinct monomials per ghost the GPU kernel holds (`MAX_MONOMIALS` in
-/// `grid_evaluation.wgsl`).
-pub const MAX_GPU_MONOMIALS: usize = 64;
+/// `grid_evaluation.wgsl`, the length of its per-ray monomial array): enough for every
+/// output at the fitter's reference term budgets (12 terms for six outputs, 20 for each of
+/// `x_s`, `y_s` and `rho_sq_rest`: 132), even with no monomial shared between outputs.
+pub const MAX_GPU_MONOMIALS: usize = 144;
 
 /// Words per ghost in the ghost word buffer (`GHOST_STRIDE` in the shaders).
 pub(crate) const GHOST_WORDS: usize = 6 + OUTPUT_COUNT + 3;
@@ -95,7 +97,7 @@ impl GpuTable {
 mod tests {
     use super::*;
 
-    /// The shaders' ghost stride and output count are the Rust ones.
+    /// The shaders' ghost stride, output count and monomial capacity are the Rust ones.
     #[test]
     fn the_shaders_ghost_layout_constants_match() {
         let layouts = include_str!("../../shaders/shared_layouts.wgsl");
@@ -106,6 +108,15 @@ mod tests {
         assert!(
             layouts.contains(&format!("const OUTPUT_COUNT: u32 = {OUTPUT_COUNT}u;")),
             "OUTPUT_COUNT is not {OUTPUT_COUNT}"
+        );
+        let evaluation = include_str!("../../shaders/grid_evaluation.wgsl");
+        assert!(
+            evaluation.contains(&format!("const MAX_MONOMIALS: u32 = {MAX_GPU_MONOMIALS}u;")),
+            "MAX_MONOMIALS is not {MAX_GPU_MONOMIALS}"
+        );
+        assert!(
+            evaluation.contains(&format!("var values: array<f32, {MAX_GPU_MONOMIALS}>;")),
+            "the monomial array does not hold {MAX_GPU_MONOMIALS}"
         );
     }
 }
