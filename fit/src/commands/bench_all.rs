@@ -66,8 +66,8 @@ pub fn run(arguments: &BenchAllArguments) -> Result<()> {
             .map_or("none found (GPU figures skipped)".into(), |g| g.describe())
     );
     println!(
-        "fit config: {} zones over {}–{}°, {}² grid, ≤{} terms; eval on {}² rays per ghost and wavelength; frame {}x{}",
-        config.zones.count, config.zones.min_deg, config.zones.max_deg, config.grid, config.search.max_terms, arguments.grid, arguments.resolution[0], arguments.resolution[1]
+        "fit config: {} zones over {}–{}°, {}² grid, ≤{} terms per output (x_s, y_s ≤{}, rho_sq_rest ≤{}); eval on {}² rays per ghost and wavelength; frame {}x{}",
+        config.zones.count, config.zones.min_deg, config.zones.max_deg, config.grid, config.search.max_terms, config.search.max_sensor_terms, config.search.max_rest_rim_terms, arguments.grid, arguments.resolution[0], arguments.resolution[1]
     );
     for name in &lenses {
         let lens = resolve_lens_argument(name)?;

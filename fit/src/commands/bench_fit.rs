@@ -42,8 +42,8 @@ pub fn run(arguments: &BenchFitArguments) -> Result<()> {
     };
     let threads = rayon::current_num_threads();
     println!(
-        "fit benchmark: {} zones over {}–{}°, {} wavelengths, {}² grid, ≤{} terms, {threads} threads",
-        config.zones.count, config.zones.min_deg, config.zones.max_deg, config.wavelengths_nm.len(), config.grid, config.search.max_terms
+        "fit benchmark: {} zones over {}–{}°, {} wavelengths, {}² grid, ≤{} terms per output (x_s, y_s ≤{}, rho_sq_rest ≤{}), {threads} threads",
+        config.zones.count, config.zones.min_deg, config.zones.max_deg, config.wavelengths_nm.len(), config.grid, config.search.max_terms, config.search.max_sensor_terms, config.search.max_rest_rim_terms
     );
     println!(
         "{:<24} {:>7} {:>10} {:>11} {:>12} {:>16} {:>9} {:>18}",
