@@ -2,13 +2,22 @@
 //! GPU) or `f64` (the reference): lay the G × G grid over each ghost's blended domain, and
 //! at every grid ray and wavelength evaluate the zones of the blend at that entrance point
 //! and blend their outputs ([`crate::zone_blend_evaluation`]); rotate positions by φ.
+//! In `f32` on CPUs with AVX2 and FMA the default path evaluates each grid with
+//! [`crate::fused_grid_evaluation`] (zones that share a domain blended as coefficients,
+//! fused multiply-adds); elsewhere, and for `f64`, the packets of
+//! [`crate::lane_batch_evaluation`].
+
+use std::any::Any;
 
 use crate::coefficient_interpolation::interpolate_domain;
 use crate::flare_table::FlareTable;
-use crate::lane_batch_evaluation::{
-    evaluate_zone_blend_lanes, evaluate_zone_blend_lanes_unfused, LaneScratch,
+use crate::fused_grid_evaluation::{
+    evaluate_grid_fused, fused_evaluation_available, FusedGrid, FusedGridScratch,
 };
+use crate::lane_batch_evaluation::{evaluate_zone_blend_lanes_unfused, LaneScratch};
 use crate::monomial_evaluation::EvaluationScratch;
+use crate::monomial_products::MonomialProducts;
+use crate::normalization_groups::{group_zones_by_normalization, NormalizationGroups};
 use crate::prepared_light::PreparedLight;
 use crate::ray_grid::{grid_coordinate, grid_coordinate_f32, RayGrid, RayGridSlot, RaySample};
 use crate::runtime_error::RuntimeError;
@@ -36,14 +45,14 @@ pub fn check_grid_size(grid_size: usize) -> Result<(), RuntimeError> {
     }
 }
 
-/// How the CPU evaluator walks a grid row. [`RowEvaluation::UnfusedPackets`] and
+/// How the CPU evaluator walks a grid. [`RowEvaluation::UnfusedPackets`] and
 /// [`RowEvaluation::OneRayAtATime`] give the same bits; [`RowEvaluation::Packets`] gives
-/// them too, except in `f32` on CPUs with FMA, where it fuses its multiply-adds (other
-/// bits, within the same f32 bound of f64; see [`crate::lane_batch_evaluation`]).
+/// them too, except in `f32` on CPUs with AVX2 and FMA, where it takes
+/// [`crate::fused_grid_evaluation`] (other bits, within the same f32 bound of f64).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RowEvaluation {
-    /// [`crate::lane_batch_evaluation::LANES`] rays at a time, structure of arrays, in the
-    /// fastest arithmetic the CPU has ([`evaluate_zone_blend_lanes`]).
+    /// The fastest path the CPU has for `S`: [`evaluate_grid_fused`] in `f32` with AVX2 and
+    /// FMA, else [`RowEvaluation::UnfusedPackets`].
     #[default]
     Packets,
     /// Packets without fused multiply-adds on any CPU
@@ -100,6 +109,16 @@ pub fn evaluate_ray_grids_into<S: EvalScalar>(
     grid.samples.clear();
     grid.samples
         .reserve(lights.len() * table.ghosts().len() * wavelengths * grid_size * grid_size);
+    // The fused path: f32 on a CPU with AVX2 and FMA.
+    let fused = method == RowEvaluation::Packets
+        && (&grid.samples as &dyn Any).is::<Vec<RaySample<f32>>>()
+        && fused_evaluation_available();
+    let coordinates_f32: Vec<f32> = (0..grid_size)
+        .map(|index| grid_coordinate_f32(index, grid_size))
+        .collect();
+    let mut groups = NormalizationGroups::default();
+    let mut group_sums = Vec::new();
+    let mut fused_scratch = FusedGridScratch::default();
     let mut terms = Vec::new();
     let mut scratch = LaneScratch::default();
     let mut one_ray_scratch = EvaluationScratch::default();
@@ -113,36 +132,54 @@ pub fn evaluate_ray_grids_into<S: EvalScalar>(
         {
             let domain = interpolate_domain(ghost, &light.weights);
             let placement = DomainPlacement::<S>::of(&domain);
+            let products = fused.then(|| MonomialProducts::of(structure));
             for wavelength in 0..wavelengths {
-                zone_terms(ghost, &light.weights, wavelength, &mut terms);
                 grid.slots.push(RayGridSlot {
                     light: light_index,
                     ghost: ghost_index,
                     wavelength,
                     domain,
                 });
+                if let (Some(products), Some(samples)) = (
+                    &products,
+                    (&mut grid.samples as &mut dyn Any).downcast_mut::<Vec<RaySample<f32>>>(),
+                ) {
+                    group_zones_by_normalization(
+                        ghost,
+                        &light.weights,
+                        wavelength,
+                        &mut groups,
+                        &mut group_sums,
+                    );
+                    let fused_grid = FusedGrid {
+                        structure,
+                        products,
+                        groups: &groups,
+                        placement: DomainPlacement::<f32>::of(&domain),
+                        coordinates: &coordinates_f32,
+                        rotation: light.rotation().map(|v| v as f32),
+                    };
+                    if evaluate_grid_fused(&fused_grid, samples, &mut fused_scratch) {
+                        continue;
+                    }
+                }
+                zone_terms(ghost, &light.weights, wavelength, &mut terms);
                 // One grid row at a time, in packets of rays (`lane_batch_evaluation`).
                 for &y_p in &coordinates {
                     for ((x, y), &x_p) in row_x.iter_mut().zip(&mut row_y).zip(&coordinates) {
                         [*x, *y] = placement.entrance_mm(x_p, y_p);
                     }
                     match method {
-                        RowEvaluation::Packets => evaluate_zone_blend_lanes(
-                            structure,
-                            &terms,
-                            &row_x,
-                            &row_y,
-                            &mut row_outputs,
-                            &mut scratch,
-                        ),
-                        RowEvaluation::UnfusedPackets => evaluate_zone_blend_lanes_unfused(
-                            structure,
-                            &terms,
-                            &row_x,
-                            &row_y,
-                            &mut row_outputs,
-                            &mut scratch,
-                        ),
+                        RowEvaluation::Packets | RowEvaluation::UnfusedPackets => {
+                            evaluate_zone_blend_lanes_unfused(
+                                structure,
+                                &terms,
+                                &row_x,
+                                &row_y,
+                                &mut row_outputs,
+                                &mut scratch,
+                            )
+                        }
                         RowEvaluation::OneRayAtATime => {
                             for ((outputs, &x), &y) in
                                 row_outputs.iter_mut().zip(&row_x).zip(&row_y)

@@ -24,6 +24,7 @@
 pub mod cie_colour;
 pub mod coefficient_interpolation;
 pub mod flare_table;
+pub mod fused_grid_evaluation;
 pub mod ghost_culling;
 pub mod ghost_raster;
 pub mod gpu;
@@ -33,6 +34,8 @@ pub mod iris;
 pub mod lane_batch_evaluation;
 pub mod light;
 pub mod monomial_evaluation;
+pub mod monomial_products;
+pub mod normalization_groups;
 pub mod precision_bound;
 pub mod prepared_light;
 pub mod quad_setup;

@@ -3,9 +3,17 @@
 
 use std::ops::{Add, Mul, Sub};
 
-/// The arithmetic the CPU evaluator needs, implemented for `f32` and `f64`.
+/// The arithmetic the CPU evaluator needs, implemented for `f32` and `f64` (`'static` so
+/// that the grid evaluator can recognise `f32` and take its fused path).
 pub trait EvalScalar:
-    Copy + PartialOrd + Add<Output = Self> + Sub<Output = Self> + Mul<Output = Self> + Send + Sync
+    'static
+    + Copy
+    + PartialOrd
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Send
+    + Sync
 {
     /// 0.
     const ZERO: Self;
@@ -19,13 +27,6 @@ pub trait EvalScalar:
     fn to_f64(self) -> f64;
     /// Square root.
     fn sqrt(self) -> Self;
-    /// Whether the packet evaluator fuses its multiply-adds on CPUs with FMA: `f32` (what a
-    /// game evaluates on the CPU) does; `f64`, the reference, keeps every rounding of the
-    /// one-ray evaluator.
-    const FUSES_ON_FMA_CPUS: bool;
-    /// `self · factor + addend` rounded once (`mul_add`); only called by code compiled with
-    /// FMA enabled, where it is one instruction.
-    fn fused_multiply_add(self, factor: Self, addend: Self) -> Self;
 }
 
 impl EvalScalar for f32 {
@@ -43,11 +44,6 @@ impl EvalScalar for f32 {
     fn sqrt(self) -> f32 {
         f32::sqrt(self)
     }
-    const FUSES_ON_FMA_CPUS: bool = true;
-    #[inline(always)]
-    fn fused_multiply_add(self, factor: f32, addend: f32) -> f32 {
-        self.mul_add(factor, addend)
-    }
 }
 
 impl EvalScalar for f64 {
@@ -64,10 +60,5 @@ impl EvalScalar for f64 {
     }
     fn sqrt(self) -> f64 {
         f64::sqrt(self)
-    }
-    const FUSES_ON_FMA_CPUS: bool = false;
-    #[inline(always)]
-    fn fused_multiply_add(self, factor: f64, addend: f64) -> f64 {
-        self.mul_add(factor, addend)
     }
 }

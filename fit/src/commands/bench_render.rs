@@ -16,8 +16,8 @@
 use std::path::PathBuf;
 
 use anyhow::Result;
+use flarefit_runtime::fused_grid_evaluation::fused_evaluation_available;
 use flarefit_runtime::gpu::{request_headless_gpu, HeadlessGpu};
-use flarefit_runtime::lane_batch_evaluation::fused_lanes_available;
 use flarefit_runtime::{
     evaluate_ray_grids, evaluate_ray_grids_by, evaluate_ray_grids_into, FlareTable,
     InterpolationMode, Light, PreparedLight, RenderSettings, RowEvaluation,
@@ -96,7 +96,7 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
     println!();
     println!(
         "CPU f32 lanes: {}",
-        if fused_lanes_available::<f32>() {
+        if fused_evaluation_available() {
             "AVX2 + FMA (fused multiply-adds)"
         } else {
             "unfused (no FMA on this CPU)"

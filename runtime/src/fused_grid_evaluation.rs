@@ -1,0 +1,294 @@
+//! The f32 grid evaluator of CPUs with AVX2 and FMA (detected at run time): one grid (one
+//! light, ghost and wavelength) in packets of [`LANES`] rays, one `__m256` register per
+//! value, every multiply-add one `vfmadd` rounded once.
+//!
+//! Per grid, before any ray: the zones of the blend are grouped by normalization and their
+//! coefficients blended with the weights folded in ([`crate::normalization_groups`]), and
+//! the monomials are a list of two-factor products ([`crate::monomial_products`]). Per
+//! packet and group: the normalized coordinates (x_p, y_p) of the entrance points (mm,
+//! azimuth-0 lens frame), r_p and 1 − r_p, the powers up to each input's largest exponent,
+//! the products, then every output's terms as one chain of fused multiply-adds; the groups'
+//! sums are added in group order. Then the azimuth rotation (unfused, as
+//! [`crate::grid_evaluation`] rotates), ρ = √max(ρ²_k, 0) (NaN stays NaN) and the samples.
+//!
+//! Between zone centres a ray costs one polynomial evaluation where the two zones share
+//! their domain, and two where they do not; at a centre, one. The bits differ from the
+//! unfused one-ray evaluator's (fused roundings, coefficients blended before evaluating,
+//! another order of monomial products); they are held against f64 within
+//! [`crate::precision_bound::f32_error_bound`] (tested), they depend only on the inputs,
+//! and a grid's bits do not depend on the other grids of a frame.
+
+use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
+
+use crate::flare_table::GhostStructure;
+use crate::monomial_products::{MonomialProducts, POWER_SLOTS, POWER_VALUES};
+use crate::normalization_groups::NormalizationGroups;
+use crate::ray_grid::RaySample;
+use crate::zone_blend_evaluation::DomainPlacement;
+
+#[cfg(target_arch = "x86_64")]
+use std::arch::x86_64::{
+    __m256, _mm256_add_ps, _mm256_blendv_ps, _mm256_cmp_ps, _mm256_fmadd_ps, _mm256_loadu_ps,
+    _mm256_mul_ps, _mm256_or_ps, _mm256_set1_ps, _mm256_setzero_ps, _mm256_sqrt_ps,
+    _mm256_storeu_ps, _mm256_sub_ps, _CMP_GT_OQ, _CMP_LT_OQ, _CMP_UNORD_Q,
+};
+
+/// Rays per packet: 8 f32 fill one AVX register.
+pub const LANES: usize = 8;
+
+/// Whether [`evaluate_grid_fused`] runs on this CPU: x86-64 with AVX2 and FMA.
+pub fn fused_evaluation_available() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// One term of one group: its blended coefficient and the value of its monomial.
+#[derive(Debug, Clone, Copy)]
+struct PackedTerm {
+    coefficient: f32,
+    value: u32,
+}
+
+/// Reusable storage of [`evaluate_grid_fused`]: a frame allocates it once.
+#[derive(Debug, Default)]
+pub struct FusedGridScratch {
+    #[cfg(target_arch = "x86_64")]
+    values: Vec<__m256>,
+    terms: Vec<PackedTerm>,
+    row_x_mm: Vec<f32>,
+}
+
+/// What one grid is evaluated from.
+#[derive(Debug, Clone, Copy)]
+pub struct FusedGrid<'a> {
+    /// The ghost's term structure.
+    pub structure: &'a GhostStructure,
+    /// Its monomials as products ([`MonomialProducts::of`] of `structure`).
+    pub products: &'a MonomialProducts,
+    /// The blend at this light and wavelength.
+    pub groups: &'a NormalizationGroups,
+    /// The blended domain the grid covers.
+    pub placement: DomainPlacement<f32>,
+    /// Normalized grid coordinates, −1 to 1 (`ray_grid::grid_coordinate_f32`), one per
+    /// column and row.
+    pub coordinates: &'a [f32],
+    /// (cos φ, sin φ) of the light's azimuth.
+    pub rotation: [f32; 2],
+}
+
+/// Appends the G × G samples of `grid` (row-major, G = `coordinates.len()`) to `samples`
+/// and returns true; returns false and appends nothing where the CPU lacks AVX2 or FMA or
+/// the parts of `grid` do not fit together (then the caller evaluates it another way).
+pub fn evaluate_grid_fused(
+    grid: &FusedGrid<'_>,
+    samples: &mut Vec<RaySample<f32>>,
+    scratch: &mut FusedGridScratch,
+) -> bool {
+    if !fused_evaluation_available() || !parts_fit_together(grid) {
+        return false;
+    }
+    let total_terms = grid.structure.total_terms();
+    scratch.terms.clear();
+    for group in grid.groups.coefficients.chunks_exact(total_terms.max(1)) {
+        scratch.terms.extend(
+            group
+                .iter()
+                .zip(&grid.products.term_values)
+                .map(|(&coefficient, &value)| PackedTerm { coefficient, value }),
+        );
+    }
+    // Entrance x depends on the column alone; lanes past the row's end repeat its last ray
+    // and are dropped.
+    let columns = grid.coordinates.len();
+    scratch.row_x_mm.clear();
+    scratch.row_x_mm.extend(
+        grid.coordinates
+            .iter()
+            .map(|&x_p| grid.placement.entrance_mm(x_p, x_p)[0]),
+    );
+    let last = scratch.row_x_mm.last().copied().unwrap_or(0.0);
+    scratch
+        .row_x_mm
+        .resize(columns.div_ceil(LANES) * LANES, last);
+    samples.reserve(columns * columns);
+    #[cfg(target_arch = "x86_64")]
+    {
+        scratch
+            .values
+            .resize(grid.products.value_count(), zeroed_register());
+        // SAFETY: the CPU has AVX2 and FMA (checked above), and `parts_fit_together` checked
+        // every index the kernel reads: products and term values below `value_count`, terms
+        // of every group within `scratch.terms`, which has `total_terms` per group.
+        unsafe { evaluate_with_avx2_fma(grid, samples, scratch) };
+        true
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        false
+    }
+}
+
+/// A register of eight zeros, made without an AVX instruction.
+#[cfg(target_arch = "x86_64")]
+fn zeroed_register() -> __m256 {
+    // SAFETY: `__m256` is eight f32, for which all-zero bytes are 0.0.
+    unsafe { std::mem::zeroed() }
+}
+
+/// Whether every index the kernel reads is in range: term values and product factors
+/// below the value count (factors below their own product), one term value per term, the
+/// output ranges within the terms, and one coefficient per term of every group.
+fn parts_fit_together(grid: &FusedGrid<'_>) -> bool {
+    let products = grid.products;
+    let total_terms = grid.structure.total_terms();
+    let values = products.value_count();
+    products
+        .products
+        .iter()
+        .enumerate()
+        .all(|(p, factors)| factors.iter().all(|&f| (f as usize) < POWER_VALUES + p))
+        && products.term_values.len() == total_terms
+        && products.term_values.iter().all(|&v| (v as usize) < values)
+        && products
+            .max_exponents
+            .iter()
+            .all(|&e| (e as usize) < POWER_SLOTS)
+        && grid
+            .structure
+            .output_term_starts
+            .windows(2)
+            .all(|w| w[0] <= w[1] && w[1] <= total_terms)
+        && grid.groups.coefficients.len() == grid.groups.group_count() * total_terms
+}
+
+/// The kernel, compiled for AVX2 and FMA.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA; `parts_fit_together(grid)` must hold, `scratch.values`
+/// must hold `grid.products.value_count()` registers, `scratch.terms` the packed terms of
+/// every group, and `scratch.row_x_mm` a whole number of packets.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn evaluate_with_avx2_fma(
+    grid: &FusedGrid<'_>,
+    samples: &mut Vec<RaySample<f32>>,
+    scratch: &mut FusedGridScratch,
+) {
+    let columns = grid.coordinates.len();
+    let total_terms = grid.structure.total_terms();
+    let starts = &grid.structure.output_term_starts;
+    let values = scratch.values.as_mut_ptr();
+    let one = _mm256_set1_ps(1.0);
+    let minus_one = _mm256_set1_ps(-1.0);
+    let zero = _mm256_setzero_ps();
+    let cos = _mm256_set1_ps(grid.rotation[0]);
+    let sin = _mm256_set1_ps(grid.rotation[1]);
+    for input in 0..4 {
+        *values.add(input * POWER_SLOTS) = one;
+    }
+    for &y_p in grid.coordinates {
+        let y_mm = _mm256_set1_ps(grid.placement.entrance_mm(y_p, y_p)[1]);
+        for start in (0..columns).step_by(LANES) {
+            let x_mm = _mm256_loadu_ps(scratch.row_x_mm.as_ptr().add(start));
+            let mut outputs = [zero; OUTPUT_COUNT];
+            for (group, normalization) in grid.groups.normalizations.iter().enumerate() {
+                let x_p = _mm256_fmadd_ps(
+                    _mm256_sub_ps(x_mm, _mm256_set1_ps(normalization.origin_mm[0])),
+                    _mm256_set1_ps(normalization.scale[0]),
+                    minus_one,
+                );
+                let y_p = _mm256_fmadd_ps(
+                    _mm256_sub_ps(y_mm, _mm256_set1_ps(normalization.origin_mm[1])),
+                    _mm256_set1_ps(normalization.scale[1]),
+                    minus_one,
+                );
+                let r_p = _mm256_sqrt_ps(_mm256_fmadd_ps(x_p, x_p, _mm256_mul_ps(y_p, y_p)));
+                let inputs = [x_p, y_p, r_p, _mm256_sub_ps(one, r_p)];
+                for (input, &value) in inputs.iter().enumerate() {
+                    let base = values.add(input * POWER_SLOTS);
+                    let mut power = value;
+                    for exponent in 1..=grid.products.max_exponents[input] as usize {
+                        if exponent > 1 {
+                            power = _mm256_mul_ps(power, value);
+                        }
+                        *base.add(exponent) = power;
+                    }
+                }
+                for (p, &[a, b]) in grid.products.products.iter().enumerate() {
+                    *values.add(POWER_VALUES + p) =
+                        _mm256_mul_ps(*values.add(a as usize), *values.add(b as usize));
+                }
+                let terms = scratch.terms.as_ptr().add(group * total_terms);
+                for (output, sum) in outputs.iter_mut().enumerate() {
+                    let mut partial = zero;
+                    for term in starts[output]..starts[output + 1] {
+                        let PackedTerm { coefficient, value } = *terms.add(term);
+                        partial = _mm256_fmadd_ps(
+                            _mm256_set1_ps(coefficient),
+                            *values.add(value as usize),
+                            partial,
+                        );
+                    }
+                    *sum = if group == 0 {
+                        partial
+                    } else {
+                        _mm256_add_ps(*sum, partial)
+                    };
+                }
+            }
+            let [stop_x, stop_y] = rotated(outputs[0], outputs[1], cos, sin);
+            let [sensor_x, sensor_y] = rotated(outputs[2], outputs[3], cos, sin);
+            let rho = relative_radius(&outputs);
+            let mut lanes = [[0.0f32; LANES]; 6];
+            for (lane_values, register) in lanes
+                .iter_mut()
+                .zip([stop_x, stop_y, sensor_x, sensor_y, outputs[4], rho])
+            {
+                _mm256_storeu_ps(lane_values.as_mut_ptr(), register);
+            }
+            for lane in 0..LANES.min(columns - start) {
+                samples.push(RaySample {
+                    stop: [lanes[0][lane], lanes[1][lane]],
+                    sensor_mm: [lanes[2][lane], lanes[3][lane]],
+                    tau: lanes[4][lane],
+                    rho: lanes[5][lane],
+                });
+            }
+        }
+    }
+}
+
+/// (x, y) rotated by (cos φ, sin φ) in each lane, each product and sum rounded, as
+/// `grid_evaluation` rotates a sample.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn rotated(x: __m256, y: __m256, cos: __m256, sin: __m256) -> [__m256; 2] {
+    [
+        _mm256_sub_ps(_mm256_mul_ps(cos, x), _mm256_mul_ps(sin, y)),
+        _mm256_add_ps(_mm256_mul_ps(sin, x), _mm256_mul_ps(cos, y)),
+    ]
+}
+
+/// ρ of each lane: √max(ρ²_k, 0), the largest squared rim ratio chosen as
+/// `largest_rim_ratio_squared` chooses it (a NaN ratio replaces the largest so far).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn relative_radius(outputs: &[__m256; OUTPUT_COUNT]) -> __m256 {
+    use flarefit_schemas::coefficient_table::FIRST_RIM_RATIO_OUTPUT;
+    let mut largest = outputs[FIRST_RIM_RATIO_OUTPUT];
+    for &ratio in &outputs[FIRST_RIM_RATIO_OUTPUT + 1..] {
+        let replaces = _mm256_or_ps(
+            _mm256_cmp_ps(ratio, largest, _CMP_GT_OQ),
+            _mm256_cmp_ps(ratio, ratio, _CMP_UNORD_Q),
+        );
+        largest = _mm256_blendv_ps(largest, ratio, replaces);
+    }
+    let negative = _mm256_cmp_ps(largest, _mm256_setzero_ps(), _CMP_LT_OQ);
+    _mm256_blendv_ps(_mm256_sqrt_ps(largest), _mm256_setzero_ps(), negative)
+}
