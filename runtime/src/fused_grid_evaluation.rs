@@ -1,6 +1,7 @@
 //! The f32 grid evaluator of CPUs with AVX2 and FMA (detected at run time): one grid (one
-//! light, ghost and wavelength) in packets of [`LANES`] rays, one `__m256` register per
-//! value, every multiply-add one `vfmadd` rounded once.
+//! light, ghost and wavelength) in packets of [`LANES`] rays, two `__m256` registers of 8
+//! per value (each coefficient, index and loop step serves 16 rays), every multiply-add one
+//! `vfmadd` rounded once.
 //!
 //! Per grid, before any ray: the zones of the blend are grouped by normalization and their
 //! coefficients blended with the weights folded in ([`crate::normalization_groups`]), and
@@ -33,8 +34,18 @@ use std::arch::x86_64::{
     _mm256_storeu_ps, _mm256_sub_ps, _CMP_GT_OQ, _CMP_LT_OQ, _CMP_UNORD_Q,
 };
 
-/// Rays per packet: 8 f32 fill one AVX register.
-pub const LANES: usize = 8;
+/// f32 lanes of one AVX register.
+const REGISTER_LANES: usize = 8;
+
+/// Registers per value.
+const REGISTERS: usize = 2;
+
+/// Rays per packet.
+pub const LANES: usize = REGISTER_LANES * REGISTERS;
+
+/// One value of a packet.
+#[cfg(target_arch = "x86_64")]
+type Packet = [__m256; REGISTERS];
 
 /// Whether [`evaluate_grid_fused`] runs on this CPU: x86-64 with AVX2 and FMA.
 pub fn fused_evaluation_available() -> bool {
@@ -59,7 +70,7 @@ struct PackedTerm {
 #[derive(Debug, Default)]
 pub struct FusedGridScratch {
     #[cfg(target_arch = "x86_64")]
-    values: Vec<__m256>,
+    values: Vec<Packet>,
     terms: Vec<PackedTerm>,
     row_x_mm: Vec<f32>,
 }
@@ -121,7 +132,7 @@ pub fn evaluate_grid_fused(
     {
         scratch
             .values
-            .resize(grid.products.value_count(), zeroed_register());
+            .resize(grid.products.value_count(), [zeroed_register(); REGISTERS]);
         // SAFETY: the CPU has AVX2 and FMA (checked above), and `parts_fit_together` checked
         // every index the kernel reads: products and term values below `value_count`, terms
         // of every group within `scratch.terms`, which has `total_terms` per group.
@@ -190,67 +201,101 @@ unsafe fn evaluate_with_avx2_fma(
     let cos = _mm256_set1_ps(grid.rotation[0]);
     let sin = _mm256_set1_ps(grid.rotation[1]);
     for input in 0..4 {
-        *values.add(input * POWER_SLOTS) = one;
+        *values.add(input * POWER_SLOTS) = [one; REGISTERS];
     }
     for &y_p in grid.coordinates {
         let y_mm = _mm256_set1_ps(grid.placement.entrance_mm(y_p, y_p)[1]);
         for start in (0..columns).step_by(LANES) {
-            let x_mm = _mm256_loadu_ps(scratch.row_x_mm.as_ptr().add(start));
-            let mut outputs = [zero; OUTPUT_COUNT];
-            for (group, normalization) in grid.groups.normalizations.iter().enumerate() {
-                let x_p = _mm256_fmadd_ps(
-                    _mm256_sub_ps(x_mm, _mm256_set1_ps(normalization.origin_mm[0])),
-                    _mm256_set1_ps(normalization.scale[0]),
-                    minus_one,
+            let mut x_mm = [zero; REGISTERS];
+            for (register, x) in x_mm.iter_mut().enumerate() {
+                *x = _mm256_loadu_ps(
+                    scratch
+                        .row_x_mm
+                        .as_ptr()
+                        .add(start + register * REGISTER_LANES),
                 );
+            }
+            let mut outputs = [[zero; REGISTERS]; OUTPUT_COUNT];
+            for (group, normalization) in grid.groups.normalizations.iter().enumerate() {
+                let origin_x = _mm256_set1_ps(normalization.origin_mm[0]);
+                let scale_x = _mm256_set1_ps(normalization.scale[0]);
                 let y_p = _mm256_fmadd_ps(
                     _mm256_sub_ps(y_mm, _mm256_set1_ps(normalization.origin_mm[1])),
                     _mm256_set1_ps(normalization.scale[1]),
                     minus_one,
                 );
-                let r_p = _mm256_sqrt_ps(_mm256_fmadd_ps(x_p, x_p, _mm256_mul_ps(y_p, y_p)));
-                let inputs = [x_p, y_p, r_p, _mm256_sub_ps(one, r_p)];
-                for (input, &value) in inputs.iter().enumerate() {
+                let y_p_squared = _mm256_mul_ps(y_p, y_p);
+                let mut inputs = [[zero; REGISTERS]; 4];
+                for register in 0..REGISTERS {
+                    let x_p = _mm256_fmadd_ps(
+                        _mm256_sub_ps(x_mm[register], origin_x),
+                        scale_x,
+                        minus_one,
+                    );
+                    let r_p = _mm256_sqrt_ps(_mm256_fmadd_ps(x_p, x_p, y_p_squared));
+                    inputs[0][register] = x_p;
+                    inputs[1][register] = y_p;
+                    inputs[2][register] = r_p;
+                    inputs[3][register] = _mm256_sub_ps(one, r_p);
+                }
+                for (input, value) in inputs.iter().enumerate() {
                     let base = values.add(input * POWER_SLOTS);
-                    let mut power = value;
+                    let mut power = *value;
                     for exponent in 1..=grid.products.max_exponents[input] as usize {
                         if exponent > 1 {
-                            power = _mm256_mul_ps(power, value);
+                            for register in 0..REGISTERS {
+                                power[register] = _mm256_mul_ps(power[register], value[register]);
+                            }
                         }
                         *base.add(exponent) = power;
                     }
                 }
                 for (p, &[a, b]) in grid.products.products.iter().enumerate() {
-                    *values.add(POWER_VALUES + p) =
-                        _mm256_mul_ps(*values.add(a as usize), *values.add(b as usize));
+                    let left = &*values.add(a as usize);
+                    let right = &*values.add(b as usize);
+                    let mut product = [zero; REGISTERS];
+                    for register in 0..REGISTERS {
+                        product[register] = _mm256_mul_ps(left[register], right[register]);
+                    }
+                    *values.add(POWER_VALUES + p) = product;
                 }
                 let terms = scratch.terms.as_ptr().add(group * total_terms);
                 for (output, sum) in outputs.iter_mut().enumerate() {
-                    let mut partial = zero;
+                    let mut partial = [zero; REGISTERS];
                     for term in starts[output]..starts[output + 1] {
                         let PackedTerm { coefficient, value } = *terms.add(term);
-                        partial = _mm256_fmadd_ps(
-                            _mm256_set1_ps(coefficient),
-                            *values.add(value as usize),
-                            partial,
-                        );
+                        let coefficient = _mm256_set1_ps(coefficient);
+                        let monomial = &*values.add(value as usize);
+                        for register in 0..REGISTERS {
+                            partial[register] =
+                                _mm256_fmadd_ps(coefficient, monomial[register], partial[register]);
+                        }
                     }
-                    *sum = if group == 0 {
-                        partial
-                    } else {
-                        _mm256_add_ps(*sum, partial)
-                    };
+                    for register in 0..REGISTERS {
+                        sum[register] = if group == 0 {
+                            partial[register]
+                        } else {
+                            _mm256_add_ps(sum[register], partial[register])
+                        };
+                    }
                 }
             }
-            let [stop_x, stop_y] = rotated(outputs[0], outputs[1], cos, sin);
-            let [sensor_x, sensor_y] = rotated(outputs[2], outputs[3], cos, sin);
-            let rho = relative_radius(&outputs);
             let mut lanes = [[0.0f32; LANES]; 6];
-            for (lane_values, register) in lanes
-                .iter_mut()
-                .zip([stop_x, stop_y, sensor_x, sensor_y, outputs[4], rho])
-            {
-                _mm256_storeu_ps(lane_values.as_mut_ptr(), register);
+            for register in 0..REGISTERS {
+                let output = |o: usize| outputs[o][register];
+                let [stop_x, stop_y] = rotated(output(0), output(1), cos, sin);
+                let [sensor_x, sensor_y] = rotated(output(2), output(3), cos, sin);
+                let rho = relative_radius(&std::array::from_fn(output));
+                for (lane_values, value) in
+                    lanes
+                        .iter_mut()
+                        .zip([stop_x, stop_y, sensor_x, sensor_y, output(4), rho])
+                {
+                    _mm256_storeu_ps(
+                        lane_values.as_mut_ptr().add(register * REGISTER_LANES),
+                        value,
+                    );
+                }
             }
             for lane in 0..LANES.min(columns - start) {
                 samples.push(RaySample {

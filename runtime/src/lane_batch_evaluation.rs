@@ -171,29 +171,27 @@ fn outputs_of_packet<S: EvalScalar>(
     }
     let powers = &scratch.powers;
     scratch.monomial_values.clear();
-    // A plain loop, not an iterator adapter with a closure: the closure's body would be
-    // compiled apart from the AVX2 build (SSE2, 4 lanes) instead of inlined into it.
-    for exponents in &structure.monomials {
-        // x⁰ = 1 factors are skipped: multiplying by 1 is exact, so the product of the
-        // others, in the same order, has the bits of the four-factor product.
-        let mut value = [S::ONE; LANES];
-        let mut first = true;
-        for (input, &exponent) in exponents.iter().enumerate() {
-            if exponent == 0 {
-                continue;
+    scratch
+        .monomial_values
+        .extend(structure.monomials.iter().map(|exponents| {
+            // x⁰ = 1 factors are skipped: multiplying by 1 is exact, so the product of the
+            // others, in the same order, has the bits of the four-factor product.
+            let mut value = [S::ONE; LANES];
+            let mut factors = exponents
+                .iter()
+                .enumerate()
+                .filter(|(_, &exponent)| exponent > 0)
+                .map(|(input, &exponent)| &powers[input][exponent as usize]);
+            if let Some(first) = factors.next() {
+                value = *first;
             }
-            let factor = &powers[input][exponent as usize];
-            if first {
-                value = *factor;
-                first = false;
-            } else {
+            for factor in factors {
                 for lane in 0..LANES {
                     value[lane] = value[lane] * factor[lane];
                 }
             }
-        }
-        scratch.monomial_values.push(value);
-    }
+            value
+        }));
     let mut outputs = [[S::ZERO; LANES]; OUTPUT_COUNT];
     for (output, value) in outputs.iter_mut().enumerate() {
         let terms = structure.output_term_starts[output]..structure.output_term_starts[output + 1];
