@@ -280,16 +280,16 @@ unsafe fn evaluate_with_avx2_fma(
                     }
                 }
             }
+            let by_register: [[__m256; OUTPUT_COUNT]; REGISTERS] =
+                std::array::from_fn(|register| std::array::from_fn(|o| outputs[o][register]));
             let mut lanes = [[0.0f32; LANES]; 6];
-            for register in 0..REGISTERS {
-                let output = |o: usize| outputs[o][register];
-                let [stop_x, stop_y] = rotated(output(0), output(1), cos, sin);
-                let [sensor_x, sensor_y] = rotated(output(2), output(3), cos, sin);
-                let rho = relative_radius(&std::array::from_fn(output));
-                for (lane_values, value) in
-                    lanes
-                        .iter_mut()
-                        .zip([stop_x, stop_y, sensor_x, sensor_y, output(4), rho])
+            for (register, output) in by_register.iter().enumerate() {
+                let [stop_x, stop_y] = rotated(output[0], output[1], cos, sin);
+                let [sensor_x, sensor_y] = rotated(output[2], output[3], cos, sin);
+                let rho = relative_radius(output);
+                for (lane_values, value) in lanes
+                    .iter_mut()
+                    .zip([stop_x, stop_y, sensor_x, sensor_y, output[4], rho])
                 {
                     _mm256_storeu_ps(
                         lane_values.as_mut_ptr().add(register * REGISTER_LANES),
@@ -297,14 +297,13 @@ unsafe fn evaluate_with_avx2_fma(
                     );
                 }
             }
-            for lane in 0..LANES.min(columns - start) {
-                samples.push(RaySample {
-                    stop: [lanes[0][lane], lanes[1][lane]],
-                    sensor_mm: [lanes[2][lane], lanes[3][lane]],
-                    tau: lanes[4][lane],
-                    rho: lanes[5][lane],
-                });
-            }
+            let [stop_x, stop_y, sensor_x, sensor_y, tau, rho] = &lanes;
+            samples.extend((0..LANES.min(columns - start)).map(|lane| RaySample {
+                stop: [stop_x[lane], stop_y[lane]],
+                sensor_mm: [sensor_x[lane], sensor_y[lane]],
+                tau: tau[lane],
+                rho: rho[lane],
+            }));
         }
     }
 }
@@ -336,4 +335,93 @@ fn relative_radius(outputs: &[__m256; OUTPUT_COUNT]) -> __m256 {
     }
     let negative = _mm256_cmp_ps(largest, _mm256_setzero_ps(), _CMP_LT_OQ);
     _mm256_blendv_ps(_mm256_sqrt_ps(largest), _mm256_setzero_ps(), negative)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_tables::ghost_table_with_moving_domains;
+    use crate::zone_interpolation::{zone_weights, InterpolationMode};
+    use flarefit_schemas::coefficient_table::{largest_rim_ratio_squared, SamplingDomain};
+
+    /// ρ in lanes is the scalar rule's: the largest squared ratio (a NaN one wins), 0 below
+    /// 0, else its root.
+    #[test]
+    fn lane_relative_radius_follows_the_scalar_rule() {
+        if !fused_evaluation_available() {
+            eprintln!("skipped: this CPU has no AVX2 and FMA");
+            return;
+        }
+        let nan = f32::NAN;
+        let cases: [[f32; 4]; 8] = [
+            [0.25, 0.81, 0.0, 0.5],
+            [-0.2, -0.1, -0.3, -0.05],
+            [nan, 0.3, 0.2, 0.1],
+            [0.3, nan, 0.2, 0.1],
+            [0.3, 0.2, 0.1, nan],
+            [1.44, 1.21, 2.25, 0.0],
+            [0.0, -0.0, 0.0, 0.0],
+            [f32::INFINITY, 0.5, 0.5, 0.5],
+        ];
+        let mut outputs = [[0.0f32; REGISTER_LANES]; OUTPUT_COUNT];
+        for (lane, ratios) in cases.iter().enumerate() {
+            for (k, &ratio) in ratios.iter().enumerate() {
+                outputs[5 + k][lane] = ratio;
+            }
+        }
+        // SAFETY: the CPU has AVX2 and FMA (checked above).
+        let lanes = unsafe {
+            let registers: [__m256; OUTPUT_COUNT] =
+                std::array::from_fn(|o| _mm256_loadu_ps(outputs[o].as_ptr()));
+            let mut lanes = [0.0f32; REGISTER_LANES];
+            _mm256_storeu_ps(lanes.as_mut_ptr(), relative_radius(&registers));
+            lanes
+        };
+        for (lane, ratios) in cases.iter().enumerate() {
+            let mut ray = [0.0f32; OUTPUT_COUNT];
+            ray[5..].copy_from_slice(ratios);
+            let squared = largest_rim_ratio_squared(&ray);
+            let expected = if squared < 0.0 { 0.0 } else { squared.sqrt() };
+            assert_eq!(lanes[lane].to_bits(), expected.to_bits(), "{ratios:?}");
+        }
+    }
+
+    /// Parts that do not fit together (coefficients for another term count) are refused
+    /// and nothing is written.
+    #[test]
+    fn parts_that_do_not_fit_are_refused_without_writing() {
+        let ghost = ghost_table_with_moving_domains();
+        let structure = GhostStructure::of(&ghost);
+        let products = MonomialProducts::of(&structure);
+        let mut groups = NormalizationGroups::default();
+        crate::normalization_groups::group_zones_by_normalization(
+            &ghost,
+            &zone_weights(&[0.0, 1.0, 2.0], 0.5, InterpolationMode::Linear),
+            0,
+            &mut groups,
+            &mut Vec::new(),
+        );
+        groups.coefficients.pop();
+        let coordinates = [-1.0f32, 0.0, 1.0];
+        let grid = FusedGrid {
+            structure: &structure,
+            products: &products,
+            groups: &groups,
+            placement: DomainPlacement::of(&SamplingDomain {
+                x_min_mm: -1.0,
+                x_max_mm: 1.0,
+                y_min_mm: -1.0,
+                y_max_mm: 1.0,
+            }),
+            coordinates: &coordinates,
+            rotation: [1.0, 0.0],
+        };
+        let mut samples = Vec::new();
+        assert!(!evaluate_grid_fused(
+            &grid,
+            &mut samples,
+            &mut FusedGridScratch::default()
+        ));
+        assert!(samples.is_empty());
+    }
 }

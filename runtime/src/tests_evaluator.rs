@@ -212,43 +212,56 @@ fn outputs_of<S: EvalScalar>(sample: &RaySample<S>) -> [S; 6] {
     ]
 }
 
+/// The largest |f32 − f64| of any output of any ray over the a-priori bound, for `table`
+/// under `lights` on a G × G grid with `method`; fails where a ray exceeds the bound.
+fn worst_f32_error_over_bound(
+    table: &FlareTable,
+    lights: &[PreparedLight],
+    grid_size: usize,
+    method: RowEvaluation,
+) -> f64 {
+    let grid64 = evaluate_ray_grids::<f64>(table, lights, grid_size).unwrap();
+    let grid32 = evaluate_ray_grids_by::<f32>(table, lights, grid_size, method).unwrap();
+    let mut worst_ratio = 0.0f64;
+    for (slot_index, slot) in grid64.slots.iter().enumerate() {
+        let bound = f32_error_bound(
+            &table.ghosts()[slot.ghost],
+            &table.structures()[slot.ghost],
+            &lights[slot.light].weights,
+            slot.wavelength,
+        );
+        for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
+            for (output, (x, y)) in outputs_of(a).iter().zip(outputs_of(b)).enumerate() {
+                // ρ² is off by at most the largest squared ratio's bound, plus the
+                // rounding of the f32 square root and square (3 · 2⁻²⁴ of ρ²).
+                let allowed = if output == 5 {
+                    bound[5..].iter().fold(0.0f64, |a, &b| a.max(b))
+                        + 3.0 * 2f64.powi(-24) * y.max(1.0)
+                } else {
+                    bound[output]
+                };
+                let ratio = (*x as f64 - y).abs() / allowed;
+                assert!(
+                    ratio <= 1.0,
+                    "{method:?} {}: |{x} − {y}| above bound {allowed}",
+                    Output::ALL[output].name(),
+                );
+                worst_ratio = worst_ratio.max(ratio);
+            }
+        }
+    }
+    worst_ratio
+}
+
 #[test]
 fn the_f32_evaluator_stays_within_the_stated_bound_of_f64() {
     let table = random_table();
     let mut worst_ratio = 0.0f64;
     for mode in MODES {
         let lights = lights(&table, &[(0.0, 0.0), (17.3, 0.0), (40.0, 0.0)], mode);
-        let grid64 = evaluate_ray_grids::<f64>(&table, &lights, 33).unwrap();
-        // The default packets (fused where the CPU has FMA) and the unfused ones.
+        // The default path (fused where the CPU has AVX2 and FMA) and the unfused packets.
         for method in [RowEvaluation::Packets, RowEvaluation::UnfusedPackets] {
-            let grid32 = evaluate_ray_grids_by::<f32>(&table, &lights, 33, method).unwrap();
-            for (slot_index, slot) in grid64.slots.iter().enumerate() {
-                let bound = f32_error_bound(
-                    &table.ghosts()[slot.ghost],
-                    &table.structures()[slot.ghost],
-                    &lights[slot.light].weights,
-                    slot.wavelength,
-                );
-                for (a, b) in grid32.grid(slot_index).iter().zip(grid64.grid(slot_index)) {
-                    for (output, (x, y)) in outputs_of(a).iter().zip(outputs_of(b)).enumerate() {
-                        // ρ² is off by at most the largest squared ratio's bound, plus the
-                        // rounding of the f32 square root and square (3 · 2⁻²⁴ of ρ²).
-                        let allowed = if output == 5 {
-                            bound[5..].iter().fold(0.0f64, |a, &b| a.max(b))
-                                + 3.0 * 2f64.powi(-24) * y.max(1.0)
-                        } else {
-                            bound[output]
-                        };
-                        let ratio = (*x as f64 - y).abs() / allowed;
-                        assert!(
-                            ratio <= 1.0,
-                            "{mode:?} {method:?} {}: |{x} − {y}| above bound {allowed}",
-                            Output::ALL[output].name(),
-                        );
-                        worst_ratio = worst_ratio.max(ratio);
-                    }
-                }
-            }
+            worst_ratio = worst_ratio.max(worst_f32_error_over_bound(&table, &lights, 33, method));
         }
     }
     eprintln!("f32 vs f64: largest error is {worst_ratio:.3} of the a-priori bound");
@@ -256,6 +269,110 @@ fn the_f32_evaluator_stays_within_the_stated_bound_of_f64() {
         worst_ratio > 0.0,
         "f32 and f64 grids are identical: the f32 path is not f32"
     );
+}
+
+/// `random_table` with every zone of each ghost over the domain of its first zone: the
+/// zones of a blend share one normalization.
+fn random_table_with_shared_domains() -> FlareTable {
+    let table = random_table();
+    let ghosts = table
+        .ghosts()
+        .iter()
+        .map(|ghost| {
+            let mut ghost = ghost.clone();
+            let first = ghost.domains[0];
+            ghost.domains.iter_mut().for_each(|d| *d = first);
+            ghost
+        })
+        .collect();
+    crate::test_tables::table(table.header().clone(), ghosts)
+}
+
+/// The default f32 path, where zone domains match (one polynomial per ray, coefficients
+/// blended) and where they differ (one per zone), stays within the a-priori bound of f64,
+/// between zone centres and at them, on grids that are not a whole number of packets; and
+/// where the CPU has AVX2 and FMA it is the fused path (other bits than the unfused ones).
+#[test]
+fn the_default_f32_path_stays_within_the_bound_where_zone_domains_match_and_where_they_differ() {
+    use crate::fused_grid_evaluation::fused_evaluation_available;
+    use crate::normalization_groups::{group_zones_by_normalization, NormalizationGroups};
+    let angles = [(13.0, 0.0), (20.0, 0.0), (26.5, 0.0)];
+    for (shared, table) in [
+        (false, random_table()),
+        (true, random_table_with_shared_domains()),
+    ] {
+        for mode in MODES {
+            let lights = lights(&table, &angles, mode);
+            let mut groups = NormalizationGroups::default();
+            group_zones_by_normalization(
+                &table.ghosts()[0],
+                &lights[0].weights,
+                0,
+                &mut groups,
+                &mut Vec::new(),
+            );
+            let expected_groups = if shared { 1 } else { groups.zone_count };
+            assert_eq!(groups.group_count(), expected_groups, "{mode:?}");
+            assert!(groups.zone_count >= 2, "13° lies between zone centres");
+            let mut worst = 0.0f64;
+            for grid in [9, 33] {
+                worst = worst.max(worst_f32_error_over_bound(
+                    &table,
+                    &lights,
+                    grid,
+                    RowEvaluation::Packets,
+                ));
+            }
+            eprintln!("shared domains {shared}, {mode:?}: worst {worst:.4} of the bound");
+            assert!(worst > 0.0);
+            let default = evaluate_ray_grids::<f32>(&table, &lights, 33).unwrap();
+            let unfused =
+                evaluate_ray_grids_by::<f32>(&table, &lights, 33, RowEvaluation::UnfusedPackets)
+                    .unwrap();
+            let differing = default
+                .samples
+                .iter()
+                .zip(&unfused.samples)
+                .filter(|(a, b)| {
+                    outputs_of(*a).map(f32::to_bits) != outputs_of(*b).map(f32::to_bits)
+                })
+                .count();
+            if fused_evaluation_available() {
+                assert!(differing > 0, "the default path gave the unfused bits");
+            } else {
+                assert_eq!(differing, 0);
+            }
+        }
+    }
+}
+
+/// The default f32 path gives the same bits on every call, and a grid's bits do not depend
+/// on the other lights of the frame.
+#[test]
+fn the_default_f32_path_is_deterministic_and_each_grid_independent_of_the_frame() {
+    let table = random_table();
+    let mode = InterpolationMode::CatmullRom;
+    let both = lights(&table, &[(13.3, 40.0), (37.9, -120.0)], mode);
+    for grid in [2, 17] {
+        let frame = evaluate_ray_grids::<f32>(&table, &both, grid).unwrap();
+        let again = evaluate_ray_grids::<f32>(&table, &both, grid).unwrap();
+        let bits = |g: &crate::ray_grid::RayGrid<f32>| -> Vec<[u32; 6]> {
+            g.samples
+                .iter()
+                .map(|s| outputs_of(s).map(f32::to_bits))
+                .collect()
+        };
+        assert_eq!(bits(&frame), bits(&again));
+        let per_light = frame.samples.len() / 2;
+        for (index, light) in both.iter().enumerate() {
+            let alone =
+                evaluate_ray_grids::<f32>(&table, std::slice::from_ref(light), grid).unwrap();
+            assert_eq!(
+                bits(&alone),
+                bits(&frame)[index * per_light..(index + 1) * per_light].to_vec()
+            );
+        }
+    }
 }
 
 #[test]
