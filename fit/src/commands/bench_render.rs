@@ -3,9 +3,12 @@
 //! finds (named; none with `--no-gpu`), for heliar-tronnier, itoh-zoom@mid and
 //! canon-zoom@long; and CPU evaluation ns/ray next to the exact tracer's ns/ray for the same
 //! rays, single thread: f32 as a game gets it (fused multiply-adds where the CPU has FMA),
-//! f32 unfused (the one-ray evaluator's bits, the arithmetic before FMA) and f32 into one
-//! grid reused from frame to frame (no allocation, as a game's frame loop calls it),
-//! measured alternately in the same run, and f64.
+//! f32 unfused (the one-ray evaluator's bits), f32 into one grid reused from frame to
+//! frame (no allocation, as a game's frame loop calls it) and the same with the light
+//! halfway between the two zone centres nearest it (every ray blends two zones), measured
+//! alternately in the same run, and f64. The light is at the middle of the table's angle
+//! range, a zone centre wherever the table has an odd number of zones (the timing tables
+//! and the reference tables do); the tracer is timed at that light.
 //! Grids beyond the device's storage binding limit are drawn in batches (column `batches`).
 //!
 //! A lens without a TABLE given is fitted in-process with a small timing config (5 zones,
@@ -91,7 +94,15 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
                 cells[3]
             );
         }
-        cpu_rows.push((lens_name, time_cpu(&table, lens, &light, frames)?));
+        let between = Light::white(
+            0.5 * (range[0] + range[1]) as f64 + 0.5 * table.header().zone_spacing_deg as f64,
+            30.0,
+            1.0,
+        );
+        cpu_rows.push((
+            lens_name,
+            time_cpu(&table, lens, [&light, &between], frames)?,
+        ));
     }
     println!();
     println!(
@@ -103,29 +114,33 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
         }
     );
     println!(
-        "{:<18} {:>14} {:>18} {:>17} {:>14} {:>14} {:>17} {:>22} {:>21}",
+        "{:<18} {:>14} {:>18} {:>17} {:>18} {:>14} {:>14} {:>17} {:>22} {:>21} {:>22}",
         "lens",
         "CPU f32 ns/ray",
         "f32 unfused ns/ray",
         "f32 reused ns/ray",
+        "f32 between ns/ray",
         "CPU f64 ns/ray",
         "tracer ns/ray",
         "tracer / CPU f32",
         "tracer / f32 unfused",
-        "tracer / f32 reused"
+        "tracer / f32 reused",
+        "tracer / f32 between"
     );
     for (lens_name, timing) in cpu_rows {
         println!(
-            "{:<18} {:>14.1} {:>18.1} {:>17.1} {:>14.1} {:>14.1} {:>17.1} {:>22.1} {:>21.1}",
+            "{:<18} {:>14.1} {:>18.1} {:>17.1} {:>18.1} {:>14.1} {:>14.1} {:>17.1} {:>22.1} {:>21.1} {:>22.1}",
             lens_name,
             timing.f32_ns,
             timing.f32_unfused_ns,
             timing.f32_reused_ns,
+            timing.f32_between_ns,
             timing.f64_ns,
             timing.tracer_ns,
             timing.tracer_ns / timing.f32_ns,
             timing.tracer_ns / timing.f32_unfused_ns,
-            timing.tracer_ns / timing.f32_reused_ns
+            timing.tracer_ns / timing.f32_reused_ns,
+            timing.tracer_ns / timing.f32_between_ns
         );
     }
     Ok(())
@@ -170,6 +185,8 @@ struct CpuTiming {
     /// f32 packets as `f32_ns`, into one grid reused from frame to frame
     /// ([`evaluate_ray_grids_into`]): no allocation.
     f32_reused_ns: f64,
+    /// `f32_reused_ns` with the light halfway between two zone centres.
+    f32_between_ns: f64,
     /// f64 packets.
     f64_ns: f64,
     /// The exact tracer over the same domains and grid.
@@ -177,17 +194,23 @@ struct CpuTiming {
 }
 
 /// ns/ray of the CPU evaluator (64² grid) and of the exact tracer over the same domains and
-/// grid, all single thread; each evaluator's figure is the median of `frames` runs, the
-/// f32 fused and unfused runs alternating so that both see the same machine load.
+/// grid, all single thread, at `light` (and the f32 reused grid also at `between`, halfway
+/// between two zone centres); each evaluator's figure is the median of `frames` runs, the
+/// f32 runs alternating so that all see the same machine load.
 fn time_cpu(
     table: &FlareTable,
     lens: ResolvedLens,
-    light: &Light,
+    [light, between]: [&Light; 2],
     frames: usize,
 ) -> Result<CpuTiming> {
     let grid = 64;
     let prepared = PreparedLight::new(
         light,
+        &table.header().zone_angles_deg,
+        InterpolationMode::Linear,
+    )?;
+    let between = PreparedLight::new(
+        between,
         &table.header().zone_angles_deg,
         InterpolationMode::Linear,
     )?;
@@ -202,19 +225,21 @@ fn time_cpu(
         Ok(seconds[0] * 1e9 / rays)
     };
     let mut frame_grid = evaluate_ray_grids::<f32>(table, lights, grid)?;
-    let mut reused_run = || -> Result<f64> {
+    let mut reused_run = |lights: &[PreparedLight]| -> Result<f64> {
         let seconds = run_seconds(1, WarmUp::None, || {
             evaluate_ray_grids_into(table, lights, grid, RowEvaluation::Packets, &mut frame_grid)
                 .map_err(Into::into)
         })?;
         Ok(seconds[0] * 1e9 / rays)
     };
-    let (mut fused, mut unfused, mut reused) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut fused, mut unfused, mut reused, mut reused_between) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     f32_run(RowEvaluation::Packets)?;
     for _ in 0..frames {
         unfused.push(f32_run(RowEvaluation::UnfusedPackets)?);
         fused.push(f32_run(RowEvaluation::Packets)?);
-        reused.push(reused_run()?);
+        reused.push(reused_run(lights)?);
+        reused_between.push(reused_run(std::slice::from_ref(&between))?);
     }
     let ns_per_ray = |f: &dyn Fn() -> Result<()>| -> Result<f64> {
         let seconds = run_seconds(frames, WarmUp::None, f)?;
@@ -233,6 +258,7 @@ fn time_cpu(
         f32_ns: median(&fused),
         f32_unfused_ns: median(&unfused),
         f32_reused_ns: median(&reused),
+        f32_between_ns: median(&reused_between),
         f64_ns,
         tracer_ns,
     })
