@@ -7,11 +7,15 @@
 //! T·u of each term's magnitude. First order, and doubled for safety:
 //! `|f32 − f64| ≤ 2u · Σ_t C_t · (√2)^{d_t} · (4 d_t + T + 5)`, `C_t = Σ_k |w_k|·|c_t(zone_k)|`.
 //!
-//! The bound holds for both f32 packet arithmetics (`lane_batch_evaluation.rs`): a fused
-//! multiply-add (normalization, r_p², each term, the blend) rounds once where the unfused
-//! product and sum round twice, so fusing only removes rounding errors the bound counts,
-//! and skipping x⁰ = 1 factors of a monomial removes exact products. The tests hold each
-//! arithmetic against f64 within it.
+//! The bound holds for both f32 paths, the unfused packets (`lane_batch_evaluation.rs`)
+//! and the fused grid evaluator (`fused_grid_evaluation.rs`): a fused multiply-add
+//! (normalization, r_p², each term) rounds once where the unfused product and sum round
+//! twice, so fusing only removes rounding errors the bound counts; skipping x⁰ = 1 factors
+//! of a monomial removes exact products, and forming it from two-factor products in another
+//! order keeps d − 1 roundings; the fused path's weights folded into the coefficients (the
+//! zones of one normalization summed in f64, `normalization_groups.rs`) round each blended
+//! coefficient once, within its 4u·Σ_k |w_k c_k|, and its groups' sums are added as the
+//! output blend adds zones. The tests hold each path against f64 within it.
 
 use flarefit_schemas::coefficient_table::{GhostTable, OUTPUT_COUNT};
 
