@@ -1,5 +1,6 @@
 //! Coefficients of one zone: every wavelength and output of the zone, fitted by weighted
-//! least squares on the ghost's fixed monomial sets, with the zone's diagnostics.
+//! least squares on the ghost's fixed monomial sets, with the zone's diagnostics. The
+//! outputs of one wavelength share its block's input powers (`BlockPowers`), computed once.
 
 use anyhow::Result;
 use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
@@ -7,8 +8,11 @@ use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::{ClassWeights, FitConfig};
 
 use super::block_source::BlockSource;
-use super::output_systems::output_system;
-use crate::solver::{evaluate_polynomial, fit_coefficients, GreedyConfig, Monomial, SystemFlag};
+use super::output_systems::{block_inputs, output_block_system};
+use crate::solver::{
+    evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
+    SystemFlag, INPUT_COUNT,
+};
 use crate::training::sample_classification::is_valid_class;
 
 /// The fit of one zone.
@@ -48,6 +52,63 @@ pub fn valid_rmse(
         0.0
     } else {
         (sum / count as f64).sqrt()
+    }
+}
+
+/// RMSE of the polynomial of `output` over the samples `valid_rows` of `block` (its valid
+/// samples, in order), evaluated on the block's shared powers: bit-identical to
+/// [`valid_rmse`].
+fn valid_rmse_on_powers(
+    block: &DatasetBlock,
+    powers: &BlockPowers,
+    valid_rows: &[u32],
+    output: usize,
+    monomials: &[Monomial],
+    coefficients: &[f64],
+) -> f64 {
+    let predictions = powers.polynomial_at_rows(monomials, coefficients, valid_rows);
+    let mut sum = 0.0;
+    for (prediction, &row) in predictions.iter().zip(valid_rows) {
+        let error = prediction - block.samples[row as usize].outputs[output];
+        sum += error * error;
+    }
+    if valid_rows.is_empty() {
+        0.0
+    } else {
+        (sum / valid_rows.len() as f64).sqrt()
+    }
+}
+
+/// The input powers of `block` for each distinct `max_exponent` of the outputs' solver
+/// settings (all outputs share one in practice), built on first use.
+struct SharedPowers {
+    inputs: Vec<[f64; INPUT_COUNT]>,
+    built: Vec<BlockPowers>,
+}
+
+impl SharedPowers {
+    fn new(block: &DatasetBlock) -> SharedPowers {
+        SharedPowers {
+            inputs: block_inputs(block),
+            built: Vec::new(),
+        }
+    }
+
+    /// The powers up to `max_exponent`.
+    fn get(&mut self, max_exponent: u8) -> &BlockPowers {
+        let index = match self
+            .built
+            .iter()
+            .position(|p| p.max_exponent() == max_exponent)
+        {
+            Some(index) => index,
+            None => {
+                self.built
+                    .push(BlockPowers::new(&self.inputs, max_exponent));
+                self.built.len() - 1
+            }
+        };
+        &self.built[index]
     }
 }
 
@@ -103,16 +164,34 @@ pub fn fit_zone(
         } else {
             &config.weights
         };
+        let valid_rows: Vec<u32> = (0..block.samples.len())
+            .filter(|&r| is_valid_class(block.samples[r].class))
+            .map(|r| r as u32)
+            .collect();
+        let mut powers = SharedPowers::new(&block);
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
-            let system = output_system(&block, output, weights, None);
-            let result = fit_coefficients(std::slice::from_ref(&system), set, &solver[output])?;
+            let system = output_block_system(&block, output, weights);
+            let result = fit_coefficients_on_block(
+                powers.get(solver[output].max_exponent),
+                &system,
+                set,
+                &solver[output],
+            )?;
             let coefficients = result
                 .coefficients
                 .into_iter()
                 .next()
                 .unwrap_or_else(|| vec![0.0; set.len()]);
-            fit.rmse[output] = fit.rmse[output].max(valid_rmse(&block, output, set, &coefficients));
+            let rmse = valid_rmse_on_powers(
+                &block,
+                powers.get(solver[output].max_exponent),
+                &valid_rows,
+                output,
+                set,
+                &coefficients,
+            );
+            fit.rmse[output] = fit.rmse[output].max(rmse);
             fit.condition = result
                 .condition_numbers
                 .iter()
@@ -156,13 +235,19 @@ pub fn fit_zone_continuation(
     let mut per_wavelength = Vec::with_capacity(config.wavelengths_nm.len());
     for wavelength in 0..config.wavelengths_nm.len() {
         let block = source.block(zone, wavelength)?;
+        let mut powers = SharedPowers::new(&block);
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
-            let system = output_system(&block, output, &CONTINUATION_WEIGHTS, None);
-            if system.targets.len() < 4 * set.len().max(1) {
+            let system = output_block_system(&block, output, &CONTINUATION_WEIGHTS);
+            if system.rows.len() < 4 * set.len().max(1) {
                 return Ok(None);
             }
-            let result = fit_coefficients(std::slice::from_ref(&system), set, &solver[output])?;
+            let result = fit_coefficients_on_block(
+                powers.get(solver[output].max_exponent),
+                &system,
+                set,
+                &solver[output],
+            )?;
             let Some(coefficients) = result.coefficients.into_iter().next() else {
                 return Ok(None);
             };
@@ -174,4 +259,120 @@ pub fn fit_zone_continuation(
         per_wavelength.push(per_output);
     }
     Ok(Some(per_wavelength))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fitting::output_systems::output_system;
+    use crate::solver::fit_coefficients;
+    use flarefit_schemas::coefficient_table::SamplingDomain;
+    use flarefit_schemas::dataset::{DatasetSample, GhostDataset, InvalidReason, SampleClass};
+
+    /// A 16² block whose outputs keep different rows: classes vary over the grid, the rim
+    /// ratios cross their band, and x_s is NaN on some exterior rays.
+    fn mixed_block() -> DatasetBlock {
+        let grid = 16usize;
+        let samples = (0..grid * grid)
+            .map(|index| {
+                let x = (index % grid) as f64 / 7.5 - 1.0;
+                let y = (index / grid) as f64 / 7.5 - 1.0;
+                let r = x.hypot(y);
+                let class = match index % 11 {
+                    _ if r > 1.3 => SampleClass::Invalid(InvalidReason::Clipped),
+                    _ if r > 1.1 => SampleClass::Exterior,
+                    0 | 5 => SampleClass::Boundary,
+                    _ => SampleClass::Interior,
+                };
+                let x_s = if class == SampleClass::Exterior && index % 3 == 0 {
+                    f64::NAN
+                } else {
+                    0.9 * x + 0.05 * x * r * r
+                };
+                let outputs = [
+                    0.3 * x,
+                    0.3 * y - 0.01 * y * y,
+                    x_s,
+                    0.9 * y + 0.04 * y * r,
+                    (1.0 - 0.2 * r * r).max(0.0),
+                    0.8 * r * r,
+                    (0.6 * r + 0.1 * x).powi(2),
+                    0.5 + 0.4 * y,
+                    0.7 * (x * x + 0.5 * y * y),
+                ];
+                DatasetSample {
+                    entrance_mm: [x, y],
+                    inputs: [x, y, r, 1.0 - r],
+                    outputs,
+                    class,
+                }
+            })
+            .collect();
+        DatasetBlock {
+            zone: 0,
+            wavelength: 0,
+            domain: SamplingDomain {
+                x_min_mm: -1.0,
+                x_max_mm: 1.0,
+                y_min_mm: -1.0,
+                y_max_mm: 1.0,
+            },
+            grid: grid as u16,
+            samples,
+        }
+    }
+
+    #[test]
+    fn shared_block_powers_fit_each_output_on_its_own_rows() {
+        let block = mixed_block();
+        let dataset = GhostDataset {
+            lens_name: "synthetic".into(),
+            lens_hash: [0; 32],
+            interfaces: [3, 1],
+            rim_interfaces: [1, 2, 4],
+            wavelengths_nm: vec![550.0],
+            zone_angles_deg: vec![5.0],
+            blocks: vec![block.clone()],
+        };
+        let source = BlockSource::Stored(&dataset);
+        let config = FitConfig {
+            wavelengths_nm: vec![550.0],
+            ..FitConfig::default()
+        };
+        let solver = vec![GreedyConfig::default(); OUTPUT_COUNT];
+        let sets: Vec<Vec<Monomial>> = (0..OUTPUT_COUNT)
+            .map(|output| {
+                let mut set = vec![Monomial::CONSTANT, Monomial::new([1, 0, 0, 0])];
+                set.push(Monomial::new([0, 1 + (output % 3) as u8, 0, 0]));
+                set.push(Monomial::new([0, 0, 2, (output % 2) as u8]));
+                set
+            })
+            .collect();
+        let fit = fit_zone(&source, 0, &sets, &config, &solver).unwrap();
+        let mut kept_counts = Vec::new();
+        for (output, set) in sets.iter().enumerate() {
+            let system = output_system(&block, output, &config.weights, None);
+            kept_counts.push(system.targets.len());
+            let own =
+                fit_coefficients(std::slice::from_ref(&system), set, &solver[output]).unwrap();
+            let expected: Vec<u64> = own.coefficients[0].iter().map(|c| c.to_bits()).collect();
+            let found: Vec<u64> = fit.coefficients[0][output]
+                .iter()
+                .map(|c| c.to_bits())
+                .collect();
+            assert_eq!(found, expected, "output {output}");
+            let rmse = valid_rmse(&block, output, set, &own.coefficients[0]);
+            assert_eq!(
+                fit.rmse[output].to_bits(),
+                rmse.to_bits(),
+                "output {output}"
+            );
+        }
+        kept_counts.sort();
+        kept_counts.dedup();
+        assert!(
+            kept_counts.len() >= 3,
+            "outputs keep the same rows: {kept_counts:?}"
+        );
+    }
 }

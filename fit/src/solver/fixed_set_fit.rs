@@ -1,10 +1,11 @@
 //! Coefficients of a fixed monomial set (refitting and validation).
 
+use super::block_powers::{BlockPowers, BlockSystem};
 use super::greedy_config::GreedyConfig;
 use super::greedy_result::CoefficientFit;
 use super::monomial::Monomial;
 use super::objective::weighted_rmse;
-use super::prepared_system::prepare_systems;
+use super::prepared_system::{prepare_systems, PreparedSystem};
 use super::set_evaluation::{evaluate_set, SetEvaluation};
 use super::solver_error::SolverError;
 use super::weighted_least_squares::SolveSettings;
@@ -77,5 +78,34 @@ pub fn fit_coefficients(
     validate_monomial_set(monomials, config.max_exponent)?;
     let prepared = prepare_systems(systems, config.max_exponent)?;
     let evaluation = evaluate_set(&prepared, monomials, solve_settings(config))?;
+    Ok(coefficient_fit(evaluation))
+}
+
+/// [`fit_coefficients`] of the one system `system` over the samples of `block`, reading the
+/// block's shared power table instead of building one: the same result, bit for bit, and
+/// the same errors as `fit_coefficients` on `system.to_fit_system(inputs)`. The config's
+/// `max_exponent` must be the block's.
+pub fn fit_coefficients_on_block(
+    block: &BlockPowers,
+    system: &BlockSystem,
+    monomials: &[Monomial],
+    config: &GreedyConfig,
+) -> Result<CoefficientFit, SolverError> {
+    config.validate()?;
+    validate_monomial_set(monomials, config.max_exponent)?;
+    if config.max_exponent != block.max_exponent() {
+        return Err(SolverError::InvalidConfig {
+            field: "max_exponent",
+            value: config.max_exponent.to_string(),
+            requirement: "must equal the max_exponent of the block's power table",
+        });
+    }
+    let prepared = PreparedSystem::from_block(block, system)
+        .map_err(|error| SolverError::InvalidSystem { system: 0, error })?;
+    let evaluation = evaluate_set(
+        std::slice::from_ref(&prepared),
+        monomials,
+        solve_settings(config),
+    )?;
     Ok(coefficient_fit(evaluation))
 }

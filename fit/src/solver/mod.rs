@@ -25,8 +25,10 @@
 //! systems, which are flagged; results bit-identical whatever the thread count (and with
 //! or without AVX2, which the hot loops use when the CPU has it).
 //!
-//! Entry points: [`greedy_fit`], [`greedy_fit_from`] and [`fit_coefficients`].
+//! Entry points: [`greedy_fit`], [`greedy_fit_from`], [`fit_coefficients`] and, for the
+//! outputs of one block sharing its input powers, [`fit_coefficients_on_block`].
 
+mod block_powers;
 mod candidate_scoring;
 mod fit_system;
 mod fixed_set_fit;
@@ -46,8 +48,9 @@ mod system_flag;
 mod vector_kernels;
 mod weighted_least_squares;
 
+pub use block_powers::{BlockPowers, BlockSystem};
 pub use fit_system::FitSystem;
-pub use fixed_set_fit::fit_coefficients;
+pub use fixed_set_fit::{fit_coefficients, fit_coefficients_on_block};
 pub use greedy_config::{GreedyConfig, MAX_SUPPORTED_EXPONENT};
 pub use greedy_result::{AcceptedMove, CoefficientFit, GreedyFit, MoveKind, StopReason};
 pub use greedy_search::{greedy_fit, greedy_fit_from};

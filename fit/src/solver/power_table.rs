@@ -131,6 +131,88 @@ impl PowerTable {
         }
     }
 
+    /// Largest |u_j^e| of each sample over every variable and exponent (for overflow
+    /// checks of a subset of the samples: the largest over a subset is the largest of
+    /// these over its rows, as [`max_abs`](Self::max_abs) of a table of those rows).
+    pub(crate) fn row_max_abs(&self) -> Vec<f64> {
+        let mut largest = vec![0.0; self.rows];
+        for stored in self.values.chunks_exact(self.rows.max(1)) {
+            for (m, v) in largest.iter_mut().zip(stored) {
+                *m = f64::max(*m, v.abs());
+            }
+        }
+        largest
+    }
+
+    /// Appends scale[i] · v(u(rows[i])) for every i: the column of a table of the samples
+    /// `rows` only, bit-identical to [`push_scaled_column`](Self::push_scaled_column) on
+    /// that table (the same products in the same order). Every row must be below the
+    /// table's row count.
+    pub(crate) fn push_scaled_column_of_rows(
+        &self,
+        monomial: &Monomial,
+        scale: &[f64],
+        rows: &[u32],
+        out: &mut Vec<f64>,
+    ) {
+        let (factors, count) = self.factors(monomial);
+        let scale = &scale[..rows.len()];
+        let pairs = scale.iter().zip(rows).map(|(&s, &r)| (s, r as usize));
+        match count {
+            0 => out.extend_from_slice(scale),
+            1 => out.extend(pairs.map(|(s, r)| s * factors[0][r])),
+            2 => out.extend(pairs.map(|(s, r)| s * factors[0][r] * factors[1][r])),
+            3 => out.extend(pairs.map(|(s, r)| s * factors[0][r] * factors[1][r] * factors[2][r])),
+            _ => {
+                out.extend(pairs.map(|(s, r)| {
+                    s * factors[0][r] * factors[1][r] * factors[2][r] * factors[3][r]
+                }))
+            }
+        }
+    }
+
+    /// Writes the column of the samples `rows` into `out` (length rows.len()), as
+    /// [`push_scaled_column_of_rows`](Self::push_scaled_column_of_rows).
+    pub(crate) fn fill_scaled_column_of_rows(
+        &self,
+        monomial: &Monomial,
+        scale: &[f64],
+        rows: &[u32],
+        out: &mut [f64],
+    ) {
+        let mut column = Vec::with_capacity(rows.len());
+        self.push_scaled_column_of_rows(monomial, scale, rows, &mut column);
+        out.copy_from_slice(&column);
+    }
+
+    /// Σ_k c_k v_k(u(r)) at every sample r of `rows`, summed in term order from 0 with
+    /// each monomial multiplied left to right: bit-identical to
+    /// [`evaluate_polynomial`](super::monomial::evaluate_polynomial) at those samples.
+    pub(crate) fn polynomial_at_rows(
+        &self,
+        monomials: &[Monomial],
+        coefficients: &[f64],
+        rows: &[u32],
+    ) -> Vec<f64> {
+        let mut sums = vec![0.0; rows.len()];
+        for (monomial, &c) in monomials.iter().zip(coefficients) {
+            let (factors, count) = self.factors(monomial);
+            let terms = sums.iter_mut().zip(rows).map(|(sum, &r)| (sum, r as usize));
+            match count {
+                0 => terms.for_each(|(sum, _)| *sum += c * 1.0),
+                1 => terms.for_each(|(sum, r)| *sum += c * factors[0][r]),
+                2 => terms.for_each(|(sum, r)| *sum += c * (factors[0][r] * factors[1][r])),
+                3 => terms.for_each(|(sum, r)| {
+                    *sum += c * (factors[0][r] * factors[1][r] * factors[2][r])
+                }),
+                _ => terms.for_each(|(sum, r)| {
+                    *sum += c * (factors[0][r] * factors[1][r] * factors[2][r] * factors[3][r])
+                }),
+            }
+        }
+        sums
+    }
+
     #[inline(always)]
     pub(crate) fn fill_scaled_column_portable(
         &self,

@@ -26,6 +26,13 @@ pub enum FitSystemError {
     /// A weight is negative, NaN or infinite.
     #[error("field `weights`: sample {sample} is {value} (must be finite and >= 0)")]
     InvalidWeight { sample: usize, value: f64 },
+    /// A system over a block names a row the block does not have.
+    #[error("field `rows`: sample {sample} is row {row}, but the block has {block_rows} rows")]
+    RowOutsideBlock {
+        sample: usize,
+        row: usize,
+        block_rows: usize,
+    },
     /// Inputs, targets or weights are so large that the weighted design matrix or its
     /// squared norms would overflow f64 (inputs should be scaled to about [−1, 1]).
     #[error(
