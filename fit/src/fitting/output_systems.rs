@@ -1,7 +1,7 @@
 //! Turning training blocks into least-squares systems of one output: the samples with a
 //! positive weight, their inputs, the target output and its weight.
 
-use flarefit_schemas::dataset::DatasetBlock;
+use flarefit_schemas::dataset::{DatasetBlock, DatasetSample};
 use flarefit_schemas::fit_config::ClassWeights;
 
 use crate::solver::{BlockSystem, FitSystem, INPUT_COUNT};
@@ -51,21 +51,27 @@ fn kept_samples(
     indices: Option<&[usize]>,
 ) -> BlockSystem {
     let all_weights = block_weights(block, output, weights);
-    let mut rows = Vec::new();
-    let mut targets = Vec::new();
-    let mut kept_weights = Vec::new();
-    let mut push = |i: usize| {
-        let w = all_weights[i];
-        let sample = &block.samples[i];
-        if w > 0.0 && sample.outputs[output].is_finite() {
+    let capacity = indices.map_or(block.samples.len(), <[usize]>::len);
+    let mut rows = Vec::with_capacity(capacity);
+    let mut targets = Vec::with_capacity(capacity);
+    let mut kept_weights = Vec::with_capacity(capacity);
+    let mut push = |i: usize, w: f64, sample: &DatasetSample| {
+        let target = sample.outputs[output];
+        if w > 0.0 && target.is_finite() {
             rows.push(i as u32);
-            targets.push(sample.outputs[output]);
+            targets.push(target);
             kept_weights.push(w);
         }
     };
     match indices {
-        Some(list) => list.iter().copied().for_each(&mut push),
-        None => (0..block.samples.len()).for_each(&mut push),
+        Some(list) => list
+            .iter()
+            .for_each(|&i| push(i, all_weights[i], &block.samples[i])),
+        None => all_weights
+            .iter()
+            .zip(&block.samples)
+            .enumerate()
+            .for_each(|(i, (&w, sample))| push(i, w, sample)),
     }
     BlockSystem {
         rows,

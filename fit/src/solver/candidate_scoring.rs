@@ -82,13 +82,15 @@ impl ScoringState {
         let rows = rhs.len();
         let relative_tolerance = 1.0 / condition_limit;
         let mut qr = IncrementalQr::new(rhs, terms);
-        let mut column = vec![0.0; rows];
-        let positions = (0..terms)
-            .map(|k| {
-                column.copy_from_slice(&columns[k * rows..(k + 1) * rows]);
-                let position = qr.rank();
-                (qr.append(&mut column, relative_tolerance) == AppendOutcome::Appended)
-                    .then_some(position)
+        let mut work = columns[..terms * rows].to_vec();
+        let mut rank = 0;
+        let positions = qr
+            .append_columns(&mut work, terms, relative_tolerance)
+            .into_iter()
+            .map(|outcome| {
+                let position = rank;
+                rank += usize::from(outcome == AppendOutcome::Appended);
+                (outcome == AppendOutcome::Appended).then_some(position)
             })
             .collect();
         ScoringState {

@@ -6,7 +6,7 @@
 //! reflector; nothing already factored is touched. Columns whose part orthogonal to the
 //! current span is negligible are refused as dependent, so R stays safely invertible.
 
-use super::vector_kernels::{avx2_available, axpy, dot, squared_norm};
+use super::vector_kernels::{avx2_available, axpy, dot, dot_four, squared_norm};
 
 /// Result of offering a column to [`IncrementalQr::append`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -224,6 +224,66 @@ impl IncrementalQr {
         self.append_transformed(column, norm_squared, relative_tolerance)
     }
 
+    /// Offers the `count` `columns` (each of length n, one after another; overwritten) in order,
+    /// exactly as one [`append`](Self::append) per column would: the same outcomes and the
+    /// same factorization, bit for bit. Each reflector is applied to the later columns
+    /// as soon as it exists, to four columns per pass over it (their dot products summed
+    /// as `dot` sums them), instead of column by column.
+    pub(crate) fn append_columns(
+        &mut self,
+        columns: &mut [f64],
+        count: usize,
+        relative_tolerance: f64,
+    ) -> Vec<AppendOutcome> {
+        #[cfg(target_arch = "x86_64")]
+        if avx2_available() {
+            // SAFETY: the CPU supports AVX2 (checked at run time).
+            return unsafe { self.append_columns_avx2(columns, count, relative_tolerance) };
+        }
+        self.append_columns_portable(columns, count, relative_tolerance)
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn append_columns_avx2(
+        &mut self,
+        columns: &mut [f64],
+        count: usize,
+        relative_tolerance: f64,
+    ) -> Vec<AppendOutcome> {
+        self.append_columns_portable(columns, count, relative_tolerance)
+    }
+
+    #[inline(always)]
+    fn append_columns_portable(
+        &mut self,
+        columns: &mut [f64],
+        count: usize,
+        relative_tolerance: f64,
+    ) -> Vec<AppendOutcome> {
+        let rows = self.rows;
+        if rows == 0 {
+            // Without rows every column is refused.
+            return vec![AppendOutcome::Dependent; count];
+        }
+        let mut views: Vec<&mut [f64]> = columns.chunks_exact_mut(rows).collect();
+        let norms: Vec<f64> = views.iter().map(|c| squared_norm(c)).collect();
+        for index in 0..self.rank {
+            apply_reflector_to_columns(self.reflector(index), self.taus[index], index, &mut views);
+        }
+        let mut outcomes = Vec::with_capacity(views.len());
+        for c in 0..views.len() {
+            let (done, later) = views.split_at_mut(c + 1);
+            let outcome = self.append_transformed(done[c], norms[c], relative_tolerance);
+            if outcome == AppendOutcome::Appended {
+                let index = self.rank - 1;
+                apply_reflector_to_columns(self.reflector(index), self.taus[index], index, later);
+            }
+            outcomes.push(outcome);
+        }
+        outcomes
+    }
+
     /// Like [`append`](Self::append) for a column already multiplied by Qᵀ, whose
     /// original squared norm is `original_norm_squared`.
     #[inline(always)]
@@ -286,6 +346,33 @@ impl IncrementalQr {
             x[row] = value / self.r(row, row);
         }
         x
+    }
+}
+
+/// [`apply_reflector`] of reflector `v` (of index `index`: rows index..n) to every column
+/// in `columns`, four at a time: bit-identical to applying it to each column in turn.
+#[inline(always)]
+fn apply_reflector_to_columns(v: &[f64], tau: f64, index: usize, columns: &mut [&mut [f64]]) {
+    if tau == 0.0 {
+        return;
+    }
+    let mut groups = columns.chunks_exact_mut(4);
+    for group in &mut groups {
+        let dots = dot_four(
+            v,
+            [
+                &group[0][index..],
+                &group[1][index..],
+                &group[2][index..],
+                &group[3][index..],
+            ],
+        );
+        for (column, d) in group.iter_mut().zip(dots) {
+            axpy(-(tau * d), v, &mut column[index..]);
+        }
+    }
+    for column in groups.into_remainder() {
+        apply_reflector(v, tau, &mut column[index..]);
     }
 }
 

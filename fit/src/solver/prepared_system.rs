@@ -74,16 +74,27 @@ impl PreparedSystem {
         system: &BlockSystem,
     ) -> Result<PreparedSystem, FitSystemError> {
         system.validate(block)?;
-        let kept: Vec<usize> = (0..system.rows.len())
-            .filter(|&r| system.weights[r] > 0.0)
-            .collect();
-        let rows: Vec<u32> = kept.iter().map(|&r| system.rows[r]).collect();
-        let sqrt_weights: Vec<f64> = kept.iter().map(|&r| system.weights[r].sqrt()).collect();
-        let weighted_targets: Vec<f64> = kept
-            .iter()
-            .zip(&sqrt_weights)
-            .map(|(&r, s)| s * system.targets[r])
-            .collect();
+        let (rows, sqrt_weights, weighted_targets) = if system.weights.iter().all(|&w| w > 0.0) {
+            let sqrt_weights: Vec<f64> = system.weights.iter().map(|w| w.sqrt()).collect();
+            let weighted_targets = sqrt_weights
+                .iter()
+                .zip(&system.targets)
+                .map(|(s, y)| s * y)
+                .collect();
+            (system.rows.clone(), sqrt_weights, weighted_targets)
+        } else {
+            let kept: Vec<usize> = (0..system.rows.len())
+                .filter(|&r| system.weights[r] > 0.0)
+                .collect();
+            let rows: Vec<u32> = kept.iter().map(|&r| system.rows[r]).collect();
+            let sqrt_weights: Vec<f64> = kept.iter().map(|&r| system.weights[r].sqrt()).collect();
+            let weighted_targets = kept
+                .iter()
+                .zip(&sqrt_weights)
+                .map(|(&r, s)| s * system.targets[r])
+                .collect();
+            (rows, sqrt_weights, weighted_targets)
+        };
         let largest_power = block.max_abs_at(&rows);
         let powers = SystemPowers::Shared {
             table: Arc::clone(block.table()),

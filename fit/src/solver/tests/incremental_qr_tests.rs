@@ -186,3 +186,63 @@ fn vectorized_and_portable_reflector_application_agree_bit_for_bit() {
     let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
     assert_eq!(bits(&dispatched), bits(&portable));
 }
+
+/// Every bit of a factorization that later solves read.
+fn factorization_bits(qr: &IncrementalQr, columns: usize) -> Vec<u64> {
+    let mut bits: Vec<u64> = qr.transformed_rhs().iter().map(|x| x.to_bits()).collect();
+    for j in 0..columns {
+        for i in 0..columns {
+            bits.push(qr.r(i, j).to_bits());
+        }
+    }
+    let mut basis = Vec::new();
+    for i in 0..qr.rank() {
+        qr.push_basis_column(i, &mut basis);
+    }
+    bits.extend(basis.iter().map(|x| x.to_bits()));
+    bits.extend(qr.solve().iter().map(|x| x.to_bits()));
+    bits
+}
+
+#[test]
+fn appending_columns_together_matches_appending_them_one_by_one_bit_for_bit() {
+    for (seed, rows, columns, already) in [(5, 61, 9, 0), (6, 40, 7, 2), (7, 9, 13, 1)] {
+        let (matrix, rhs) = random_problem(seed, rows, columns);
+        let mut data: Vec<f64> = matrix.iter().copied().collect();
+        // Column 3 repeats column 1 (refused as dependent); column 5 nearly does.
+        for r in 0..rows {
+            data[3 * rows + r] = data[rows + r];
+            data[5 * rows + r] = data[2 * rows + r] * (1.0 + 1e-13);
+        }
+        let tolerance = 1e-10;
+        let mut one_by_one = IncrementalQr::new(rhs.as_slice(), columns);
+        let mut together = IncrementalQr::new(rhs.as_slice(), columns);
+        for k in 0..already {
+            let mut column = data[k * rows..(k + 1) * rows].to_vec();
+            one_by_one.append(&mut column, tolerance);
+            let mut column = data[k * rows..(k + 1) * rows].to_vec();
+            together.append(&mut column, tolerance);
+        }
+        let expected: Vec<AppendOutcome> = (already..columns)
+            .map(|k| {
+                let mut column = data[k * rows..(k + 1) * rows].to_vec();
+                one_by_one.append(&mut column, tolerance)
+            })
+            .collect();
+        let mut rest = data[already * rows..].to_vec();
+        let outcomes = together.append_columns(&mut rest, columns - already, tolerance);
+        assert_eq!(outcomes, expected, "seed {seed}");
+        assert!(expected.contains(&AppendOutcome::Dependent), "seed {seed}");
+        assert_eq!(together.rank(), one_by_one.rank());
+        assert_eq!(
+            factorization_bits(&together, columns),
+            factorization_bits(&one_by_one, columns),
+            "seed {seed}"
+        );
+    }
+    let mut empty = IncrementalQr::new(&[], 3);
+    assert_eq!(
+        empty.append_columns(&mut [], 3, 0.0),
+        vec![AppendOutcome::Dependent; 3]
+    );
+}
