@@ -34,7 +34,7 @@ fn block_and_systems(count: usize) -> (Vec<[f64; 4]>, Vec<BlockSystem>) {
     let systems = (0..3)
         .map(|output| {
             let rows: Vec<u32> = (0..count as u32)
-                .filter(|r| (*r as usize + output) % (output + 2) != 0)
+                .filter(|r| (*r as usize + output) % (output + 3) < output + 2)
                 .collect();
             let targets = rows
                 .iter()
