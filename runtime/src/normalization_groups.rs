@@ -18,6 +18,7 @@
 
 use flarefit_schemas::coefficient_table::GhostTable;
 
+use crate::zone_blend_evaluation::weighted_zones;
 use crate::zone_interpolation::ZoneWeights;
 
 /// The affine map from entrance-plane millimetres to one group's normalized coordinates:
@@ -51,9 +52,9 @@ impl NormalizationGroups {
     }
 }
 
-/// Groups the zones of `weights` with a non-zero weight by normalization, with the same
-/// rules as [`crate::zone_blend_evaluation::zone_terms`] (a zone without a domain or
-/// coefficients is left out), into `out`. `sums` is reusable f64 storage.
+/// Groups the zones of `weights` with a non-zero weight by normalization (the zones of
+/// [`weighted_zones`], as [`crate::zone_blend_evaluation::zone_terms`] takes them), into
+/// `out`. `sums` is reusable f64 storage.
 pub fn group_zones_by_normalization(
     ghost: &GhostTable,
     weights: &ZoneWeights,
@@ -66,18 +67,7 @@ pub fn group_zones_by_normalization(
     out.zone_count = 0;
     sums.clear();
     let total_terms = ghost.total_terms();
-    let wavelengths = ghost.wavelength_count();
-    for (&zone, &weight) in weights.zones.iter().zip(&weights.weights) {
-        if weight == 0.0 {
-            continue;
-        }
-        let Some(domain) = ghost.domains.get(zone as usize) else {
-            continue;
-        };
-        let start = (zone as usize * wavelengths + wavelength) * total_terms;
-        let Some(coefficients) = ghost.coefficients.get(start..start + total_terms) else {
-            continue;
-        };
+    for (_, weight, domain, coefficients) in weighted_zones(ghost, weights, wavelength) {
         let normalization = Normalization {
             origin_mm: [domain.x_min_mm, domain.y_min_mm],
             scale: [

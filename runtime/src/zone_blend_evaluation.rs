@@ -72,6 +72,29 @@ impl<S: EvalScalar> DomainPlacement<S> {
     }
 }
 
+/// The zones of `weights` with a non-zero weight, in the blend's order (a zone named twice
+/// comes twice), each with its weight, its sampling domain and its coefficients at
+/// `wavelength` in storage order; a zone without a domain or coefficients is left out.
+pub fn weighted_zones<'a>(
+    ghost: &'a GhostTable,
+    weights: &'a ZoneWeights,
+    wavelength: usize,
+) -> impl Iterator<Item = (u32, f64, &'a SamplingDomain, &'a [f32])> + 'a {
+    let total_terms = ghost.total_terms();
+    let wavelengths = ghost.wavelength_count();
+    weights
+        .zones
+        .iter()
+        .zip(&weights.weights)
+        .filter(|(_, &weight)| weight != 0.0)
+        .filter_map(move |(&zone, &weight)| {
+            let domain = ghost.domains.get(zone as usize)?;
+            let start = (zone as usize * wavelengths + wavelength) * total_terms;
+            let coefficients = ghost.coefficients.get(start..start + total_terms)?;
+            Some((zone, weight, domain, coefficients))
+        })
+}
+
 /// The zones of `weights` with a non-zero weight, in the blend's order (a zone named twice,
 /// as Catmull-Rom does at the ends, is evaluated twice, as on the GPU), each with its
 /// normalization and its coefficients at `wavelength`, into `out`.
@@ -82,19 +105,7 @@ pub fn zone_terms<S: EvalScalar>(
     out: &mut Vec<ZoneTerm<S>>,
 ) {
     out.clear();
-    let total_terms = ghost.total_terms();
-    let wavelengths = ghost.wavelength_count();
-    for (&zone, &weight) in weights.zones.iter().zip(&weights.weights) {
-        if weight == 0.0 {
-            continue;
-        }
-        let Some(domain) = ghost.domains.get(zone as usize) else {
-            continue;
-        };
-        let start = (zone as usize * wavelengths + wavelength) * total_terms;
-        let Some(coefficients) = ghost.coefficients.get(start..start + total_terms) else {
-            continue;
-        };
+    for (zone, weight, domain, coefficients) in weighted_zones(ghost, weights, wavelength) {
         out.push(ZoneTerm {
             zone,
             weight: S::from_f64(weight),

@@ -138,22 +138,6 @@ impl BlockSystem {
                 }
             }
         }
-        if let Some(sample) = self.targets.iter().position(|v| !v.is_finite()) {
-            return Err(FitSystemError::NonFiniteTarget {
-                sample,
-                value: self.targets[sample],
-            });
-        }
-        if let Some(sample) = self
-            .weights
-            .iter()
-            .position(|&w| !(w.is_finite() && w >= 0.0))
-        {
-            return Err(FitSystemError::InvalidWeight {
-                sample,
-                value: self.weights[sample],
-            });
-        }
-        Ok(())
+        super::fit_system::check_targets_and_weights(&self.targets, &self.weights)
     }
 }

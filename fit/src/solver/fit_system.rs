@@ -76,24 +76,29 @@ impl FitSystem {
                 });
             }
         }
-        if let Some(sample) = self.targets.iter().position(|v| !v.is_finite()) {
-            return Err(FitSystemError::NonFiniteTarget {
-                sample,
-                value: self.targets[sample],
-            });
-        }
-        if let Some(sample) = self
-            .weights
-            .iter()
-            .position(|&w| !(w.is_finite() && w >= 0.0))
-        {
-            return Err(FitSystemError::InvalidWeight {
-                sample,
-                value: self.weights[sample],
-            });
-        }
-        Ok(())
+        check_targets_and_weights(&self.targets, &self.weights)
     }
+}
+
+/// The first non-finite target, then the first weight that is not finite and ≥ 0, as an
+/// error naming its sample.
+pub(crate) fn check_targets_and_weights(
+    targets: &[f64],
+    weights: &[f64],
+) -> Result<(), FitSystemError> {
+    if let Some(sample) = targets.iter().position(|v| !v.is_finite()) {
+        return Err(FitSystemError::NonFiniteTarget {
+            sample,
+            value: targets[sample],
+        });
+    }
+    if let Some(sample) = weights.iter().position(|&w| !(w.is_finite() && w >= 0.0)) {
+        return Err(FitSystemError::InvalidWeight {
+            sample,
+            value: weights[sample],
+        });
+    }
+    Ok(())
 }
 
 #[cfg(test)]
