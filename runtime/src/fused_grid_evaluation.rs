@@ -153,19 +153,27 @@ fn zeroed_register() -> __m256 {
 }
 
 /// Whether every index the kernel reads is in range: term values and product factors
-/// below the value count (factors below their own product), one term value per term, the
+/// below the value count (factors below their own product), every power they read one the
+/// kernel computes (exponent at most its input's largest), one term value per term, the
 /// output ranges within the terms, and one coefficient per term of every group.
 fn parts_fit_together(grid: &FusedGrid<'_>) -> bool {
     let products = grid.products;
     let total_terms = grid.structure.total_terms();
     let values = products.value_count();
-    products
-        .products
-        .iter()
-        .enumerate()
-        .all(|(p, factors)| factors.iter().all(|&f| (f as usize) < POWER_VALUES + p))
-        && products.term_values.len() == total_terms
-        && products.term_values.iter().all(|&v| (v as usize) < values)
+    let computed = |value: u32| {
+        let value = value as usize;
+        value >= POWER_VALUES
+            || value % POWER_SLOTS <= products.max_exponents[value / POWER_SLOTS] as usize
+    };
+    products.products.iter().enumerate().all(|(p, factors)| {
+        factors
+            .iter()
+            .all(|&f| (f as usize) < POWER_VALUES + p && computed(f))
+    }) && products.term_values.len() == total_terms
+        && products
+            .term_values
+            .iter()
+            .all(|&v| (v as usize) < values && computed(v))
         && products
             .max_exponents
             .iter()

@@ -110,7 +110,7 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
         if fused_evaluation_available() {
             "AVX2 + FMA (fused multiply-adds)"
         } else {
-            "unfused (no FMA on this CPU)"
+            "unfused (no AVX2 + FMA on this CPU)"
         }
     );
     println!(

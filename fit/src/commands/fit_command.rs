@@ -42,7 +42,7 @@ pub struct FitOptions {
     /// Starting point when no config file is given (default: quick without a lens, reference with one).
     #[arg(long, value_enum)]
     pub preset: Option<Preset>,
-    /// Most terms per output, the sensor position and rho_sq_rest excepted.
+    /// Most terms of every output (x_s, y_s and rho_sq_rest too, unless their own flags are given).
     #[arg(long)]
     pub max_terms: Option<usize>,
     /// Most terms of each sensor-position output (x_s, y_s).
@@ -90,7 +90,10 @@ impl FitOptions {
             },
         };
         if let Some(v) = self.max_terms {
+            // A budget asked for on the command line bounds every output.
             config.search.max_terms = v;
+            config.search.max_sensor_terms = v;
+            config.search.max_rest_rim_terms = v;
         }
         if let Some(v) = self.max_sensor_terms {
             config.search.max_sensor_terms = v;
@@ -125,6 +128,11 @@ impl FitOptions {
                 }
                 "search.max_rest_rim_terms" if self.max_rest_rim_terms.is_some() => {
                     Some("--max-rest-rim-terms")
+                }
+                "search.max_sensor_terms" | "search.max_rest_rim_terms"
+                    if self.max_terms.is_some() =>
+                {
+                    Some("--max-terms")
                 }
                 "search.max_exponent" if self.max_exponent.is_some() => Some("--max-exponent"),
                 "zones.count" if self.zones.is_some() => Some("--zones"),
@@ -318,6 +326,15 @@ pub fn run(arguments: &FitArguments) -> Result<()> {
     let lens = arguments.lens.as_deref().unwrap_or(DEFAULT_LENS);
     let resolved = resolve_lens_argument(lens)?;
     let config = arguments.options.resolve(arguments.lens.is_some())?;
+    let most_monomials: usize = (0..flarefit_schemas::coefficient_table::OUTPUT_COUNT)
+        .map(|output| config.search.max_terms_of(output))
+        .sum();
+    if most_monomials > flarefit_runtime::gpu::MAX_GPU_MONOMIALS {
+        eprintln!(
+            "flarefit: warning: the term budgets allow {most_monomials} distinct monomials per ghost; the GPU runtime holds {} and refuses a ghost with more when the table is uploaded (the CPU evaluator takes any)",
+            flarefit_runtime::gpu::MAX_GPU_MONOMIALS
+        );
+    }
     let out = match &arguments.out {
         Some(out) => out.clone(),
         None => default_table_path_in(Path::new(""), &resolved)?,
@@ -349,4 +366,38 @@ pub fn run(arguments: &FitArguments) -> Result<()> {
         )?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Flags {
+        #[command(flatten)]
+        options: FitOptions,
+    }
+
+    fn budgets(arguments: &[&str]) -> [usize; 3] {
+        let flags =
+            Flags::try_parse_from(std::iter::once("fit").chain(arguments.iter().copied())).unwrap();
+        let search = flags.options.resolve(true).unwrap().search;
+        [
+            search.max_terms,
+            search.max_sensor_terms,
+            search.max_rest_rim_terms,
+        ]
+    }
+
+    #[test]
+    fn max_terms_on_the_command_line_bounds_every_output_unless_overridden() {
+        assert_eq!(budgets(&[]), [12, 20, 20]);
+        assert_eq!(budgets(&["--max-terms", "7"]), [7, 7, 7]);
+        assert_eq!(
+            budgets(&["--max-terms", "7", "--max-sensor-terms", "9"]),
+            [7, 9, 7]
+        );
+        assert_eq!(budgets(&["--max-rest-rim-terms", "16"]), [12, 20, 16]);
+    }
 }

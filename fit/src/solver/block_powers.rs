@@ -68,8 +68,11 @@ impl BlockPowers {
 
     /// Σ_k c_k v_k(u) at each of the samples `rows`, bit-identical to
     /// [`evaluate_polynomial`](super::evaluate_polynomial) at their inputs (output units).
-    /// Every row must be below [`rows`](Self::rows).
-    pub fn polynomial_at_rows(
+    ///
+    /// # Panics
+    /// If a row is not below [`rows`](Self::rows) or an exponent exceeds the table's
+    /// largest: the fitter builds both from the same block.
+    pub(crate) fn polynomial_at_rows(
         &self,
         monomials: &[Monomial],
         coefficients: &[f64],
@@ -84,14 +87,20 @@ impl BlockPowers {
 /// `rows[i]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BlockSystem {
+    /// The block rows (sample indices) of the system's samples.
     pub rows: Vec<u32>,
+    /// The target output at each of them (output units).
     pub targets: Vec<f64>,
+    /// The weight of each, ≥ 0.
     pub weights: Vec<f64>,
 }
 
 impl BlockSystem {
     /// The system with the inputs of its rows copied from `inputs` (the block's samples).
-    pub fn to_fit_system(&self, inputs: &[[f64; INPUT_COUNT]]) -> FitSystem {
+    ///
+    /// # Panics
+    /// If a row is not an index into `inputs`.
+    pub(crate) fn to_fit_system(&self, inputs: &[[f64; INPUT_COUNT]]) -> FitSystem {
         FitSystem {
             inputs: self.rows.iter().map(|&r| inputs[r as usize]).collect(),
             targets: self.targets.clone(),

@@ -262,6 +262,7 @@ impl IncrementalQr {
         relative_tolerance: f64,
     ) -> Vec<AppendOutcome> {
         let rows = self.rows;
+        debug_assert_eq!(columns.len(), count * rows);
         if rows == 0 {
             // Without rows every column is refused.
             return vec![AppendOutcome::Dependent; count];
