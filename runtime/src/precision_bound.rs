@@ -1,11 +1,16 @@
 //! An a-priori bound on the difference between the f32 and the f64 evaluator, per output.
 //!
-//! With u = 2⁻²⁴ (f32 unit roundoff), every input |x_j| ≤ √2 (x_p, y_p ∈ [−1, 1],
-//! r_p ≤ √2, |1 − r_p| ≤ 1) and carries an error of at most 3u from its own computation, so
-//! a monomial of total degree d is off by at most 4·d·u·(√2)^d (d input errors, d
-//! products); a blended coefficient c by at most 4u·Σ_k |w_k c_k|; a sum of T terms adds
-//! T·u of each term's magnitude. First order, and doubled for safety:
-//! `|f32 − f64| ≤ 2u · Σ_t C_t · (√2)^{d_t} · (4 d_t + T + 5)`, `C_t = Σ_k |w_k|·|c_t(zone_k)|`.
+//! With u = 2⁻²⁴ (f32 unit roundoff): a grid spans the blended domain, and zone k of the
+//! blend evaluates its polynomials in its own normalized coordinates, so its inputs reach
+//! s_kj = the largest |x_j| over that rectangle in zone k's normalization, taken at least
+//! √2 (inside zone k's own domain x_p, y_p ∈ [−1, 1], r_p ≤ √2, |1 − r_p| ≤ 1, so the
+//! factor is √2; between zone centres where the domains differ, a zone's x_p and y_p run
+//! past ±1 over the part of the grid outside its own domain). Each input carries an error of
+//! at most 3u of its reach from its own computation, so a monomial v_t of total degree d is
+//! off by at most 4·d·u·M_kt with M_kt = Π_j s_kj^{e_j} (d input errors, d products); a
+//! blended coefficient c by at most 4u·Σ_k |w_k c_k|; a sum of T terms adds T·u of each
+//! term's magnitude. First order, and doubled for safety:
+//! `|f32 − f64| ≤ 2u · Σ_t C_t · (4 d_t + T + 5)`, `C_t = Σ_k |w_k|·|c_t(zone_k)|·M_kt`.
 //!
 //! The bound holds for both f32 paths, the unfused packets (`lane_batch_evaluation.rs`)
 //! and the fused grid evaluator (`fused_grid_evaluation.rs`): a fused multiply-add
@@ -16,8 +21,13 @@
 //! zones of one normalization summed in f64, `normalization_groups.rs`) round each blended
 //! coefficient once, within its 4u·Σ_k |w_k c_k|, and its groups' sums are added as the
 //! output blend adds zones. The tests hold each path against f64 within it.
+//!
+//! Until the reach was counted the bound took s_kj = √2 for every zone; a 13-ghost heliar
+//! table with 20-term sensor outputs broke it between zone centres (ghost (4,1), y_s:
+//! 5.2e-4 mm measured against 4.5e-4 mm), a zone's degree-8 monomials evaluated past its
+//! own domain.
 
-use flarefit_schemas::coefficient_table::{GhostTable, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::{GhostTable, SamplingDomain, OUTPUT_COUNT};
 
 use crate::flare_table::GhostStructure;
 use crate::zone_interpolation::ZoneWeights;
@@ -26,7 +36,8 @@ use crate::zone_interpolation::ZoneWeights;
 pub const F32_UNIT_ROUNDOFF: f64 = 1.0 / 16_777_216.0;
 
 /// The bound of the module documentation for each output of `ghost` at `wavelength` under
-/// `weights`, in output units, valid for every ray of the grid.
+/// `weights`, in output units, valid for every ray of the grid (which spans the domain
+/// blended with the domain weights). Zones of `weights` missing from `ghost` add nothing.
 pub fn f32_error_bound(
     ghost: &GhostTable,
     structure: &GhostStructure,
@@ -35,14 +46,25 @@ pub fn f32_error_bound(
 ) -> [f64; OUTPUT_COUNT] {
     let total_terms = ghost.total_terms();
     let wavelengths = ghost.wavelength_count();
+    let grid = blended_rectangle(ghost, weights);
     let mut magnitude = vec![0.0f64; total_terms];
     for (zone, weight) in weights.zones.iter().zip(weights.weights) {
         let start = (*zone as usize * wavelengths + wavelength) * total_terms;
-        for (slot, c) in magnitude
-            .iter_mut()
-            .zip(&ghost.coefficients[start..start + total_terms])
-        {
-            *slot += weight.abs() * (*c as f64).abs();
+        let (Some(domain), Some(coefficients)) = (
+            ghost.domains.get(*zone as usize),
+            ghost.coefficients.get(start..start + total_terms),
+        ) else {
+            continue;
+        };
+        let reach = input_reach(domain, grid);
+        for (term, (slot, c)) in magnitude.iter_mut().zip(coefficients).enumerate() {
+            let monomial = &structure.monomials[structure.term_monomials[term] as usize];
+            let reach_power: f64 = monomial
+                .iter()
+                .zip(reach)
+                .map(|(&e, s)| s.powi(e as i32))
+                .product();
+            *slot += weight.abs() * (*c as f64).abs() * reach_power;
         }
     }
     std::array::from_fn(|output| {
@@ -54,10 +76,86 @@ pub fn f32_error_bound(
                     .iter()
                     .map(|&e| e as f64)
                     .sum();
-                magnitude[term] * 2f64.sqrt().powf(degree) * (4.0 * degree + count + 5.0)
+                magnitude[term] * (4.0 * degree + count + 5.0)
             })
             .sum::<f64>()
             * 2.0
             * F32_UNIT_ROUNDOFF
     })
+}
+
+/// The rectangle the grid spans, `[x_min, x_max, y_min, y_max]` mm on the entrance plane:
+/// the domains of `weights.domain_zones` blended with the domain weights, as the evaluator
+/// blends them (in f64 here; the f32 rounding of the evaluator's rectangle moves it by far
+/// less than the reach's margin). A domain missing from `ghost` leaves the other.
+fn blended_rectangle(ghost: &GhostTable, weights: &ZoneWeights) -> [f64; 4] {
+    let mut rectangle = [0.0f64; 4];
+    let mut total = 0.0;
+    for (zone, weight) in weights.domain_zones.iter().zip(weights.domain_weights) {
+        if let Some(d) = ghost.domains.get(*zone as usize) {
+            let corners = [d.x_min_mm, d.x_max_mm, d.y_min_mm, d.y_max_mm];
+            for (slot, corner) in rectangle.iter_mut().zip(corners) {
+                *slot += weight * corner as f64;
+            }
+            total += weight;
+        }
+    }
+    if total > 0.0 {
+        rectangle.map(|v| v / total)
+    } else {
+        rectangle
+    }
+}
+
+/// The largest |input| over `grid` in the normalization of `domain`, each at least √2, in
+/// input order `x_p, y_p, r_p, 1 − r_p`.
+fn input_reach(domain: &SamplingDomain, grid: [f64; 4]) -> [f64; 4] {
+    let along = |low: f32, high: f32, from: f64, to: f64| {
+        let (low, high) = (low as f64, high as f64);
+        let normalized = |v: f64| 2.0 * (v - low) / (high - low) - 1.0;
+        normalized(from).abs().max(normalized(to).abs())
+    };
+    let x = along(domain.x_min_mm, domain.x_max_mm, grid[0], grid[1]);
+    let y = along(domain.y_min_mm, domain.y_max_mm, grid[2], grid[3]);
+    let r = x.hypot(y);
+    let root_two = std::f64::consts::SQRT_2;
+    [
+        x.max(root_two),
+        y.max(root_two),
+        r.max(root_two),
+        (r - 1.0).max(root_two),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn domain(x: [f32; 2], y: [f32; 2]) -> SamplingDomain {
+        SamplingDomain {
+            x_min_mm: x[0],
+            x_max_mm: x[1],
+            y_min_mm: y[0],
+            y_max_mm: y[1],
+        }
+    }
+
+    #[test]
+    fn inputs_inside_their_own_domain_reach_root_two() {
+        let own = domain([2.0, 4.0], [-1.0, 1.0]);
+        assert_eq!(
+            input_reach(&own, [2.0, 4.0, -1.0, 1.0]),
+            [std::f64::consts::SQRT_2; 4]
+        );
+    }
+
+    #[test]
+    fn a_grid_past_the_domain_reaches_further() {
+        // Grid x over [2, 6] mm in a domain of [2, 4] mm: x_p runs to 3; y stays inside.
+        let reach = input_reach(&domain([2.0, 4.0], [-1.0, 1.0]), [2.0, 6.0, -1.0, 1.0]);
+        assert_eq!(reach[0], 3.0);
+        assert_eq!(reach[1], std::f64::consts::SQRT_2);
+        assert!((reach[2] - 10f64.sqrt()).abs() < 1e-12);
+        assert!((reach[3] - (10f64.sqrt() - 1.0)).abs() < 1e-12);
+    }
 }
