@@ -6,11 +6,14 @@
 //! √2 (inside zone k's own domain x_p, y_p ∈ [−1, 1], r_p ≤ √2, |1 − r_p| ≤ 1, so the
 //! factor is √2; between zone centres where the domains differ, a zone's x_p and y_p run
 //! past ±1 over the part of the grid outside its own domain). Each input carries an error of
-//! at most 3u of its reach from its own computation, so a monomial v_t of total degree d is
-//! off by at most 4·d·u·M_kt with M_kt = Π_j s_kj^{e_j} (d input errors, d products); a
-//! blended coefficient c by at most 4u·Σ_k |w_k c_k|; a sum of T terms adds T·u of each
-//! term's magnitude. First order, and doubled for safety:
-//! `|f32 − f64| ≤ 2u · Σ_t C_t · (4 d_t + T + 5)`, `C_t = Σ_k |w_k|·|c_t(zone_k)|·M_kt`.
+//! at most (a_k − 1)·u of its reach: 3u from the normalization's own roundings, and the
+//! entrance point's f32 roundings in millimetres carried in by the zone's scale,
+//! 2·|p|·(2 / domain size)/s_kj (`input_error_amplification`; on an off-axis ghost with a
+//! small domain, heliar's (4,1) at y ≈ −17 mm, this is most of it). So a monomial v_t of
+//! total degree d is off by at most a_k·d·u·M_kt with M_kt = Π_j s_kj^{e_j} (d input errors,
+//! d products); a blended coefficient c by at most 4u·Σ_k |w_k c_k|; a sum of T terms adds
+//! T·u of each term's magnitude. First order, and doubled for safety:
+//! `|f32 − f64| ≤ 2u · Σ_t Σ_k |w_k|·|c_t(zone_k)|·M_kt · (a_k d_t + T + 5)`.
 //!
 //! The bound holds for both f32 paths, the unfused packets (`lane_batch_evaluation.rs`)
 //! and the fused grid evaluator (`fused_grid_evaluation.rs`): a fused multiply-add
@@ -22,10 +25,9 @@
 //! coefficient once, within its 4u·Σ_k |w_k c_k|, and its groups' sums are added as the
 //! output blend adds zones. The tests hold each path against f64 within it.
 //!
-//! Until the reach was counted the bound took s_kj = √2 for every zone; a 13-ghost heliar
-//! table with 20-term sensor outputs broke it between zone centres (ghost (4,1), y_s:
-//! 5.2e-4 mm measured against 4.5e-4 mm), a zone's degree-8 monomials evaluated past its
-//! own domain.
+//! Until both were counted the bound took s_kj = √2 and a_k = 4 for every zone; a 13-ghost
+//! heliar table with 20-term sensor outputs broke it (ghost (4,1), y_s: 5.2e-4 mm measured,
+//! the one-ray f32 evaluator as much as the fused one, against 4.5e-4 mm).
 
 use flarefit_schemas::coefficient_table::{GhostTable, SamplingDomain, OUTPUT_COUNT};
 
@@ -47,7 +49,10 @@ pub fn f32_error_bound(
     let total_terms = ghost.total_terms();
     let wavelengths = ghost.wavelength_count();
     let grid = blended_rectangle(ghost, weights);
+    // Per term: Σ_k |w_k c_k| M_k (what the sum and the coefficient cost) and the same with
+    // each zone's input-error amplification (what the monomial's inputs cost).
     let mut magnitude = vec![0.0f64; total_terms];
+    let mut amplified = vec![0.0f64; total_terms];
     for (zone, weight) in weights.zones.iter().zip(weights.weights) {
         let start = (*zone as usize * wavelengths + wavelength) * total_terms;
         let (Some(domain), Some(coefficients)) = (
@@ -57,14 +62,17 @@ pub fn f32_error_bound(
             continue;
         };
         let reach = input_reach(domain, grid);
-        for (term, (slot, c)) in magnitude.iter_mut().zip(coefficients).enumerate() {
+        let amplification = input_error_amplification(domain, grid, reach);
+        for (term, c) in coefficients.iter().enumerate() {
             let monomial = &structure.monomials[structure.term_monomials[term] as usize];
             let reach_power: f64 = monomial
                 .iter()
                 .zip(reach)
                 .map(|(&e, s)| s.powi(e as i32))
                 .product();
-            *slot += weight.abs() * (*c as f64).abs() * reach_power;
+            let size = weight.abs() * (*c as f64).abs() * reach_power;
+            magnitude[term] += size;
+            amplified[term] += size * amplification;
         }
     }
     std::array::from_fn(|output| {
@@ -76,12 +84,27 @@ pub fn f32_error_bound(
                     .iter()
                     .map(|&e| e as f64)
                     .sum();
-                magnitude[term] * (4.0 * degree + count + 5.0)
+                amplified[term] * degree + magnitude[term] * (count + 5.0)
             })
             .sum::<f64>()
             * 2.0
             * F32_UNIT_ROUNDOFF
     })
+}
+
+/// The error of one monomial factor, in units of u times the factor's reach:
+/// 1 for its own product, 3 for the normalization's subtraction, product and shift, and
+/// 2 · |entrance mm| · scale / reach for the entrance point's own two f32 roundings
+/// (origin + (g + 1) · half size) carried into the normalized input by the zone's scale
+/// (2 / domain size, per mm); the larger of x and y serves r_p and 1 − r_p too.
+fn input_error_amplification(domain: &SamplingDomain, grid: [f64; 4], reach: [f64; 4]) -> f64 {
+    let carried = |low: f32, high: f32, from: f64, to: f64, reach: f64| {
+        let scale = 2.0 / (high as f64 - low as f64);
+        2.0 * from.abs().max(to.abs()) * scale / reach
+    };
+    let x = carried(domain.x_min_mm, domain.x_max_mm, grid[0], grid[1], reach[0]);
+    let y = carried(domain.y_min_mm, domain.y_max_mm, grid[2], grid[3], reach[1]);
+    4.0 + x.max(y)
 }
 
 /// The rectangle the grid spans, `[x_min, x_max, y_min, y_max]` mm on the entrance plane:
@@ -157,5 +180,20 @@ mod tests {
         assert_eq!(reach[1], std::f64::consts::SQRT_2);
         assert!((reach[2] - 10f64.sqrt()).abs() < 1e-12);
         assert!((reach[3] - (10f64.sqrt() - 1.0)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn an_off_axis_domain_amplifies_the_entrance_points_rounding() {
+        let root_two = std::f64::consts::SQRT_2;
+        // Centred on the axis, 2 mm wide: the carried rounding is 2·1·1/√2 of the reach.
+        let centred = domain([-1.0, 1.0], [-1.0, 1.0]);
+        let grid = [-1.0, 1.0, -1.0, 1.0];
+        let a = input_error_amplification(&centred, grid, input_reach(&centred, grid));
+        assert!((a - (4.0 + 2.0 / root_two)).abs() < 1e-12, "{a}");
+        // The same size at y = −17 mm: seventeen times as much carried in.
+        let off_axis = domain([-1.0, 1.0], [-18.0, -16.0]);
+        let grid = [-1.0, 1.0, -18.0, -16.0];
+        let b = input_error_amplification(&off_axis, grid, input_reach(&off_axis, grid));
+        assert!((b - (4.0 + 2.0 * 18.0 / root_two)).abs() < 1e-12, "{b}");
     }
 }
