@@ -69,6 +69,20 @@ pub fn run(path: &Path, as_json: bool) -> Result<()> {
             flagged
         );
     }
+    let pairs: usize = table
+        .ghosts
+        .iter()
+        .map(|g| g.zone_count().saturating_sub(1))
+        .sum();
+    let shared: usize = table
+        .ghosts
+        .iter()
+        .map(|g| g.neighbour_zones_sharing_a_domain())
+        .sum();
+    println!(
+        "neighbouring zones sampling the same domain (blended once per light, one polynomial per ray between their centres): {shared} of {pairs} pairs ({:.1} %)",
+        100.0 * shared as f64 / pairs.max(1) as f64
+    );
     println!("outputs: {}", OUTPUT_NAMES.join(", "));
     Ok(())
 }

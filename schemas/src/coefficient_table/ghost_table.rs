@@ -88,6 +88,13 @@ impl GhostTable {
         self.domains.len()
     }
 
+    /// How many pairs of neighbouring zones (z, z + 1) sample the same domain: between
+    /// their centres the runtime's f32 path blends their coefficients once per light
+    /// instead of evaluating both zones at every ray (`runtime::normalization_groups`).
+    pub fn neighbour_zones_sharing_a_domain(&self) -> usize {
+        self.domains.windows(2).filter(|w| w[0] == w[1]).count()
+    }
+
     /// Terms of all outputs together: the coefficients per zone and wavelength.
     pub fn total_terms(&self) -> usize {
         self.output_terms.iter().map(Vec::len).sum()
@@ -388,5 +395,26 @@ impl GhostTable {
         }
         let name = OUTPUT_NAMES.get(output).copied().unwrap_or("?");
         format!("zone {zone}, wavelength {wavelength}, output {name}, term {term}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::coefficient_table::test_tables::small_table;
+    use crate::coefficient_table::SamplingDomain;
+
+    #[test]
+    fn neighbours_sharing_a_domain_are_counted_pair_by_pair() {
+        let mut ghost = small_table().ghosts.remove(0);
+        let [a, b] = [1.0f32, 2.0].map(|x| SamplingDomain {
+            x_min_mm: -x,
+            x_max_mm: x,
+            y_min_mm: -x,
+            y_max_mm: x,
+        });
+        ghost.domains = vec![a, a, b, b, b, a];
+        assert_eq!(ghost.neighbour_zones_sharing_a_domain(), 3);
+        ghost.domains = vec![a];
+        assert_eq!(ghost.neighbour_zones_sharing_a_domain(), 0);
     }
 }
