@@ -41,8 +41,6 @@ pub struct NormalizationGroups {
     /// Σ_k w_k · c_k over the zones of each group, group-major: group `g` owns
     /// `coefficients[g · T..(g + 1) · T]` (T terms in storage order).
     pub coefficients: Vec<f32>,
-    /// Zones of the blend with a non-zero weight (a zone named twice counts twice).
-    pub zone_count: usize,
 }
 
 impl NormalizationGroups {
@@ -64,7 +62,6 @@ pub fn group_zones_by_normalization(
 ) {
     out.normalizations.clear();
     out.coefficients.clear();
-    out.zone_count = 0;
     sums.clear();
     let total_terms = ghost.total_terms();
     for (_, weight, domain, coefficients) in weighted_zones(ghost, weights, wavelength) {
@@ -83,7 +80,6 @@ pub fn group_zones_by_normalization(
                 out.normalizations.len() - 1
             }
         };
-        out.zone_count += 1;
         let group_sums = &mut sums[group * total_terms..(group + 1) * total_terms];
         for (sum, &c) in group_sums.iter_mut().zip(coefficients) {
             *sum += weight * c as f64;
@@ -110,7 +106,6 @@ mod tests {
         let mut terms = Vec::new();
         zone_terms::<f32>(&ghost, &weights, 0, &mut terms);
         assert_eq!(groups.group_count(), 2);
-        assert_eq!(groups.zone_count, 2);
         let total = ghost.total_terms();
         for (group, term) in terms.iter().enumerate() {
             assert_eq!(groups.normalizations[group].origin_mm, term.origin_mm);
@@ -138,8 +133,6 @@ mod tests {
             let mut groups = NormalizationGroups::default();
             group_zones_by_normalization(&ghost, &weights, 0, &mut groups, &mut Vec::new());
             assert_eq!(groups.group_count(), 1, "{mode:?}");
-            let named = weights.weights.iter().filter(|&&w| w != 0.0).count();
-            assert_eq!(groups.zone_count, named);
             for t in 0..total {
                 let expected: f64 = weights
                     .zones

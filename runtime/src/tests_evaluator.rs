@@ -311,9 +311,15 @@ fn the_default_f32_path_stays_within_the_bound_where_zone_domains_match_and_wher
                 &mut groups,
                 &mut Vec::new(),
             );
-            let expected_groups = if shared { 1 } else { groups.zone_count };
+            let blended_zones = crate::zone_blend_evaluation::weighted_zones(
+                &table.ghosts()[0],
+                &lights[0].weights,
+                0,
+            )
+            .count();
+            assert!(blended_zones >= 2, "13° lies between zone centres");
+            let expected_groups = if shared { 1 } else { blended_zones };
             assert_eq!(groups.group_count(), expected_groups, "{mode:?}");
-            assert!(groups.zone_count >= 2, "13° lies between zone centres");
             let mut worst = 0.0f64;
             for grid in [9, 33] {
                 worst = worst.max(worst_f32_error_over_bound(
