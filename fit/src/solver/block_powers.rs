@@ -111,19 +111,7 @@ impl BlockSystem {
     /// The checks of [`FitSystem::validate`] on the system with the block's inputs, with
     /// the same errors (samples numbered in the system), plus rows inside the block.
     pub fn validate(&self, block: &BlockPowers) -> Result<(), FitSystemError> {
-        let expected = self.rows.len();
-        for (field, found) in [
-            ("targets", self.targets.len()),
-            ("weights", self.weights.len()),
-        ] {
-            if found != expected {
-                return Err(FitSystemError::LengthMismatch {
-                    field,
-                    expected,
-                    found,
-                });
-            }
-        }
+        super::fit_system::check_lengths(self.rows.len(), &self.targets, &self.weights)?;
         let block_rows = block.rows();
         let all_inside = self.rows.iter().all(|&row| (row as usize) < block_rows);
         if !all_inside || block.any_non_finite_input {

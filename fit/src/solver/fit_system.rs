@@ -54,19 +54,7 @@ impl FitSystem {
 
     /// Checks lengths, finiteness and the sign of the weights.
     pub fn validate(&self) -> Result<(), FitSystemError> {
-        let expected = self.inputs.len();
-        for (field, found) in [
-            ("targets", self.targets.len()),
-            ("weights", self.weights.len()),
-        ] {
-            if found != expected {
-                return Err(FitSystemError::LengthMismatch {
-                    field,
-                    expected,
-                    found,
-                });
-            }
-        }
+        check_lengths(self.inputs.len(), &self.targets, &self.weights)?;
         for (sample, input) in self.inputs.iter().enumerate() {
             if let Some(j) = input.iter().position(|v| !v.is_finite()) {
                 return Err(FitSystemError::NonFiniteInput {
@@ -78,6 +66,24 @@ impl FitSystem {
         }
         check_targets_and_weights(&self.targets, &self.weights)
     }
+}
+
+/// One target and one weight for each of the `expected` samples.
+pub(crate) fn check_lengths(
+    expected: usize,
+    targets: &[f64],
+    weights: &[f64],
+) -> Result<(), FitSystemError> {
+    for (field, found) in [("targets", targets.len()), ("weights", weights.len())] {
+        if found != expected {
+            return Err(FitSystemError::LengthMismatch {
+                field,
+                expected,
+                found,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The first non-finite target, then the first weight that is not finite and ≥ 0, as an
