@@ -12,7 +12,8 @@ use crate::source_location::locate_field;
 /// The value of `format` in a fit config file.
 pub const FIT_CONFIG_FORMAT_NAME: &str = "flarefit-fit-config";
 
-/// Incidence-angle zones: `count` zone centres spread evenly over `[min_deg, max_deg]`.
+/// Incidence-angle zones: `count` zone centres spread evenly over `[min_deg, max_deg]`,
+/// plus the centres that [`ZoneRefinementConfig`] adds where a ghost needs them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ZoneConfig {
@@ -20,8 +21,10 @@ pub struct ZoneConfig {
     pub min_deg: f64,
     /// Largest incidence angle, degrees.
     pub max_deg: f64,
-    /// Number of zone centres (≥ 1; 1 puts the single zone at `min_deg`).
+    /// Number of evenly spread zone centres (≥ 1; 1 puts the single zone at `min_deg`).
     pub count: usize,
+    /// Zone centres added between the even ones.
+    pub refine: ZoneRefinementConfig,
 }
 
 impl Default for ZoneConfig {
@@ -30,6 +33,50 @@ impl Default for ZoneConfig {
             min_deg: 0.0,
             max_deg: 60.0,
             count: 241,
+            refine: ZoneRefinementConfig::default(),
+        }
+    }
+}
+
+/// Most halvings of an interval between two even zone centres: the table format's
+/// [`crate::coefficient_table::MAX_ZONE_GAP_HALVINGS`].
+pub const MAX_ZONE_REFINEMENT_DEPTH: u32 = crate::coefficient_table::MAX_ZONE_GAP_HALVINGS;
+
+/// Zone centres added where linear interpolation between two neighbouring centres misses
+/// the tracer. The runtime blends two zones' outputs linearly in θ; where a ghost's rays
+/// fan out fast as the light moves (heliar-tronnier's (4,0) leaving the sensor near 39°:
+/// y_s −7.30, −15.81, −30.42 mm at 38.75°, 39.0°, 39.25° for one entrance point), that
+/// blend is tens of pixels off halfway, however exact each zone's polynomials are. Before
+/// fitting, each interval's midpoint error is traced for the brightest ghosts, and the
+/// worst interval is halved until every interval is within `tolerance_px`, the budget of
+/// added zones is spent, or intervals are `max_depth` halvings deep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ZoneRefinementConfig {
+    /// Most zone centres added (0: the even centres only). Each costs every ghost one
+    /// zone of table bytes: the reference preset's 12 keep heliar-tronnier's table under
+    /// 80 KB per ghost.
+    pub max_added_zones: usize,
+    /// Halve no interval whose traced midpoint error is at or below this, pixels at
+    /// 1920 px across the sensor width (RMS over the interval's rays).
+    pub tolerance_px: f64,
+    /// Most halvings of one even interval (1..=[`MAX_ZONE_REFINEMENT_DEPTH`]).
+    pub max_depth: u32,
+    /// Rays per side of the grid traced over each interval's domain.
+    pub rays_per_side: usize,
+    /// The ghosts that may ask for a zone: the brightest ones carrying this share of the
+    /// light the refinement's rays bring to the sensor, in (0, 1].
+    pub energy_share: f64,
+}
+
+impl Default for ZoneRefinementConfig {
+    fn default() -> Self {
+        ZoneRefinementConfig {
+            max_added_zones: 12,
+            tolerance_px: 0.1,
+            max_depth: 3,
+            rays_per_side: 10,
+            energy_share: 0.95,
         }
     }
 }
@@ -227,6 +274,11 @@ impl FitConfig {
                 min_deg: 0.0,
                 max_deg: 40.0,
                 count: 81,
+                refine: ZoneRefinementConfig {
+                    max_added_zones: 32,
+                    max_depth: 4,
+                    ..ZoneRefinementConfig::default()
+                },
             },
             grid: 48,
             probe_grid: 32,
@@ -338,6 +390,42 @@ impl FitConfig {
                 "zones.count",
                 z.count,
                 "must be 1..=10000, and > 1 only for a non-empty angle range",
+            ));
+        }
+        let r = &z.refine;
+        if r.max_added_zones > 1_000 {
+            return Err(RuleViolation::new(
+                "zones.refine.max_added_zones",
+                r.max_added_zones,
+                "must be at most 1000",
+            ));
+        }
+        if !(1..=MAX_ZONE_REFINEMENT_DEPTH).contains(&r.max_depth) {
+            return Err(RuleViolation::new(
+                "zones.refine.max_depth",
+                r.max_depth,
+                format!("must be 1..={MAX_ZONE_REFINEMENT_DEPTH}"),
+            ));
+        }
+        if !(2..=64).contains(&r.rays_per_side) {
+            return Err(RuleViolation::new(
+                "zones.refine.rays_per_side",
+                r.rays_per_side,
+                "must be 2..=64",
+            ));
+        }
+        if !(r.tolerance_px.is_finite() && r.tolerance_px > 0.0) {
+            return Err(RuleViolation::new(
+                "zones.refine.tolerance_px",
+                r.tolerance_px,
+                "must be a finite number > 0",
+            ));
+        }
+        if !(r.energy_share.is_finite() && r.energy_share > 0.0 && r.energy_share <= 1.0) {
+            return Err(RuleViolation::new(
+                "zones.refine.energy_share",
+                r.energy_share,
+                "must be in (0, 1]",
             ));
         }
         if self.wavelengths_nm.is_empty() || self.wavelengths_nm.len() > 64 {
@@ -500,6 +588,26 @@ mod tests {
             3,
         );
         check_error("[weights]\nexterior = -1.0\n", "weights.exterior", 2);
+        check_error(
+            "[zones.refine]\nmax_depth = 5\n",
+            "zones.refine.max_depth",
+            2,
+        );
+        check_error(
+            "[zones]\ncount = 9\n[zones.refine]\nrays_per_side = 1\n",
+            "zones.refine.rays_per_side",
+            4,
+        );
+        check_error(
+            "[zones.refine]\ntolerance_px = 0.0\n",
+            "zones.refine.tolerance_px",
+            2,
+        );
+        check_error(
+            "[zones.refine]\nenergy_share = 1.5\n",
+            "zones.refine.energy_share",
+            2,
+        );
         let error = FitConfig::from_toml_str("[search]\nmax_term = 3\n", "fit.toml").unwrap_err();
         assert_eq!(error.line, Some(2), "{error}");
     }

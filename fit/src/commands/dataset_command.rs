@@ -14,9 +14,10 @@ use super::fit_command::check_ghost_count;
 use super::fit_command::FitOptions;
 use crate::fitting::block_source::BlockSource;
 use crate::fitting::lens_fit::table_header;
+use crate::fitting::zone_refinement::{complete_probes, refine_zone_grid};
 use crate::fitting::FitProgress;
 use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
-use crate::training::GhostTracer;
+use crate::training::{GhostTracer, TrainingTracer};
 use flarefit_schemas::input_limits::MAX_DATASET_SAMPLES_PER_GHOST;
 
 /// Arguments of `flarefit dataset`.
@@ -37,7 +38,7 @@ pub fn run(arguments: &DatasetArguments) -> Result<()> {
     let resolved = resolve_lens_argument(&arguments.lens)?;
     let config = arguments.options.resolve(true)?;
     check_ghost_count(&resolved, &config)?;
-    let samples = (config.zones.count as u128)
+    let samples = ((config.zones.count + config.zones.refine.max_added_zones) as u128)
         * (config.wavelengths_nm.len() as u128)
         * (config.grid as u128)
         * (config.grid as u128);
@@ -67,15 +68,22 @@ pub fn write_dataset(
     progress: &FitProgress,
 ) -> Result<DatasetManifest> {
     let system = &resolved.system;
-    let header = table_header(&resolved.file, resolved.position.as_deref(), system, config);
-    std::fs::create_dir_all(directory)
-        .with_context(|| format!("creating {}", directory.display()))?;
     let rule = if config.all_pairs {
         GhostRule::AllPairs
     } else {
         GhostRule::SameSideOfStop
     };
     let ghosts = enumerate_ghosts(system, rule);
+    let grid = refine_zone_grid(system, &ghosts, config, TrainingTracer::fastest());
+    let header = table_header(
+        &resolved.file,
+        resolved.position.as_deref(),
+        system,
+        config,
+        &grid.angles_deg,
+    );
+    std::fs::create_dir_all(directory)
+        .with_context(|| format!("creating {}", directory.display()))?;
     let mut manifest = DatasetManifest::new(
         header.lens_name.clone(),
         header.lens_hash,
@@ -86,13 +94,13 @@ pub fn write_dataset(
     );
     progress.ghosts.set_length(ghosts.len() as u64);
     let zone_angles: Vec<f64> = header.zone_angles_deg.iter().map(|&a| a as f64).collect();
-    for ghost in ghosts {
-        let source = BlockSource::traced(
-            GhostTracer::new(system, ghost, &config.wavelengths_nm),
-            &zone_angles,
-            config.grid,
-            config.probe_grid,
-        );
+    for (index, ghost) in ghosts.into_iter().enumerate() {
+        let tracer = GhostTracer::new(system, ghost, &config.wavelengths_nm);
+        let none = vec![None; zone_angles.len()];
+        let made = grid.probes.get(index).unwrap_or(&none);
+        let probes = complete_probes(&tracer, &zone_angles, made, config.probe_grid);
+        let source =
+            BlockSource::from_probes(tracer, &zone_angles, probes, config.grid, config.probe_grid);
         let pairs: Vec<(usize, usize)> = (0..zone_angles.len())
             .flat_map(|z| (0..config.wavelengths_nm.len()).map(move |w| (z, w)))
             .collect();

@@ -289,10 +289,14 @@ pub fn print_report(
             sum.plus(g.flagged_by_cause)
         });
     let terms = report.mean_terms();
+    let table_zone_count = report
+        .zone_refinement
+        .as_ref()
+        .map_or(config.zones.count, |grid| grid.angles_deg.len());
     println!(
         "{name}: {} ghosts × {} zones × {} wavelengths in {:.1} s",
         report.ghosts.len(),
-        config.zones.count,
+        table_zone_count,
         config.wavelengths_nm.len(),
         report.seconds
     );
@@ -308,6 +312,9 @@ pub fn print_report(
         worst / pixel_mm
     );
     println!("  {}", flagged.describe());
+    if let Some(refinement) = &report.zone_refinement {
+        println!("  {}", refinement.summary());
+    }
     println!(
         "  phases: {}",
         report.phases.summary(rayon::current_num_threads())

@@ -22,7 +22,15 @@ pub fn run(path: &Path, as_json: bool) -> Result<()> {
         .lens_position
         .as_deref()
         .map_or(String::new(), |p| format!("@{p}"));
-    println!("{}{position}: {} ghosts, {} zones ({}°–{}° every {}°), wavelengths {:?} nm, {} bytes ({:.1} KB per ghost)",
+    let added = h.added_zone_angles_deg();
+    let added_text = match (added.first(), added.last()) {
+        (Some(first), Some(last)) => format!(
+            ", {} of them added between the even ones, {first}°–{last}°",
+            added.len()
+        ),
+        _ => String::new(),
+    };
+    println!("{}{position}: {} ghosts, {} zones ({}°–{}° every {}°{added_text}), wavelengths {:?} nm, {} bytes ({:.1} KB per ghost)",
         h.lens_name, table.ghosts.len(), h.zone_count(), h.zone_range_deg[0], h.zone_range_deg[1], h.zone_spacing_deg,
         h.wavelengths_nm, bytes, bytes as f64 / table.ghosts.len().max(1) as f64 / 1000.0);
     println!(

@@ -69,6 +69,40 @@ fn grown_window(domain: &SamplingDomain) -> SamplingDomain {
     }
 }
 
+/// The probe of one zone of `tracer`'s ghost at beam angle `theta_rad`, over the front
+/// aperture (`window` `None`) or over `window`.
+pub(crate) fn probe_zone(
+    tracer: &GhostTracer,
+    theta_rad: f64,
+    probe_grid: usize,
+    window: Option<SamplingDomain>,
+) -> ProbedDomain {
+    probe_sampling_domain(
+        &tracer.paths,
+        theta_rad,
+        tracer.entrance_z_mm,
+        tracer.front_semi_aperture_mm,
+        tracer.front_surface_depth_mm,
+        tracer.sensor_half_mm,
+        probe_grid,
+        window,
+    )
+}
+
+/// The full-aperture probe of every zone at `zone_angles_deg` (degrees), in parallel over
+/// zones: what [`BlockSource::from_probes`] starts from. Each zone's probe depends on its
+/// angle alone, so probes of a zone grid's subsets can be merged.
+pub fn probe_zones(
+    tracer: &GhostTracer,
+    zone_angles_deg: &[f64],
+    probe_grid: usize,
+) -> Vec<ProbedDomain> {
+    zone_angles_deg
+        .par_iter()
+        .map(|&angle| probe_zone(tracer, angle.to_radians(), probe_grid, None))
+        .collect()
+}
+
 impl<'a> BlockSource<'a> {
     /// A traced source: probes every zone's sampling domain (in parallel over zones).
     pub fn traced(
@@ -77,23 +111,24 @@ impl<'a> BlockSource<'a> {
         grid: usize,
         probe_grid: usize,
     ) -> BlockSource<'a> {
+        let probes = probe_zones(&tracer, zone_angles_deg, probe_grid);
+        Self::from_probes(tracer, zone_angles_deg, probes, grid, probe_grid)
+    }
+
+    /// A traced source from the full-aperture probes of its zones (`probes[z]` of zone
+    /// angle `zone_angles_deg[z]`, as [`probe_zones`] gives them): the same source as
+    /// [`BlockSource::traced`] gives.
+    pub fn from_probes(
+        tracer: GhostTracer,
+        zone_angles_deg: &[f64],
+        mut probes: Vec<ProbedDomain>,
+        grid: usize,
+        probe_grid: usize,
+    ) -> BlockSource<'a> {
         let thetas_rad: Vec<f64> = zone_angles_deg.iter().map(|a| a.to_radians()).collect();
         let probe = |theta: f64, window: Option<SamplingDomain>| {
-            probe_sampling_domain(
-                &tracer.paths,
-                theta,
-                tracer.entrance_z_mm,
-                tracer.front_semi_aperture_mm,
-                tracer.front_surface_depth_mm,
-                tracer.sensor_half_mm,
-                probe_grid,
-                window,
-            )
+            probe_zone(&tracer, theta, probe_grid, window)
         };
-        let mut probes: Vec<_> = thetas_rad
-            .par_iter()
-            .map(|&theta| probe(theta, None))
-            .collect();
         // A ghost that narrows to a sliver as it fades out can fall between the full probe's
         // rays: probe an empty zone next to a lit one again, densely, around the lit zone's
         // domain, forwards then backwards so a run of slivers is followed.

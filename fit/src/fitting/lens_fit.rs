@@ -9,7 +9,7 @@ use anyhow::{bail, Context, Result};
 use flarefit_lenses::{enumerate_ghosts, paraxial_properties, Ghost, GhostRule, OpticalSystem};
 use flarefit_schemas::codec::content_hash;
 use flarefit_schemas::coefficient_table::{
-    uniform_zone_angles_deg, CoefficientTable, GhostTable, TableHeader, OUTPUT_COUNT,
+    CoefficientTable, GhostTable, TableHeader, OUTPUT_COUNT,
 };
 use flarefit_schemas::dataset::DatasetManifest;
 use flarefit_schemas::fit_config::FitConfig;
@@ -19,6 +19,7 @@ use indicatif::ProgressBar;
 use super::block_source::BlockSource;
 use super::fit_phases::FitPhases;
 use super::ghost_fit::{fit_ghost, GhostFitReport};
+use super::zone_refinement::{complete_probes, refine_zone_grid, RefinedZoneGrid};
 use crate::training::{GhostTracer, TrainingTracer};
 
 /// Progress bars of a lens fit (hidden ones when quiet).
@@ -48,6 +49,9 @@ pub struct LensFitReport {
     pub seconds: f64,
     /// Where the time went.
     pub phases: FitPhases,
+    /// The zone grid's refinement (`None` when the training data came from a dataset,
+    /// whose zone angles were chosen when it was written).
+    pub zone_refinement: Option<RefinedZoneGrid>,
 }
 
 impl LensFitReport {
@@ -86,19 +90,24 @@ pub fn lens_content_hash(lens: &LensFile, position: Option<&str>) -> [u8; 32] {
     content_hash(text.as_bytes())
 }
 
-/// The table header of `system` fitted with `config`.
+/// The table header of `system` fitted with `config` over the zone centres
+/// `zone_angles_deg` (degrees: `config`'s even centres, refined by
+/// [`refine_zone_grid`] or not).
 pub fn table_header(
     lens: &LensFile,
     position: Option<&str>,
     system: &OpticalSystem,
     config: &FitConfig,
+    zone_angles_deg: &[f64],
 ) -> TableHeader {
     let config_toml = config.to_toml_string();
-    let (zone_angles_deg, zone_spacing_deg) = uniform_zone_angles_deg(
-        config.zones.min_deg,
-        config.zones.max_deg,
-        config.zones.count,
-    );
+    let zone_spacing_deg = config.zones.spacing_deg() as f32;
+    let zone_angles_deg: Vec<f32> = zone_angles_deg.iter().map(|&a| a as f32).collect();
+    let zone_angles_deg = if zone_angles_deg.is_empty() {
+        vec![config.zones.min_deg as f32]
+    } else {
+        zone_angles_deg
+    };
     TableHeader {
         lens_name: lens.name.clone(),
         lens_position: position.map(str::to_string),
@@ -193,7 +202,6 @@ pub fn fit_lens_ghost_range(
 ) -> Result<(CoefficientTable, LensFitReport)> {
     let start = Instant::now();
     let mut phases = FitPhases::default();
-    let header = table_header(lens, position, system, config);
     let all_ghosts = fitted_ghosts(system, config);
     let ghosts = match all_ghosts.get(ghost_range.clone()) {
         Some(ghosts) if !ghosts.is_empty() => ghosts.to_vec(),
@@ -209,11 +217,21 @@ pub fn fit_lens_ghost_range(
         Some(dir) => Some(DatasetManifest::load(dir)?),
         None => None,
     };
-    let zone_angles: Vec<f64> = header.zone_angles_deg.iter().map(|&a| a as f64).collect();
+    let refinement_start = Instant::now();
+    let grid = match &manifest {
+        Some(manifest) => RefinedZoneGrid {
+            angles_deg: manifest.zone_angles_deg.iter().map(|&a| a as f64).collect(),
+            ..RefinedZoneGrid::even(config, 0)
+        },
+        None => refine_zone_grid(system, &all_ghosts, config, tracer),
+    };
+    phases.zone_refinement_s = refinement_start.elapsed().as_secs_f64();
+    let header = table_header(lens, position, system, config, &grid.angles_deg);
+    let zone_angles = grid.angles_deg.clone();
     progress.ghosts.set_length(ghosts.len() as u64);
     let mut tables = Vec::with_capacity(ghosts.len());
     let mut reports = Vec::with_capacity(ghosts.len());
-    for ghost in ghosts {
+    for (offset, ghost) in ghosts.into_iter().enumerate() {
         let interfaces = [ghost.a as u16, ghost.b as u16];
         progress
             .ghosts
@@ -227,12 +245,20 @@ pub fn fit_lens_ghost_range(
                 stored = manifest.load_ghost(dir, interfaces)?;
                 BlockSource::Stored(&stored)
             }
-            _ => BlockSource::traced(
-                GhostTracer::with_tracer(system, ghost, &config.wavelengths_nm, tracer),
-                &zone_angles,
-                config.grid,
-                config.probe_grid,
-            ),
+            _ => {
+                let ghost_tracer =
+                    GhostTracer::with_tracer(system, ghost, &config.wavelengths_nm, tracer);
+                let none = vec![None; zone_angles.len()];
+                let made = grid.probes.get(ghost_range.start + offset).unwrap_or(&none);
+                let probes = complete_probes(&ghost_tracer, &zone_angles, made, config.probe_grid);
+                BlockSource::from_probes(
+                    ghost_tracer,
+                    &zone_angles,
+                    probes,
+                    config.grid,
+                    config.probe_grid,
+                )
+            }
         };
         phases.probe_s += probe_start.elapsed().as_secs_f64();
         let tick = || progress.zones.inc(1);
@@ -262,6 +288,10 @@ pub fn fit_lens_ghost_range(
             ghosts: reports,
             seconds: start.elapsed().as_secs_f64(),
             phases,
+            zone_refinement: manifest.is_none().then(|| RefinedZoneGrid {
+                probes: Vec::new(),
+                ..grid
+            }),
         },
     ))
 }

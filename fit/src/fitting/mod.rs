@@ -11,6 +11,7 @@ pub mod ghost_fit;
 pub mod lens_fit;
 pub mod output_systems;
 pub mod zone_fit;
+pub mod zone_refinement;
 
 pub use fit_phases::FitPhases;
 pub use ghost_fit::{fit_ghost, GhostFitReport};

@@ -4,7 +4,7 @@
 
 use anyhow::Result;
 use flarefit_runtime::FlareTable;
-use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
+use flarefit_schemas::fit_config::{FitConfig, ZoneConfig, ZoneRefinementConfig};
 
 use super::frame_timing::timed;
 use crate::fitting::{fit_lens, FitProgress};
@@ -20,6 +20,11 @@ pub fn timing_config() -> FitConfig {
         min_deg: 0.0,
         max_deg: 40.0,
         count: 5,
+        // Tables fitted only to time the evaluator need no added zones.
+        refine: ZoneRefinementConfig {
+            max_added_zones: 0,
+            ..ZoneRefinementConfig::default()
+        },
     };
     config.grid = 24;
     config.probe_grid = 24;

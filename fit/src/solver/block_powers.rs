@@ -2,6 +2,7 @@
 //! once and shared by the systems of every output fitted on the block, and those systems
 //! given as block rows instead of copies of their inputs.
 
+#[cfg(test)]
 use super::fit_system::FitSystem;
 use super::monomial::{Monomial, INPUT_COUNT};
 use super::power_table::PowerTable;
@@ -83,7 +84,7 @@ impl BlockPowers {
 }
 
 /// One system θ over a block: the block rows of its samples, their targets y (output
-/// units) and weights w ≥ 0, as [`FitSystem`] with `inputs[i]` the block's inputs at
+/// units) and weights w ≥ 0, as [`FitSystem`](super::fit_system::FitSystem) with `inputs[i]` the block's inputs at
 /// `rows[i]`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BlockSystem {
@@ -100,6 +101,7 @@ impl BlockSystem {
     ///
     /// # Panics
     /// If a row is not an index into `inputs`.
+    #[cfg(test)]
     pub(crate) fn to_fit_system(&self, inputs: &[[f64; INPUT_COUNT]]) -> FitSystem {
         FitSystem {
             inputs: self.rows.iter().map(|&r| inputs[r as usize]).collect(),
@@ -108,7 +110,7 @@ impl BlockSystem {
         }
     }
 
-    /// The checks of [`FitSystem::validate`] on the system with the block's inputs, with
+    /// The checks of [`FitSystem::validate`](super::fit_system::FitSystem::validate) on the system with the block's inputs, with
     /// the same errors (samples numbered in the system), plus rows inside the block.
     pub fn validate(&self, block: &BlockPowers) -> Result<(), FitSystemError> {
         super::fit_system::check_lengths(self.rows.len(), &self.targets, &self.weights)?;

@@ -42,7 +42,7 @@ pub fn sample_seed(seed: u64, keys: &[u64]) -> u64 {
 
 /// Held-out incidence angles, degrees, sorted: the midpoint between every pair of
 /// neighbouring zone centres, plus `random_count` angles drawn uniformly over the zone
-/// range with `seed` (a drawn angle within 1 % of a zone spacing of a zone centre is
+/// range with `seed` (a drawn angle within 1 % of its interval's width of a zone centre is
 /// moved to the middle of its interval, so that no held-out angle is a training angle).
 /// A single-zone table gets its centre only (there is nothing between centres).
 pub fn held_out_angles_deg(zone_angles_deg: &[f32], random_count: usize, seed: u64) -> Vec<f64> {
@@ -52,11 +52,15 @@ pub fn held_out_angles_deg(zone_angles_deg: &[f32], random_count: usize, seed: u
     }
     let mut angles: Vec<f64> = zones.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
     let [first, last] = [zones[0], zones[zones.len() - 1]];
-    let spacing = (last - first) / (zones.len() - 1) as f64;
     let mut generator = SplitMix64::new(seed ^ 0xA11C_E5ED);
     for _ in 0..random_count {
         let angle = first + (last - first) * generator.next_unit();
-        let interval = (((angle - first) / spacing).floor() as usize).min(zones.len() - 2);
+        // The interval holding the angle (zone gaps may differ: refined zones).
+        let interval = zones
+            .partition_point(|&zone| zone <= angle)
+            .saturating_sub(1)
+            .min(zones.len() - 2);
+        let spacing = zones[interval + 1] - zones[interval];
         let offset = (angle - zones[interval]).min(zones[interval + 1] - angle);
         angles.push(if offset < 0.01 * spacing {
             0.5 * (zones[interval] + zones[interval + 1])
@@ -136,6 +140,26 @@ mod tests {
         assert!(angles.contains(&5.0) && angles.contains(&35.0));
         assert_eq!(angles, held_out_angles_deg(&zones, 20, 7));
         assert_ne!(angles, held_out_angles_deg(&zones, 20, 8));
+    }
+
+    /// Refined zones (gaps 10°, 5°, 2.5°): the midpoint of every gap, and drawn angles kept
+    /// 1 % of their own interval's width from a centre.
+    #[test]
+    fn held_out_angles_follow_uneven_zone_gaps() {
+        let zones = [0.0f32, 10.0, 15.0, 17.5, 20.0];
+        let angles = held_out_angles_deg(&zones, 400, 3);
+        for midpoint in [5.0, 12.5, 16.25, 18.75] {
+            assert!(angles.contains(&midpoint), "{midpoint} missing");
+        }
+        for angle in &angles {
+            let upper = zones.iter().position(|&z| z as f64 > *angle).unwrap();
+            let width = (zones[upper] - zones[upper - 1]) as f64;
+            let nearest = (angle - zones[upper - 1] as f64).min(zones[upper] as f64 - angle);
+            assert!(
+                nearest >= 0.01 * width - 1e-12,
+                "{angle} within {width}° interval"
+            );
+        }
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use anyhow::{Context, Result};
 use flarefit_lenses::ghost_intensity::estimate_ghost_intensity;
 use flarefit_lenses::{enumerate_ghosts, GhostRule, OpticalSystem};
-use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
+use flarefit_schemas::fit_config::{FitConfig, ZoneConfig, ZoneRefinementConfig};
 use flarefit_schemas::lens::parse_lens_file;
 
 use crate::lens_argument::ResolvedLens;
@@ -17,6 +17,11 @@ pub fn stress_fit_config(max_deg: f64, zones: usize) -> FitConfig {
         min_deg: 0.0,
         max_deg,
         count: zones,
+        // The stress cases hold the fit to its bounds at these few zones: none added.
+        refine: ZoneRefinementConfig {
+            max_added_zones: 0,
+            ..ZoneRefinementConfig::default()
+        },
     };
     config.grid = 20;
     config.probe_grid = 16;

@@ -17,8 +17,9 @@ use crate::codec::{self, BoundedReadError, FrameKind, FramedReadError, FRAME_OVE
 pub const TABLE_FRAME: FrameKind = FrameKind {
     magic: *b"FLRFTBL\0",
     // 3: eight outputs per ghost (squared rim ratios rho_sq_1, rho_sq_2, rho_sq_rest replace
-    // rho) and the rims they stand for.
-    version: 3,
+    // rho) and the rims they stand for. 4: zone gaps may be the spacing halved (refined
+    // zones).
+    version: 4,
 };
 
 /// Largest payload a table file may declare (1 GiB; a 312-ghost table at the reference

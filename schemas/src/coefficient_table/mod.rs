@@ -64,7 +64,7 @@ pub use sampling_domain::SamplingDomain;
 pub use table_error::TableError;
 pub use table_header::{
     uniform_zone_angles_deg, TableHeader, MAX_WAVELENGTHS, MAX_ZONES, MAX_ZONE_ANGLE_DEG,
-    ZONE_ANGLE_TOLERANCE,
+    MAX_ZONE_GAP_HALVINGS, ZONE_ANGLE_TOLERANCE,
 };
 pub use table_summary::sidecar_path;
 pub use table_with_sidecar::SidecarState;

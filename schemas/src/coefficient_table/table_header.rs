@@ -23,6 +23,9 @@ pub const MAX_ZONE_ANGLE_DEG: f32 = 90.0;
 /// cover f32 rounding of angles computed in f64.
 pub const ZONE_ANGLE_TOLERANCE: f32 = 1e-3;
 
+/// Most halvings of `zone_spacing_deg` a gap between neighbouring zone centres may be.
+pub const MAX_ZONE_GAP_HALVINGS: u32 = 4;
+
 /// Everything the ghosts of one table share.
 ///
 /// Polynomial inputs, in exponent order: `x_p, y_p, r_p, 1 − r_p` (see
@@ -45,12 +48,15 @@ pub struct TableHeader {
     pub fit_config_toml: String,
     /// Wavelengths, nm, in the order of the coefficient arrays; distinct.
     pub wavelengths_nm: Vec<f32>,
-    /// Zone centre angles of incidence, degrees, strictly increasing and evenly spaced by
-    /// `zone_spacing_deg`, in [0, 90).
+    /// Zone centre angles of incidence, degrees, strictly increasing, in [0, 90). Each gap
+    /// between neighbours is `zone_spacing_deg` / 2ᵏ for some k in
+    /// 0..=[`MAX_ZONE_GAP_HALVINGS`]: evenly spaced centres, with centres added between
+    /// them where a ghost needs them (the fit config's `zones.refine`).
     pub zone_angles_deg: Vec<f32>,
     /// First and last zone centre angle, degrees.
     pub zone_range_deg: [f32; 2],
-    /// Distance between neighbouring zone centres, degrees (0 for a single zone).
+    /// Distance between neighbouring evenly spaced zone centres, degrees (0 for a single
+    /// zone); refined gaps are this halved.
     pub zone_spacing_deg: f32,
     /// Sensor width (x), mm.
     pub sensor_width_mm: f32,
@@ -86,6 +92,24 @@ impl TableHeader {
     /// Number of angle zones.
     pub fn zone_count(&self) -> usize {
         self.zone_angles_deg.len()
+    }
+
+    /// The zone centres that lie between the evenly spaced ones (added by the fit's zone
+    /// refinement), degrees, increasing.
+    pub fn added_zone_angles_deg(&self) -> Vec<f32> {
+        let spacing = self.zone_spacing_deg;
+        if !(spacing > 0.0) {
+            return Vec::new();
+        }
+        let first = self.zone_range_deg[0];
+        self.zone_angles_deg
+            .iter()
+            .copied()
+            .filter(|&angle| {
+                let steps = (angle - first) / spacing;
+                (steps - steps.round()).abs() > ZONE_ANGLE_TOLERANCE
+            })
+            .collect()
     }
 
     /// Number of wavelengths.
@@ -166,11 +190,14 @@ impl TableHeader {
         for (index, pair) in angles.windows(2).enumerate() {
             let gap = pair[1] - pair[0];
             require(
-                (gap - spacing).abs() <= ZONE_ANGLE_TOLERANCE * spacing,
+                (0..=MAX_ZONE_GAP_HALVINGS).any(|halvings| {
+                    let expected = spacing / (1u32 << halvings) as f32;
+                    (gap - expected).abs() <= ZONE_ANGLE_TOLERANCE * spacing
+                }),
                 || format!("header.zone_angles_deg[{}]", index + 1),
                 || {
                     format!(
-                        "gap {gap} to the previous zone differs from zone_spacing_deg {spacing}"
+                        "gap {gap} to the previous zone is not zone_spacing_deg {spacing} halved 0 to {MAX_ZONE_GAP_HALVINGS} times"
                     )
                 },
             )?;

@@ -40,6 +40,7 @@ impl CoefficientTable {
                 "count": header.zone_count(),
                 "range_deg": header.zone_range_deg.map(short_f32),
                 "spacing_deg": short_f32(header.zone_spacing_deg),
+                "added_deg": header.added_zone_angles_deg().into_iter().map(short_f32).collect::<Vec<_>>(),
             },
             "wavelengths_nm": header.wavelengths_nm.iter().copied().map(short_f32).collect::<Vec<_>>(),
             "outputs": OUTPUT_NAMES,

@@ -14,6 +14,32 @@ fn bytes_round_trip_to_an_equal_table() {
     );
 }
 
+/// Zone centres added between the even ones (gaps of the spacing halved once and twice)
+/// round-trip; a gap that is no halving of the spacing is refused, naming the zone.
+#[test]
+fn refined_zone_gaps_round_trip_and_other_gaps_are_refused() {
+    let mut refined = header(5, &[550.0]);
+    refined.zone_angles_deg = vec![0.0, 15.0, 22.5, 26.25, 30.0];
+    refined.zone_range_deg = [0.0, 30.0];
+    let ghosts = vec![ghost(&refined, [4, 1], [2, 2, 3, 3, 1, 2, 1, 1, 1])];
+    let table = CoefficientTable {
+        header: refined,
+        ghosts,
+    };
+    let bytes = table.to_bytes().unwrap();
+    assert_eq!(
+        CoefficientTable::from_bytes(&bytes, "memory").unwrap(),
+        table
+    );
+    assert_eq!(table.header.added_zone_angles_deg(), vec![22.5, 26.25]);
+    assert!(small_table().header.added_zone_angles_deg().is_empty());
+    let mut uneven = table.clone();
+    uneven.header.zone_angles_deg[3] = 25.0;
+    let problem = uneven.validate("memory").unwrap_err().to_string();
+    assert!(problem.contains("header.zone_angles_deg[3]"), "{problem}");
+    assert!(problem.contains("halved 0 to 4 times"), "{problem}");
+}
+
 #[test]
 fn file_round_trip_to_an_equal_table() {
     let directory = tempfile::tempdir().unwrap();
