@@ -18,7 +18,7 @@ use flarefit_runtime::{
 };
 use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::coefficient_table::CoefficientTable;
-use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
+use flarefit_schemas::fit_config::{FitConfig, ZoneConfig, ZoneRefinementConfig};
 use flarefit_schemas::scene::{parse_scene_file, SceneFile};
 
 const LENS: &str = "heliar-tronnier";
@@ -32,6 +32,11 @@ fn table() -> &'static CoefficientTable {
             min_deg: 0.0,
             max_deg: 12.0,
             count: 7,
+            // The zone refinement is tested on its own; this fit keeps its even zones.
+            refine: ZoneRefinementConfig {
+                max_added_zones: 0,
+                ..ZoneRefinementConfig::default()
+            },
         };
         config.wavelengths_nm = vec![500.0, 620.0];
         config.grid = 24;

@@ -314,3 +314,48 @@ fn validity_causes_add_up_and_follow_the_outputs_that_decide() {
         "{errors:?}"
     );
 }
+
+/// Zone refinement where a ghost bends in θ: heliar-tronnier's (4,0) leaves the sensor near
+/// 39°, where linear interpolation between 0.5° zones misses by tens of pixels however
+/// exact the zones are. Fitted over 38–40° with and without added zones and measured
+/// against the exact tracer at the same held-out angles (odd multiples of 1/16°, a centre
+/// of neither table): the added zones at least halve the sensor RMSE, and none lies where
+/// the ghost has left the sensor.
+#[test]
+fn zone_refinement_lowers_the_held_out_error_where_a_ghost_bends() {
+    let lens = resolve_lens_argument("heliar-tronnier").unwrap();
+    let ghosts = [[4u16, 0u16]];
+    let mut even = stress_fit_config(40.0, 5);
+    even.zones.min_deg = 38.0;
+    even.wavelengths_nm = vec![550.0];
+    let mut refined = even.clone();
+    refined.zones.refine.max_added_zones = 4;
+    refined.zones.refine.max_depth = 2;
+    let even_table = fit_ghost_subset(&lens, &ghosts, &even).unwrap();
+    let refined_table = fit_ghost_subset(&lens, &ghosts, &refined).unwrap();
+    assert_eq!(even_table.header.zone_count(), 5);
+    let added = refined_table.header.added_zone_angles_deg();
+    assert!(!added.is_empty() && added.len() <= 4, "{added:?}");
+    // Past 39.5° the ghost has left the sensor: nothing there to refine.
+    assert!(added.iter().all(|&a| a < 39.5), "zones added at {added:?}");
+    let options = HeldOutOptions {
+        angles_deg: (0..16).map(|k| 38.0625 + 0.125 * k as f64).collect(),
+        pupil_samples_per_axis: 12,
+        seed: 3,
+        resolution: [1920, 1080],
+    };
+    let rmse_px = |table: &CoefficientTable| {
+        let errors = measure_held_out_error(&lens.system, table, &options).unwrap();
+        assert!(
+            errors[0].sensor_px.samples > 100,
+            "{:?}",
+            errors[0].sensor_px
+        );
+        errors[0].sensor_px.rmse
+    };
+    let (before, after) = (rmse_px(&even_table), rmse_px(&refined_table));
+    println!(
+        "(4,0) over 38–40°: {before:.2} px with even zones, {after:.2} px refined at {added:?}"
+    );
+    assert!(after < 0.5 * before, "{before} px → {after} px");
+}

@@ -137,6 +137,31 @@ mod tests {
             .sum()
     }
 
+    /// Zones added between the even ones (the fit's zone refinement): an added centre is
+    /// reproduced exactly, and between uneven neighbours the linear weights follow the
+    /// angle, so a linear function of θ is interpolated exactly.
+    #[test]
+    fn uneven_zone_gaps_interpolate_by_angle() {
+        let angles = [0.0f32, 10.0, 15.0, 17.5, 20.0, 30.0];
+        let values: Vec<f64> = angles.iter().map(|&a| 3.0 * a as f64 - 2.0).collect();
+        for (zone, &angle) in angles.iter().enumerate() {
+            let w = zone_weights(&angles, angle as f64, InterpolationMode::Linear);
+            assert_eq!(blend(&w, &values), values[zone], "{angle}");
+        }
+        for angle in [12.5, 16.0, 17.5, 18.75, 25.0] {
+            let w = zone_weights(&angles, angle, InterpolationMode::Linear);
+            assert!(
+                (blend(&w, &values) - (3.0 * angle - 2.0)).abs() < 1e-12,
+                "{angle}"
+            );
+            let [a, b] = w.domain_zones.map(|z| angles[z as usize] as f64);
+            assert!(
+                a <= angle && angle <= b && b - a <= 10.0,
+                "{angle} in [{a}, {b}]"
+            );
+        }
+    }
+
     #[test]
     fn zone_centres_select_exactly_one_zone() {
         for mode in [InterpolationMode::Linear, InterpolationMode::CatmullRom] {

@@ -8,7 +8,7 @@ use flarefit::solver::{evaluate_polynomial, Monomial};
 use flarefit_lenses::collimated_beam::beam_ray;
 use flarefit_lenses::{Ghost, PreparedPath, RayPath, RayStatus};
 use flarefit_schemas::coefficient_table::CoefficientTable;
-use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
+use flarefit_schemas::fit_config::{FitConfig, ZoneConfig, ZoneRefinementConfig};
 
 fn small_config() -> FitConfig {
     let mut config = FitConfig::quick_preset();
@@ -16,6 +16,13 @@ fn small_config() -> FitConfig {
         min_deg: 0.0,
         max_deg: 12.0,
         count: 4,
+        // A few zones added between the 4° ones: every test of the pipeline below (thread
+        // counts, datasets, held-out rays) runs through the zone refinement too.
+        refine: ZoneRefinementConfig {
+            max_added_zones: 3,
+            max_depth: 2,
+            ..ZoneRefinementConfig::default()
+        },
     };
     config.wavelengths_nm = vec![480.0, 620.0];
     config.grid = 32;

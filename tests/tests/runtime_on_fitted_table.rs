@@ -23,7 +23,7 @@ use flarefit_runtime::{
     RaySample, RenderSettings,
 };
 use flarefit_schemas::coefficient_table::{FIRST_RIM_RATIO_OUTPUT, OUTPUT_COUNT};
-use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
+use flarefit_schemas::fit_config::{FitConfig, ZoneConfig, ZoneRefinementConfig};
 
 fn fitted_table() -> &'static FlareTable {
     static TABLE: OnceLock<FlareTable> = OnceLock::new();
@@ -33,6 +33,11 @@ fn fitted_table() -> &'static FlareTable {
             min_deg: 0.0,
             max_deg: 12.0,
             count: 3,
+            // The zone refinement is tested on its own; this fit keeps its even zones.
+            refine: ZoneRefinementConfig {
+                max_added_zones: 0,
+                ..ZoneRefinementConfig::default()
+            },
         };
         config.wavelengths_nm = vec![480.0, 620.0];
         config.grid = 24;

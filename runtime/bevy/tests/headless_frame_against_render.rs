@@ -34,7 +34,7 @@ use flarefit_runtime::{
     FlareTable, HdrImage, InterpolationMode, Light, RasterMethod, RenderSettings,
 };
 use flarefit_schemas::coefficient_table::CoefficientTable;
-use flarefit_schemas::fit_config::{FitConfig, ZoneConfig};
+use flarefit_schemas::fit_config::{FitConfig, ZoneConfig, ZoneRefinementConfig};
 
 /// Largest relative L1 difference of a Bevy frame from the reference.
 const RELATIVE_L1_BOUND: f64 = 0.02;
@@ -70,6 +70,11 @@ fn small_fitted_table() -> CoefficientTable {
         min_deg: 0.0,
         max_deg: 12.0,
         count: 3,
+        // The zone refinement is tested on its own; this fit keeps its even zones.
+        refine: ZoneRefinementConfig {
+            max_added_zones: 0,
+            ..ZoneRefinementConfig::default()
+        },
     };
     config.wavelengths_nm = vec![480.0, 620.0];
     config.grid = 24;

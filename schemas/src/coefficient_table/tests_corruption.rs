@@ -186,8 +186,8 @@ fn container_problems_have_their_own_errors() {
             Expected::BadMagic,
         ),
         (
-            "version 4",
-            changed(|bytes| bytes[8] = 4),
+            "version 5",
+            changed(|bytes| bytes[8] = 5),
             Expected::UnsupportedVersion,
         ),
         (

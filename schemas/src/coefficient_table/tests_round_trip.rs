@@ -70,7 +70,7 @@ fn byte_size_is_the_length_of_the_bytes() {
 fn file_starts_with_magic_version_and_payload_length() {
     let bytes = small_table().to_bytes().unwrap();
     assert_eq!(&bytes[..8], b"FLRFTBL\0");
-    assert_eq!(bytes[8..12], 3u32.to_le_bytes());
+    assert_eq!(bytes[8..12], 4u32.to_le_bytes());
     let payload = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
     assert_eq!(payload as usize, bytes.len() - FRAME_OVERHEAD_BYTES);
     let crc = u32::from_le_bytes(bytes[bytes.len() - 4..].try_into().unwrap());
@@ -319,8 +319,9 @@ fn a_coefficient_off_its_grid_is_refused_naming_it() {
 }
 
 /// The SHA-256 of the file bytes of [`small_table`], lossless and quantized, as the table
-/// format 3 encoder wrote them (recorded again when format 3 gave every ghost eight
-/// outputs): the encoder may be reorganized, the bytes must not change.
+/// format 4 encoder wrote them (recorded again when format 3 gave every ghost eight
+/// outputs, and for format 4, whose payload was format 3's with only the version field
+/// changed): the encoder may be reorganized, the bytes must not change.
 #[test]
 fn the_encoded_bytes_of_a_known_table_never_change() {
     let lossless = small_table();
@@ -335,10 +336,10 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "136e454b56ee927e6afe70a8d36ffccfbc38f21fb4cb5a8c5e34df1d07a6c14b"
+        "47d152eaff8724159965a29dfcc837a005c7a9dca5a878e65a23d98d979ac685"
     );
     assert_eq!(
         hash(&quantized),
-        "33f442734d944059d6e67c1ba418fb887a3ee1e3c6852ce8e0ad7400ebe9792c"
+        "04878341484d03d2b715fb124ab2baec88186ea832289e34a27b1c7614ca18c4"
     );
 }
