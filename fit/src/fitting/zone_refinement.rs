@@ -15,8 +15,8 @@
 //! at the middle wavelength; over the rays valid at all three, the RMS of
 //! |s(m) − (s(a) + s(b)) / 2| on the sensor, in pixels at 1920 px across the sensor width.
 //! It is what the tracer itself says, independent of any fit. Only the brightest ghosts
-//! (those carrying `energy_share` of the light these rays bring to the sensor) may ask for
-//! a zone. Greedily, the interval with the largest error over those ghosts is halved (its
+//! (those carrying `energy_share` of the light these rays bring to the sensor, measured on
+//! every fourth interval) may ask for a zone. Greedily, the interval with the largest error over those ghosts is halved (its
 //! two halves measured again) until every interval is within `tolerance_px`, the budget
 //! `max_added_zones` is spent, or the worst intervals are `max_depth` halvings deep.
 //!
@@ -40,6 +40,10 @@ use crate::training::{GhostTracer, TrainingTracer};
 /// targets: 1920 px across).
 pub const REFINEMENT_IMAGE_WIDTH_PX: f64 = 1920.0;
 
+/// Every how many even intervals each ghost is measured to rank the ghosts by light (the
+/// bright ones are then measured on every interval).
+const ENERGY_STRIDE: usize = 4;
+
 /// Fewest rays valid at an interval's three angles for its error to count.
 const MIN_RAYS_PER_INTERVAL: usize = 4;
 
@@ -60,7 +64,7 @@ pub struct AddedZone {
 /// The zone grid of a fit: the evenly spaced centres plus the added ones.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RefinedZoneGrid {
-    /// Every zone centre, degrees, increasing.
+    /// Every zone centre, degrees, increasing, each exactly an f32 (what the table stores).
     pub angles_deg: Vec<f64>,
     /// Per ghost (in the order given), the full-aperture probe of each zone of
     /// `angles_deg` where the refinement made one (the same probe the fit makes), else
@@ -90,10 +94,16 @@ pub enum RefinementStop {
     Budget,
 }
 
+/// `angles_deg` rounded to what the table stores (f32), so that the fit traces each zone at
+/// the angle the runtime puts it.
+fn stored_angles(angles_deg: Vec<f64>) -> Vec<f64> {
+    angles_deg.into_iter().map(|a| a as f32 as f64).collect()
+}
+
 impl RefinedZoneGrid {
-    /// The evenly spaced centres of `config`, with no probes.
+    /// The evenly spaced centres of `config` (as the table stores them), with no probes.
     pub fn even(config: &FitConfig, ghost_count: usize) -> RefinedZoneGrid {
-        let angles_deg = config.zones.centres_deg();
+        let angles_deg = stored_angles(config.zones.centres_deg());
         RefinedZoneGrid {
             probes: vec![vec![None; angles_deg.len()]; ghost_count],
             angles_deg,
@@ -292,7 +302,7 @@ pub fn refine_zone_grid(
 ) -> RefinedZoneGrid {
     let start = Instant::now();
     let settings = &config.zones.refine;
-    let even = config.zones.centres_deg();
+    let even = stored_angles(config.zones.centres_deg());
     if settings.max_added_zones == 0 || even.len() < 2 || ghosts.is_empty() {
         return RefinedZoneGrid::even(config, ghosts.len());
     }
@@ -309,32 +319,52 @@ pub fn refine_zone_grid(
         rays_per_side: settings.rays_per_side,
         px_per_mm: REFINEMENT_IMAGE_WIDTH_PX / system.sensor_size_mm[0],
     };
-    // Every ghost over every even interval: the energies pick the bright ghosts, and the
-    // bright ones' errors start the search.
-    let pairs: Vec<(usize, usize)> = (0..ghosts.len())
-        .flat_map(|ghost| (0..even.len() - 1).map(move |interval| (ghost, interval)))
-        .collect();
-    let even_measures: Vec<Option<IntervalMeasure>> = pairs
-        .par_iter()
-        .map(|&(ghost, interval)| {
-            let probes = &even_probes[ghost];
-            measurer.measure(
-                ghost,
-                even[interval],
-                even[interval + 1],
-                &probes[interval],
-                &probes[interval + 1],
-            )
+    let intervals_per_ghost = even.len() - 1;
+    let measure_even = |pairs: &[(usize, usize)]| -> Vec<Option<IntervalMeasure>> {
+        pairs
+            .par_iter()
+            .map(|&(ghost, interval)| {
+                let probes = &even_probes[ghost];
+                measurer.measure(
+                    ghost,
+                    even[interval],
+                    even[interval + 1],
+                    &probes[interval],
+                    &probes[interval + 1],
+                )
+            })
+            .collect()
+    };
+    // Every ghost over every ENERGY_STRIDE-th even interval: the light these rays bring to
+    // the sensor ranks the ghosts, and only the bright ones are measured everywhere.
+    let sampled: Vec<(usize, usize)> = (0..ghosts.len())
+        .flat_map(|ghost| {
+            (0..intervals_per_ghost)
+                .step_by(ENERGY_STRIDE)
+                .map(move |interval| (ghost, interval))
         })
         .collect();
     let mut energies = vec![0.0; ghosts.len()];
-    for (&(ghost, _), measure) in pairs.iter().zip(&even_measures) {
+    let mut even_measures: Vec<Option<IntervalMeasure>> =
+        vec![None; ghosts.len() * intervals_per_ghost];
+    for (&(ghost, interval), measure) in sampled.iter().zip(measure_even(&sampled)) {
         if let Some(measure) = measure {
             energies[ghost] += measure.energy;
         }
+        even_measures[ghost * intervals_per_ghost + interval] = measure;
     }
     let bright = brightest_ghosts(&energies, settings.energy_share);
-    let intervals_per_ghost = even.len() - 1;
+    let remaining: Vec<(usize, usize)> = bright
+        .iter()
+        .flat_map(|&ghost| {
+            (0..intervals_per_ghost)
+                .filter(|interval| interval % ENERGY_STRIDE != 0)
+                .map(move |interval| (ghost, interval))
+        })
+        .collect();
+    for (&(ghost, interval), measure) in remaining.iter().zip(measure_even(&remaining)) {
+        even_measures[ghost * intervals_per_ghost + interval] = measure;
+    }
     let mut intervals: Vec<Interval> = (0..intervals_per_ghost)
         .map(|interval| Interval {
             lower_deg: even[interval],
@@ -385,7 +415,7 @@ pub fn refine_zone_grid(
             break RefinementStop::Budget;
         }
         let interval = intervals[index];
-        let middle = 0.5 * (interval.lower_deg + interval.upper_deg);
+        let middle = 0.5 * (interval.lower_deg + interval.upper_deg) as f32 as f64;
         let middle_probes: Vec<ProbedDomain> = bright
             .par_iter()
             .map(|&ghost| {
@@ -564,7 +594,7 @@ mod tests {
         for zone in &grid.added {
             assert_eq!(
                 zone.angle_deg,
-                0.5 * (zone.interval_deg[0] + zone.interval_deg[1])
+                (0.5 * (zone.interval_deg[0] + zone.interval_deg[1])) as f32 as f64
             );
         }
         // Halving the interval the first zone split lowers its largest error.
