@@ -1,5 +1,7 @@
-//! The on-disk form of a [`GhostTable`]: the same fields, with the coefficients replaced by
-//! their count and the predictive byte stream of `coefficient_stream` (format version 2).
+//! The on-disk form of a [`GhostTable`] (table format 4): the same fields, with the
+//! coefficients replaced by their count and the predictive Rice-coded stream of
+//! `coefficient_stream`, and the per-zone statistics (`rmse`, `zone_condition`,
+//! `valid_fraction`) as 16-bit floats (`zone_statistics_precision`).
 //! A [`GhostTable`] is serialized by converting it into this struct and deserialized by
 //! converting back (what serde's `into` and `try_from` attributes would do), so the
 //! bincode payload holds this struct; encoding depends on the table, never the reverse.
@@ -13,6 +15,9 @@ use super::ghost_table::GhostTable;
 use super::outputs::OUTPUT_COUNT;
 use super::sampling_domain::SamplingDomain;
 use super::zone_flag::ZoneFlag;
+use super::zone_statistics_precision::{
+    statistic_bits, statistic_of_bits, valid_fraction_bits, valid_fraction_of_bits,
+};
 
 /// A ghost as stored; see [`GhostTable`] for every field but the coefficient ones.
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -27,12 +32,23 @@ pub struct EncodedGhostTable {
     coefficient_count: u64,
     /// The coefficients, series by series, as predicted residuals.
     coefficient_stream: Vec<u8>,
-    rmse: Vec<f32>,
+    /// bfloat16 bits of each RMSE.
+    rmse: Vec<u16>,
     zone_flags: Vec<ZoneFlag>,
-    zone_condition: Vec<f32>,
+    /// bfloat16 bits of each zone's condition number.
+    zone_condition: Vec<u16>,
     peak_tau: f32,
     energy_rank: f32,
-    valid_fraction: Vec<f32>,
+    /// IEEE half bits of each zone's valid fraction.
+    valid_fraction: Vec<u16>,
+}
+
+fn to_bits(values: &[f32], bits_of: fn(f32) -> u16) -> Vec<u16> {
+    values.iter().map(|&value| bits_of(value)).collect()
+}
+
+fn from_bits(bits: &[u16], value_of: fn(u16) -> f32) -> Vec<f32> {
+    bits.iter().map(|&bits| value_of(bits)).collect()
 }
 
 /// The step of every term position of one `[output][term]` system; `None` when the term
@@ -96,12 +112,12 @@ impl From<GhostTable> for EncodedGhostTable {
             coefficient_steps: ghost.coefficient_steps,
             coefficient_count: ghost.coefficients.len() as u64,
             coefficient_stream,
-            rmse: ghost.rmse,
+            rmse: to_bits(&ghost.rmse, statistic_bits),
             zone_flags: ghost.zone_flags,
-            zone_condition: ghost.zone_condition,
+            zone_condition: to_bits(&ghost.zone_condition, statistic_bits),
             peak_tau: ghost.peak_tau,
             energy_rank: ghost.energy_rank,
-            valid_fraction: ghost.valid_fraction,
+            valid_fraction: to_bits(&ghost.valid_fraction, valid_fraction_bits),
         }
     }
 }
@@ -145,12 +161,12 @@ impl TryFrom<EncodedGhostTable> for GhostTable {
             output_terms: encoded.output_terms,
             coefficients,
             coefficient_steps: encoded.coefficient_steps,
-            rmse: encoded.rmse,
+            rmse: from_bits(&encoded.rmse, statistic_of_bits),
             zone_flags: encoded.zone_flags,
-            zone_condition: encoded.zone_condition,
+            zone_condition: from_bits(&encoded.zone_condition, statistic_of_bits),
             peak_tau: encoded.peak_tau,
             energy_rank: encoded.energy_rank,
-            valid_fraction: encoded.valid_fraction,
+            valid_fraction: from_bits(&encoded.valid_fraction, valid_fraction_of_bits),
         })
     }
 }

@@ -62,11 +62,13 @@ pub struct GhostTable {
     /// Weighted RMSE of the fit, `[zone][output]`, in output units: stop semi-apertures for
     /// `x_a, y_a`, mm for `x_s, y_s`, absolute for `tau` and `rho`; the largest over
     /// wavelengths.
+    /// Stored as bfloat16 (8 significant bits, within 0.4 %); `from_parts` rounds it so.
     pub rmse: Vec<f32>,
     /// Fit outcome per zone.
     pub zone_flags: Vec<ZoneFlag>,
     /// Largest condition number among each zone's least-squares systems (≥ 0; 0 where no
     /// system was solved).
+    /// Stored as bfloat16 (8 significant bits, within 0.4 %); `from_parts` rounds it so.
     pub zone_condition: Vec<f32>,
     /// Largest `tau` seen in the training data, unitless in [0, 1].
     pub peak_tau: f32,
@@ -74,6 +76,8 @@ pub struct GhostTable {
     /// range; higher is brighter (≥ 0, comparable between ghosts of one table).
     pub energy_rank: f32,
     /// Share of valid rays in each zone's training grid, in [0, 1].
+    /// Stored as an IEEE half (within 2⁻¹², a positive share stays positive);
+    /// `from_parts` rounds it so.
     pub valid_fraction: Vec<f32>,
 }
 

@@ -42,8 +42,10 @@ pub struct GhostTableParts {
 
 impl GhostTable {
     /// Flattens `parts` after checking that every nested length agrees with `header` and
-    /// `parts.output_terms`, rounds the coefficients onto `parts.coefficient_steps`, then
-    /// validates the result like a loaded ghost.
+    /// `parts.output_terms`, rounds the coefficients onto `parts.coefficient_steps` and the
+    /// per-zone statistics to their stored precision
+    /// ([`GhostTable::round_zone_statistics`]), then validates the result like a loaded
+    /// ghost.
     pub fn from_parts(
         parts: GhostTableParts,
         header: &TableHeader,
@@ -67,6 +69,7 @@ impl GhostTable {
             valid_fraction: parts.valid_fraction,
         };
         ghost.requantize(&parts.coefficient_steps)?;
+        ghost.round_zone_statistics();
         ghost.validate(header)?;
         Ok(ghost)
     }

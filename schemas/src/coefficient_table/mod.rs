@@ -20,6 +20,7 @@
 //! instead of 4. Per zone a ghost stores a domain, 6 RMSE values, a flag, a condition number and a valid
 //! fraction (52 to 56 bytes).
 
+mod bit_stream;
 mod coefficient_quantization;
 mod coefficient_stream;
 mod coefficient_table_file;
@@ -27,7 +28,9 @@ mod encoded_ghost_table;
 mod ghost_table;
 mod ghost_table_parts;
 mod ghost_table_quantization;
+mod half_float;
 mod outputs;
+mod rice_block;
 mod sampling_domain;
 mod table_error;
 mod table_header;
@@ -35,6 +38,7 @@ mod table_summary;
 mod table_with_sidecar;
 mod validation_problem;
 mod zone_flag;
+mod zone_statistics_precision;
 
 #[cfg(test)]
 pub(crate) mod test_tables;

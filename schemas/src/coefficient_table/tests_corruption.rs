@@ -186,8 +186,13 @@ fn container_problems_have_their_own_errors() {
             Expected::BadMagic,
         ),
         (
-            "version 4",
-            changed(|bytes| bytes[8] = 4),
+            "version 5",
+            changed(|bytes| bytes[8] = 5),
+            Expected::UnsupportedVersion,
+        ),
+        (
+            "version 3 (LEB128 coefficient stream, f32 zone statistics)",
+            changed(|bytes| bytes[8] = 3),
             Expected::UnsupportedVersion,
         ),
         (
@@ -663,7 +668,7 @@ fn error_message_reads_as_a_sentence() {
     .unwrap_err();
     assert_eq!(
         error.to_string(),
-        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1758 bytes: \
+        "table `x.fft`: payload does not decode as a coefficient table: cannot decode 1626 bytes: \
          ghost (4,1).coefficient_count 95 is not a multiple of zones 3 × terms 16"
     );
     let mut short = small_table();

@@ -70,7 +70,7 @@ fn byte_size_is_the_length_of_the_bytes() {
 fn file_starts_with_magic_version_and_payload_length() {
     let bytes = small_table().to_bytes().unwrap();
     assert_eq!(&bytes[..8], b"FLRFTBL\0");
-    assert_eq!(bytes[8..12], 3u32.to_le_bytes());
+    assert_eq!(bytes[8..12], 4u32.to_le_bytes());
     let payload = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
     assert_eq!(payload as usize, bytes.len() - FRAME_OVERHEAD_BYTES);
     let crc = u32::from_le_bytes(bytes[bytes.len() - 4..].try_into().unwrap());
@@ -109,7 +109,15 @@ fn rmse_and_monomials_accessors_follow_the_layout() {
     let ghost = GhostTable::from_parts(parts, &header).unwrap();
     for (zone, per_output) in expected_rmse.iter().enumerate() {
         for (output, value) in per_output.iter().enumerate() {
-            assert_eq!(ghost.rmse_of(zone, output), Some(*value));
+            // Rounded to bfloat16, the precision the table stores it with.
+            let stored = zone_statistics_precision::statistic_of_bits(
+                zone_statistics_precision::statistic_bits(*value),
+            );
+            assert_eq!(ghost.rmse_of(zone, output), Some(stored));
+            assert!(
+                (stored - value).abs() <= value * 2f32.powi(-8),
+                "{value} {stored}"
+            );
         }
     }
     assert_eq!(ghost.rmse_of(3, 0), None);
@@ -225,7 +233,9 @@ fn sidecar_summary_describes_the_table() {
         summary["rmse_max_over_ghosts"]["rho_sq_1"]["max"]
             .as_f64()
             .unwrap() as f32,
-        8e-4
+        zone_statistics_precision::statistic_of_bits(zone_statistics_precision::statistic_bits(
+            8e-4
+        ))
     );
 }
 
@@ -319,8 +329,9 @@ fn a_coefficient_off_its_grid_is_refused_naming_it() {
 }
 
 /// The SHA-256 of the file bytes of [`small_table`], lossless and quantized, as the table
-/// format 3 encoder wrote them (recorded again when format 3 gave every ghost eight
-/// outputs): the encoder may be reorganized, the bytes must not change.
+/// format 4 encoder wrote them (recorded again when format 4 Rice-coded the coefficient
+/// stream and stored the per-zone statistics in 16 bits): the encoder may be reorganized,
+/// the bytes must not change.
 #[test]
 fn the_encoded_bytes_of_a_known_table_never_change() {
     let lossless = small_table();
@@ -335,10 +346,10 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "136e454b56ee927e6afe70a8d36ffccfbc38f21fb4cb5a8c5e34df1d07a6c14b"
+        "fc2dbcc0b54f191b4609007e85e01badf19faf3a8770aede78ddaa968baddcb1"
     );
     assert_eq!(
         hash(&quantized),
-        "33f442734d944059d6e67c1ba418fb887a3ee1e3c6852ce8e0ad7400ebe9792c"
+        "5e08eeedbee0c137d1aed46398b14dc0dac33e0b521266558ef77cb6506b4eb5"
     );
 }

@@ -29,7 +29,7 @@ fn a_new_monomial_costs_its_four_exponents_once() {
 }
 
 #[test]
-fn one_more_zone_costs_its_coefficients_and_fifty_two_bytes() {
+fn one_more_zone_costs_its_coefficients_and_forty_two_bytes() {
     let wavelengths = [450.0, 550.0, 650.0];
     let terms = [5; OUTPUT_COUNT];
     // Zone flags cycle with the zone index; zone 5 of 6 (index 5 % 5 = 0) is `Ok`, a 4-byte tag.
@@ -37,7 +37,8 @@ fn one_more_zone_costs_its_coefficients_and_fifty_two_bytes() {
     let six_zones = header(6, &wavelengths);
     let difference = ghost(&six_zones, [9, 3], terms).byte_size().unwrap()
         - ghost(&five_zones, [9, 3], terms).byte_size().unwrap();
-    let per_zone_fields = 16 + OUTPUT_COUNT * 4 + 4 + 4 + 4;
+    // Domain 4 × f32, 16-bit RMSE per output, flag, 16-bit condition and valid fraction.
+    let per_zone_fields = 16 + OUTPUT_COUNT * 2 + 4 + 2 + 2;
     assert_eq!(difference, 3 * 5 * OUTPUT_COUNT * 4 + per_zone_fields);
 }
 
@@ -60,9 +61,10 @@ fn reference_defaults_bytes_per_ghost() {
             coefficient_bytes(terms),
             table.byte_size().unwrap()
         );
-        // Everything but the coefficients: per zone its domain (16 bytes), one RMSE per output,
-        // condition, valid fraction and flag (at most 16 bytes), plus a fixed part.
-        let per_zone = 16 + 4 * OUTPUT_COUNT + 16;
+        // Everything but the coefficients: per zone its domain (16 bytes), one 16-bit RMSE
+        // per output, 16-bit condition and valid fraction and a flag (at most 12 bytes), plus
+        // a fixed part.
+        let per_zone = 16 + 2 * OUTPUT_COUNT + 16;
         assert!(overhead <= 241 * per_zone + 200, "{overhead}");
     }
 }
