@@ -18,7 +18,8 @@ pub const TABLE_FRAME: FrameKind = FrameKind {
     magic: *b"FLRFTBL\0",
     // 3: eight outputs per ghost (squared rim ratios rho_sq_1, rho_sq_2, rho_sq_rest replace
     // rho) and the rims they stand for. 4: zone gaps may be the spacing halved (refined
-    // zones).
+    // zones); the coefficient stream is Rice-coded in blocks of 16 zones instead of LEB128,
+    // and rmse, zone_condition (bfloat16) and valid_fraction (IEEE half) take 16 bits each.
     version: 4,
 };
 

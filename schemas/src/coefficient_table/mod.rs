@@ -2,7 +2,7 @@
 //! normalized entrance-plane position that predict the per-ray outputs, one coefficient
 //! set per angle zone and wavelength.
 //!
-//! File layout: `b"FLRFTBL\0" | format version u32 (2) | payload length u64 | payload |
+//! File layout: `b"FLRFTBL\0" | format version u32 (4) | payload length u64 | payload |
 //! CRC-32 u32` of everything before it, all little endian; the payload is the bincode
 //! encoding (see [`crate::codec`]) of [`CoefficientTable`].
 //!
@@ -15,10 +15,11 @@
 //!
 //! Size: the only array sized zones × wavelengths × terms is the coefficients. They are
 //! stored as integers times a per-output quantization step chosen from an error bound
-//! (`coefficient_quantization`), predicted linearly across zones and written as
-//! variable-length residuals (`coefficient_stream`): 1 to 3 bytes each for smooth series
-//! instead of 4. Per zone a ghost stores a domain, 6 RMSE values, a flag, a condition number and a valid
-//! fraction (52 to 56 bytes).
+//! (`coefficient_quantization`), predicted linearly across zones and Rice-coded in blocks of
+//! 16 zones (`coefficient_stream`, `rice_block`): about half a byte each on the reference
+//! tables instead of 4. Per zone a ghost stores a domain (4 × f32), a flag, and 16-bit
+//! statistics (`zone_statistics_precision`): one RMSE per output, a condition number and a
+//! valid fraction (42 bytes with an `Ok` flag).
 
 mod bit_stream;
 mod coefficient_quantization;
