@@ -76,7 +76,8 @@ pub struct GhostTable {
     /// range; higher is brighter (≥ 0, comparable between ghosts of one table).
     pub energy_rank: f32,
     /// Share of valid rays in each zone's training grid, in [0, 1].
-    /// Stored as an IEEE half (within 2⁻¹², a positive share stays positive);
+    /// Stored as an IEEE half rounded down (by less than 2⁻¹¹; a positive share stays
+    /// positive);
     /// `from_parts` rounds it so.
     pub valid_fraction: Vec<f32>,
 }

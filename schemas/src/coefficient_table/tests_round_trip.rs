@@ -346,10 +346,10 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "fc2dbcc0b54f191b4609007e85e01badf19faf3a8770aede78ddaa968baddcb1"
+        "5f40d6064ebcdcd41efdd67187ac1062a6cf046cbcc717cda2ce5d37b18b67ef"
     );
     assert_eq!(
         hash(&quantized),
-        "5e08eeedbee0c137d1aed46398b14dc0dac33e0b521266558ef77cb6506b4eb5"
+        "446019985cdd1c19c4ec2e9e6ac2244904774d6af755424e91de5a6973e020b0"
     );
 }

@@ -4,9 +4,10 @@
 //!   significant bits (rounding moves a value by at most 2⁻⁸ ≈ 0.4 % of it). IEEE half would not do: `tau`'s
 //!   RMSE is typically 1e-8 (below half's normal range, 6.1e-5, where it keeps almost no
 //!   digits) and condition numbers exceed half's largest value, 65504.
-//! - `valid_fraction` (in [0, 1]) as IEEE half: rounding moves it by at most 2⁻¹², and a
-//!   positive share never rounds to 0 (it is kept at least 2⁻²⁴), so "some rays were valid"
-//!   survives.
+//! - `valid_fraction` (in [0, 1]) as IEEE half, rounded down: it moves by less than 2⁻¹¹,
+//!   a share below a threshold (the fitter's 0.05 and 0.5) stays below it, one at or above
+//!   a threshold that a half holds exactly (0.5, 1) stays so, and a positive share never
+//!   becomes 0 (it is kept at least 2⁻²⁴), so "some rays were valid" survives.
 //!
 //! A table rounds these fields once when it is built ([`GhostTable::round_zone_statistics`]),
 //! so a table equals itself after a save and load.
@@ -24,13 +25,19 @@ pub fn statistic_of_bits(bits: u16) -> f32 {
     f32_of_bf16_bits(bits)
 }
 
-/// The stored bits of a valid fraction.
+/// The stored bits of a valid fraction: the largest half not above a positive `fraction`
+/// (at least the smallest positive half); the nearest half otherwise.
 pub fn valid_fraction_bits(fraction: f32) -> u16 {
-    let bits = f16_bits_of(fraction);
-    if fraction > 0.0 && bits == 0 {
-        return 1;
+    let nearest = f16_bits_of(fraction);
+    if fraction.is_nan() || fraction <= 0.0 {
+        return nearest;
     }
-    bits
+    let below = if f32_of_f16_bits(nearest) > fraction {
+        nearest - 1
+    } else {
+        nearest
+    };
+    below.max(1)
 }
 
 /// The valid fraction of stored bits `bits`.
@@ -79,9 +86,23 @@ mod tests {
                 "{fraction} stored as {stored}"
             );
             assert_eq!(stored > 0.0, fraction > 0.0, "{fraction}");
-            assert!((stored - fraction).abs() <= 2f32.powi(-12) || fraction < 2f32.powi(-14));
+            assert!(
+                stored <= fraction || fraction < 2f32.powi(-24),
+                "{fraction}"
+            );
+            assert!(
+                fraction - stored < 2f32.powi(-11),
+                "{fraction} stored as {stored}"
+            );
             assert_eq!(valid_fraction_of_bits(valid_fraction_bits(stored)), stored);
         }
         assert_eq!(valid_fraction_of_bits(valid_fraction_bits(1.5)), 1.5);
+        // Just below the fitter's thresholds: still below them once stored.
+        for threshold in [0.05f32, 0.5] {
+            let below = f32::from_bits(threshold.to_bits() - 1);
+            assert!(valid_fraction_of_bits(valid_fraction_bits(below)) < threshold);
+            assert!(valid_fraction_of_bits(valid_fraction_bits(threshold)) <= threshold);
+        }
+        assert_eq!(valid_fraction_of_bits(valid_fraction_bits(0.5)), 0.5);
     }
 }
