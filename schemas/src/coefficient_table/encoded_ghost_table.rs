@@ -76,7 +76,7 @@ fn layout_of(zones: usize, total_terms: usize, count: u64) -> Option<Coefficient
             total_terms,
         });
     }
-    if count % per_wavelength != 0 {
+    if !count.is_multiple_of(per_wavelength) {
         return None;
     }
     Some(CoefficientLayout {

@@ -199,3 +199,141 @@ fn a_file_of_another_version_reports_its_version_before_its_length() {
         "{error}"
     );
 }
+
+/// [`small_table`] with every output quantized, so its coefficient streams are Rice-coded
+/// (the lossless `small_table` stores raw f32 bits).
+fn quantized_table() -> CoefficientTable {
+    let mut table = small_table();
+    for ghost in &mut table.ghosts {
+        ghost
+            .requantize(&[1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 1e-3, 1e-5, 2e-5, 1e-3])
+            .unwrap();
+    }
+    table
+}
+
+/// The payload of `table` and the range of ghost 0's coefficient stream in it (the bytes
+/// after the stream's u64 length).
+fn payload_and_first_stream(table: &CoefficientTable) -> (Vec<u8>, std::ops::Range<usize>) {
+    use super::coefficient_stream::{encode_coefficient_stream, CoefficientLayout};
+    let ghost = &table.ghosts[0];
+    let layout = CoefficientLayout {
+        zones: ghost.zone_count(),
+        wavelengths: ghost.wavelength_count(),
+        total_terms: ghost.total_terms(),
+    };
+    let steps: Vec<f32> = ghost
+        .output_terms
+        .iter()
+        .zip(&ghost.coefficient_steps)
+        .flat_map(|(terms, &step)| std::iter::repeat_n(step, terms.len()))
+        .collect();
+    let mut needle = (encode_coefficient_stream(&ghost.coefficients, layout, &steps).len() as u64)
+        .to_le_bytes()
+        .to_vec();
+    needle.extend(encode_coefficient_stream(
+        &ghost.coefficients,
+        layout,
+        &steps,
+    ));
+    let payload = crate::codec::encode(table).unwrap();
+    let start = payload
+        .windows(needle.len())
+        .position(|window| window == needle)
+        .expect("the stream is in the payload")
+        + 8;
+    (payload, start..start + needle.len() - 8)
+}
+
+/// The payload with ghost 0's stream replaced by `stream` (its length prefix too).
+fn with_first_stream(table: &CoefficientTable, edit: impl FnOnce(&mut Vec<u8>)) -> Vec<u8> {
+    let (payload, range) = payload_and_first_stream(table);
+    let mut stream = payload[range.clone()].to_vec();
+    edit(&mut stream);
+    let mut edited = payload[..range.start - 8].to_vec();
+    edited.extend((stream.len() as u64).to_le_bytes());
+    edited.extend(&stream);
+    edited.extend(&payload[range.end..]);
+    crate::codec::frame(TABLE_FRAME, &edited)
+}
+
+#[test]
+fn a_damaged_coefficient_stream_is_refused_with_its_ghost_and_reason() {
+    let table = quantized_table();
+    let unchanged = with_first_stream(&table, |_| {});
+    assert_eq!(
+        CoefficientTable::from_bytes(&unchanged, "s.fft").unwrap(),
+        table
+    );
+    let cases: [(&str, fn(&mut Vec<u8>), &str); 4] = [
+        (
+            "parameter field 27",
+            |stream| stream[0] = (stream[0] & !0x1f) | 27,
+            "ghost (4,1).coefficient_stream: Rice parameter 27 is above the largest, 24",
+        ),
+        (
+            "last byte cut",
+            |stream| {
+                stream.pop();
+            },
+            "ghost (4,1).coefficient_stream: coefficient stream ends early",
+        ),
+        (
+            "a byte after the stream",
+            |stream| stream.push(0),
+            "ghost (4,1).coefficient_stream: 1 bytes left over after the coefficients",
+        ),
+        (
+            "empty stream",
+            |stream| stream.clear(),
+            "ghost (4,1).coefficient_stream: 96 coefficients cannot fit in a stream of 0 bytes",
+        ),
+    ];
+    for (label, edit, expected) in cases {
+        let error = CoefficientTable::from_bytes(&with_first_stream(&table, edit), "s.fft")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            error.starts_with("table `s.fft`: payload does not decode") && error.contains(expected),
+            "{label}: {error}"
+        );
+        assert!(!error.contains('\n'), "{label}: {error}");
+    }
+}
+
+#[test]
+fn flipped_stream_bytes_are_refused_or_load_a_table_that_re_encodes_the_same() {
+    let table = quantized_table();
+    let (payload, range) = payload_and_first_stream(&table);
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        state.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    };
+    let mut decode_errors = 0;
+    let trials = 3000;
+    for trial in 0..trials {
+        let mut mutated = payload.clone();
+        let position = range.start + (next() % range.len() as u64) as usize;
+        mutated[position] ^= (next() % 255 + 1) as u8;
+        let framed = crate::codec::frame(TABLE_FRAME, &mutated);
+        match CoefficientTable::from_bytes(&framed, "fuzz.fft") {
+            Ok(loaded) => assert_eq!(loaded.to_bytes().unwrap(), framed, "trial {trial}"),
+            Err(TableError::Decode { message, .. }) => {
+                assert!(
+                    message.contains("coefficient_stream"),
+                    "trial {trial}: {message}"
+                );
+                decode_errors += 1;
+            }
+            Err(TableError::Invalid { .. }) => {}
+            Err(other) => panic!("trial {trial}: unexpected {other}"),
+        }
+    }
+    assert!(
+        decode_errors * 3 > trials,
+        "{decode_errors} of {trials} refused while decoding"
+    );
+}
