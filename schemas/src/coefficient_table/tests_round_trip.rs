@@ -109,7 +109,15 @@ fn rmse_and_monomials_accessors_follow_the_layout() {
     let ghost = GhostTable::from_parts(parts, &header).unwrap();
     for (zone, per_output) in expected_rmse.iter().enumerate() {
         for (output, value) in per_output.iter().enumerate() {
-            assert_eq!(ghost.rmse_of(zone, output), Some(*value));
+            // Rounded to bfloat16, the precision the table stores it with.
+            let stored = zone_statistics_precision::statistic_of_bits(
+                zone_statistics_precision::statistic_bits(*value),
+            );
+            assert_eq!(ghost.rmse_of(zone, output), Some(stored));
+            assert!(
+                (stored - value).abs() <= value * 2f32.powi(-8),
+                "{value} {stored}"
+            );
         }
     }
     assert_eq!(ghost.rmse_of(3, 0), None);
@@ -225,7 +233,9 @@ fn sidecar_summary_describes_the_table() {
         summary["rmse_max_over_ghosts"]["rho_sq_1"]["max"]
             .as_f64()
             .unwrap() as f32,
-        8e-4
+        zone_statistics_precision::statistic_of_bits(zone_statistics_precision::statistic_bits(
+            8e-4
+        ))
     );
 }
 
@@ -319,9 +329,9 @@ fn a_coefficient_off_its_grid_is_refused_naming_it() {
 }
 
 /// The SHA-256 of the file bytes of [`small_table`], lossless and quantized, as the table
-/// format 4 encoder wrote them (recorded again when format 3 gave every ghost eight
-/// outputs, and for format 4, whose payload was format 3's with only the version field
-/// changed): the encoder may be reorganized, the bytes must not change.
+/// format 4 encoder wrote them (recorded again when format 4 Rice-coded the coefficient
+/// stream and stored the per-zone statistics in 16 bits): the encoder may be reorganized,
+/// the bytes must not change.
 #[test]
 fn the_encoded_bytes_of_a_known_table_never_change() {
     let lossless = small_table();
@@ -336,10 +346,10 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "47d152eaff8724159965a29dfcc837a005c7a9dca5a878e65a23d98d979ac685"
+        "5f40d6064ebcdcd41efdd67187ac1062a6cf046cbcc717cda2ce5d37b18b67ef"
     );
     assert_eq!(
         hash(&quantized),
-        "04878341484d03d2b715fb124ab2baec88186ea832289e34a27b1c7614ca18c4"
+        "446019985cdd1c19c4ec2e9e6ac2244904774d6af755424e91de5a6973e020b0"
     );
 }
