@@ -54,8 +54,9 @@ pub const MAX_ZONE_REFINEMENT_DEPTH: u32 = crate::coefficient_table::MAX_ZONE_GA
 #[serde(deny_unknown_fields, default)]
 pub struct ZoneRefinementConfig {
     /// Most zone centres added (0: the even centres only). Each costs every ghost one
-    /// zone of table bytes: the reference preset's 12 keep heliar-tronnier's table under
-    /// 80 KB per ghost.
+    /// zone of table bytes and fit time (heliar-tronnier at the reference preset: 42 KB
+    /// per ghost with 12, 47 KB with 48; the quick preset's 64 take it from 0.5° to
+    /// 1/32° zones where its (4,0) and (8,6) ghosts leave the sensor).
     pub max_added_zones: usize,
     /// Halve no interval whose traced midpoint error is at or below this, pixels at
     /// 1920 px across the sensor width (RMS over the interval's rays).
@@ -72,7 +73,7 @@ pub struct ZoneRefinementConfig {
 impl Default for ZoneRefinementConfig {
     fn default() -> Self {
         ZoneRefinementConfig {
-            max_added_zones: 12,
+            max_added_zones: 48,
             tolerance_px: 0.1,
             max_depth: 3,
             rays_per_side: 10,
@@ -275,7 +276,7 @@ impl FitConfig {
                 max_deg: 40.0,
                 count: 81,
                 refine: ZoneRefinementConfig {
-                    max_added_zones: 32,
+                    max_added_zones: 64,
                     max_depth: 4,
                     ..ZoneRefinementConfig::default()
                 },
