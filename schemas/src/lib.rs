@@ -21,3 +21,5 @@ pub mod validated_toml;
 
 #[cfg(test)]
 mod fuzz_harness;
+#[cfg(test)]
+mod test_sequence;

@@ -181,6 +181,7 @@ mod tests {
     use super::super::rice_block::ZERO_BLOCK;
     use super::*;
     use crate::coefficient_table::MAX_QUANTIZED_MAGNITUDE;
+    use crate::test_sequence::Sequence;
 
     fn layout() -> CoefficientLayout {
         CoefficientLayout {
@@ -243,18 +244,6 @@ mod tests {
         assert_eq!(bits(&decoded), bits(values), "{layout:?} {steps:?}");
         assert_eq!(encode_coefficient_stream(values, layout, steps), bytes);
         bytes
-    }
-
-    /// xorshift64*: a fixed sequence of pseudo-random numbers.
-    struct Sequence(u64);
-
-    impl Sequence {
-        fn next(&mut self) -> u64 {
-            self.0 ^= self.0 >> 12;
-            self.0 ^= self.0 << 25;
-            self.0 ^= self.0 >> 27;
-            self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-        }
     }
 
     #[test]

@@ -3,6 +3,7 @@
 use super::test_tables::{header, small_table};
 use super::*;
 use crate::codec::{self, FrameError, FRAME_HEADER_BYTES};
+use crate::test_sequence::Sequence;
 
 /// The error a case must produce. `field` cases match a substring of the problem's field.
 #[derive(Debug, Clone, Copy)]
@@ -705,18 +706,6 @@ fn load_reports_missing_directory_and_oversized_files() {
             ..
         })
     ));
-}
-
-/// xorshift64*: a fixed, dependency-free sequence of pseudo-random numbers.
-struct Sequence(u64);
-
-impl Sequence {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
 }
 
 /// Loading `bytes` either fails or gives a table that re-encodes to exactly `bytes`.

@@ -4,6 +4,7 @@ use super::test_datasets::small_dataset;
 use super::*;
 use crate::codec::{self, FrameError};
 use crate::coefficient_table::ValidationProblem;
+use crate::test_sequence::Sequence;
 
 /// What a case must produce; semantic cases give a substring of the field.
 #[derive(Debug, Clone, Copy)]
@@ -290,17 +291,6 @@ fn oversized_and_missing_files() {
         GhostDataset::load(&huge),
         Err(DatasetError::FileTooLarge { .. })
     ));
-}
-
-struct Sequence(u64);
-
-impl Sequence {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
-    }
 }
 
 #[test]
