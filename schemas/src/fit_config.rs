@@ -55,7 +55,7 @@ pub const MAX_ZONE_REFINEMENT_DEPTH: u32 = crate::coefficient_table::MAX_ZONE_GA
 pub struct ZoneRefinementConfig {
     /// Most zone centres added (0: the even centres only). Each costs every ghost one
     /// zone of table bytes and fit time (heliar-tronnier at the reference preset: 42 KB
-    /// per ghost with 12, 47 KB with 48; the quick preset's 64 take it from 0.5° to
+    /// per ghost with 12, 47 KB with 48; the quick preset's 96 take it from 0.5° to
     /// 1/32° zones where its (4,0) and (8,6) ghosts leave the sensor).
     pub max_added_zones: usize,
     /// Halve no interval whose traced midpoint error is at or below this, pixels at
@@ -264,6 +264,21 @@ impl Default for FitConfig {
     }
 }
 
+/// Lays `overlay` over `base`: tables merge key by key at every depth, any other value
+/// replaces `base`'s.
+fn overlay_table(base: &mut toml::Table, overlay: toml::Table) {
+    for (key, value) in overlay {
+        match (base.get_mut(&key), value) {
+            (Some(toml::Value::Table(inner)), toml::Value::Table(over)) => {
+                overlay_table(inner, over)
+            }
+            (_, value) => {
+                base.insert(key, value);
+            }
+        }
+    }
+}
+
 /// A bad fit config: a [`LocatedError`] of kind [`DocumentKind::FitConfig`].
 pub type FitConfigError = LocatedError;
 
@@ -276,7 +291,9 @@ impl FitConfig {
                 max_deg: 40.0,
                 count: 81,
                 refine: ZoneRefinementConfig {
-                    max_added_zones: 64,
+                    // heliar-tronnier, held out: 64 left (4,0) at 1.40 px p99, 96 take it to
+                    // 0.98 px, within the quick preset's 1 px (35.9 against 31.2 KB per ghost).
+                    max_added_zones: 96,
                     max_depth: 4,
                     ..ZoneRefinementConfig::default()
                 },
@@ -292,9 +309,21 @@ impl FitConfig {
         }
     }
 
-    /// Parses and validates a config held in `source`.
+    /// Parses and validates a config held in `source`; absent keys take the reference
+    /// defaults ([`FitConfig::default`]).
     pub fn from_toml_str(source: &str, file: &str) -> Result<FitConfig, FitConfigError> {
-        let config: FitConfig = toml::from_str(source).map_err(|e| LocatedError {
+        FitConfig::from_toml_str_over(source, file, &FitConfig::default())
+    }
+
+    /// Parses and validates a config held in `source` laid over `base`: every key the
+    /// file sets replaces `base`'s, at any depth (a `[zones.refine]` table that sets one
+    /// key keeps `base`'s other zone and refinement keys), and absent keys keep `base`'s.
+    pub fn from_toml_str_over(
+        source: &str,
+        file: &str,
+        base: &FitConfig,
+    ) -> Result<FitConfig, FitConfigError> {
+        let syntax_error = |e: toml::de::Error| LocatedError {
             kind: DocumentKind::FitConfig,
             file: file.to_string(),
             line: e
@@ -303,7 +332,22 @@ impl FitConfig {
             field: "(syntax)".to_string(),
             value: String::new(),
             problem: e.message().trim().to_string(),
+        };
+        // The file alone first: unknown keys and wrong types are reported at their line.
+        toml::from_str::<FitConfig>(source).map_err(syntax_error)?;
+        let overlay: toml::Table = toml::from_str(source).map_err(syntax_error)?;
+        let mut merged = toml::Table::try_from(base).map_err(|e| LocatedError {
+            kind: DocumentKind::FitConfig,
+            file: file.to_string(),
+            line: None,
+            field: "(base config)".to_string(),
+            value: String::new(),
+            problem: e.to_string(),
         })?;
+        overlay_table(&mut merged, overlay);
+        let config: FitConfig = toml::Value::Table(merged)
+            .try_into()
+            .map_err(syntax_error)?;
         config.validate().map_err(|v| LocatedError {
             kind: DocumentKind::FitConfig,
             file: file.to_string(),
@@ -318,6 +362,15 @@ impl FitConfig {
     /// Reads (a regular file of at most [`crate::input_limits::MAX_TEXT_FILE_BYTES`]),
     /// parses and validates the config file at `path`.
     pub fn load(path: &std::path::Path) -> Result<FitConfig, FitConfigError> {
+        FitConfig::load_over(path, &FitConfig::default())
+    }
+
+    /// [`FitConfig::load`] with absent keys taken from `base` (a preset), as
+    /// [`FitConfig::from_toml_str_over`] lays them.
+    pub fn load_over(
+        path: &std::path::Path,
+        base: &FitConfig,
+    ) -> Result<FitConfig, FitConfigError> {
         let file = path.display().to_string();
         let source =
             crate::validated_toml::read_toml_source(path).map_err(|problem| LocatedError {
@@ -328,7 +381,7 @@ impl FitConfig {
                 value: String::new(),
                 problem: problem.problem,
             })?;
-        FitConfig::from_toml_str(&source, &file)
+        FitConfig::from_toml_str_over(&source, &file, base)
     }
 
     /// The config as TOML (what the table records, and what the content hash covers).
@@ -663,5 +716,48 @@ mod tests {
         let text = error.to_string();
         assert!(text.contains("= 1e300"), "{text}");
         assert!(!text.contains('\n'), "{text}");
+    }
+
+    /// A file laid over the quick preset keeps the preset's keys it does not set, at every
+    /// depth, and its own errors still name their line.
+    #[test]
+    fn a_file_over_a_preset_replaces_only_the_keys_it_sets() {
+        let quick = FitConfig::quick_preset();
+        let source = "[zones.refine]\nmax_added_zones = 7\n[search]\nmax_terms = 9\n";
+        let config = FitConfig::from_toml_str_over(source, "fit.toml", &quick).unwrap();
+        assert_eq!(config.zones.refine.max_added_zones, 7);
+        assert_eq!(config.search.max_terms, 9);
+        assert_eq!(
+            (
+                config.zones.count,
+                config.zones.max_deg,
+                config.zones.refine.max_depth
+            ),
+            (
+                quick.zones.count,
+                quick.zones.max_deg,
+                quick.zones.refine.max_depth
+            )
+        );
+        assert_eq!(
+            (
+                config.grid,
+                config.probe_grid,
+                config.search.selection_zones
+            ),
+            (quick.grid, quick.probe_grid, quick.search.selection_zones)
+        );
+        assert_ne!(config.zones.count, FitConfig::default().zones.count);
+        let over_defaults = FitConfig::from_toml_str(source, "fit.toml").unwrap();
+        assert_eq!(over_defaults.zones.count, FitConfig::default().zones.count);
+        let unknown =
+            FitConfig::from_toml_str_over("seed = 1\n[zones]\ncolour = 2\n", "fit.toml", &quick)
+                .unwrap_err();
+        assert_eq!(unknown.line, Some(3), "{unknown}");
+        let bad =
+            FitConfig::from_toml_str_over("\n[zones.refine]\nmax_depth = 9\n", "fit.toml", &quick)
+                .unwrap_err();
+        assert_eq!(bad.field, "zones.refine.max_depth", "{bad}");
+        assert_eq!(bad.line, Some(3), "{bad}");
     }
 }

@@ -39,7 +39,7 @@ pub struct FitOptions {
     /// A fit config TOML file (keys absent from it take the preset's values).
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Starting point when no config file is given (default: quick without a lens, reference with one).
+    /// Starting point, and where a config file's absent keys come from (default: quick without a lens, reference with one).
     #[arg(long, value_enum)]
     pub preset: Option<Preset>,
     /// Most terms of every output (x_s, y_s and rho_sq_rest too, unless their own flags are given).
@@ -78,16 +78,17 @@ impl FitOptions {
     /// The effective config: file or preset, then flags.
     pub fn resolve(&self, lens_given: bool) -> Result<FitConfig> {
         self.check_wavelength_flags()?;
+        let preset = match self.preset.unwrap_or(if lens_given {
+            Preset::Reference
+        } else {
+            Preset::Quick
+        }) {
+            Preset::Quick => FitConfig::quick_preset(),
+            Preset::Reference => FitConfig::default(),
+        };
         let mut config = match &self.config {
-            Some(path) => FitConfig::load(path)?,
-            None => match self.preset.unwrap_or(if lens_given {
-                Preset::Reference
-            } else {
-                Preset::Quick
-            }) {
-                Preset::Quick => FitConfig::quick_preset(),
-                Preset::Reference => FitConfig::default(),
-            },
+            Some(path) => FitConfig::load_over(path, &preset)?,
+            None => preset,
         };
         if let Some(v) = self.max_terms {
             // A budget asked for on the command line bounds every output.

@@ -7,6 +7,7 @@ use flarefit_schemas::coefficient_table::ZoneFlag;
 use flarefit_schemas::coefficient_table::{
     step_for_error_bound, GhostTableParts, OUTPUT_COUNT, OUTPUT_NAMES,
 };
+use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::FitConfig;
 use rayon::prelude::*;
 
@@ -91,13 +92,23 @@ pub fn selection_zones(zone_count: usize, wanted: usize) -> Vec<usize> {
     zones
 }
 
-/// Chooses the monomial set of every output on the selection zones; returns the sets and
-/// the solver settings used (which depend on the selection blocks' peak τ).
+/// The monomial sets of a ghost's outputs, with what choosing them gave.
+struct ChosenMonomials {
+    /// Per output, its monomials.
+    sets: Vec<Vec<Monomial>>,
+    /// Per output, the solver settings used (they depend on the selection blocks' peak τ).
+    solver: Vec<GreedyConfig>,
+    /// The selection blocks, every wavelength of each selection zone: the zone fits read
+    /// them instead of tracing them again.
+    blocks: Vec<DatasetBlock>,
+}
+
+/// Chooses the monomial set of every output on the selection zones.
 fn choose_monomials(
     source: &BlockSource<'_>,
     ghost_key: u64,
     config: &FitConfig,
-) -> Result<(Vec<Vec<Monomial>>, Vec<GreedyConfig>)> {
+) -> Result<ChosenMonomials> {
     let with_data: Vec<usize> = (0..source.zone_count())
         .filter(|&zone| source.zone_may_have_data(zone))
         .collect();
@@ -127,34 +138,57 @@ fn choose_monomials(
         .map(|s| s.outputs[4])
         .fold(0.0, f64::max);
     let solver = solver_configs(config, peak_tau);
-    let mut sets = Vec::with_capacity(OUTPUT_COUNT);
-    for output in 0..OUTPUT_COUNT {
-        let systems: Vec<_> = blocks
-            .iter()
-            .zip(&pairs)
-            .map(|(block, &(zone, wavelength))| {
-                let seed = derived_seed(config.seed, &[ghost_key, zone as u64, wavelength as u64]);
-                let indices =
-                    subsample_indices(block.samples.len(), config.search.selection_samples, seed);
-                output_system(block, output, &config.weights, Some(&indices))
-            })
-            .filter(|system| !system.targets.is_empty())
-            .collect();
-        if systems.is_empty() {
-            // No data anywhere: a single admissible term whose coefficients come out zero.
-            let exponents = if solver[output].parity_in_first_input == Some(Parity::Odd) {
-                [1, 0, 0, 0]
-            } else {
-                [0, 0, 0, 0]
-            };
-            sets.push(vec![Monomial::new(exponents)]);
-            continue;
-        }
-        let fit = greedy_fit(&systems, &solver[output])
-            .with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))?;
-        sets.push(fit.monomials);
+    // The outputs' searches are independent: run side by side, each is the same search
+    // (and gives the same set) as alone, and the cores stay busy between the rounds of one.
+    // Collected in output order, so that the error reported is the first output's.
+    let sets = (0..OUTPUT_COUNT)
+        .into_par_iter()
+        .map(|output| {
+            choose_output_monomials(&blocks, &pairs, output, ghost_key, config, &solver[output])
+        })
+        .collect::<Vec<Result<_>>>()
+        .into_iter()
+        .collect::<Result<Vec<_>>>()?;
+    Ok(ChosenMonomials {
+        sets,
+        solver,
+        blocks,
+    })
+}
+
+/// The monomial set of one output, chosen on the selection `blocks` (one per (zone,
+/// wavelength) of `pairs`) from each block's fixed subsample.
+fn choose_output_monomials(
+    blocks: &[DatasetBlock],
+    pairs: &[(usize, usize)],
+    output: usize,
+    ghost_key: u64,
+    config: &FitConfig,
+    solver: &GreedyConfig,
+) -> Result<Vec<Monomial>> {
+    let systems: Vec<_> = blocks
+        .iter()
+        .zip(pairs)
+        .map(|(block, &(zone, wavelength))| {
+            let seed = derived_seed(config.seed, &[ghost_key, zone as u64, wavelength as u64]);
+            let indices =
+                subsample_indices(block.samples.len(), config.search.selection_samples, seed);
+            output_system(block, output, &config.weights, Some(&indices))
+        })
+        .filter(|system| !system.targets.is_empty())
+        .collect();
+    if systems.is_empty() {
+        // No data anywhere: a single admissible term whose coefficients come out zero.
+        let exponents = if solver.parity_in_first_input == Some(Parity::Odd) {
+            [1, 0, 0, 0]
+        } else {
+            [0, 0, 0, 0]
+        };
+        return Ok(vec![Monomial::new(exponents)]);
     }
-    Ok((sets, solver))
+    let fit = greedy_fit(&systems, solver)
+        .with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))?;
+    Ok(fit.monomials)
 }
 
 /// The ghost's distinct monomials, sorted, and each output's indices into them.
@@ -202,14 +236,18 @@ pub fn fit_ghost(
 ) -> Result<(GhostTableParts, GhostFitReport)> {
     let ghost_key = ((interfaces[0] as u64) << 16) | interfaces[1] as u64;
     let selection_start = std::time::Instant::now();
-    let (sets, solver) = choose_monomials(source, ghost_key, config)?;
+    let ChosenMonomials {
+        sets,
+        solver,
+        blocks: selection_blocks,
+    } = choose_monomials(source, ghost_key, config)?;
     let selection_seconds = selection_start.elapsed().as_secs_f64();
     let zones_start = std::time::Instant::now();
     let zone_count = source.zone_count();
     let mut fits = (0..zone_count)
         .into_par_iter()
         .map(|zone| {
-            let fit = fit_zone(source, zone, &sets, config, &solver);
+            let fit = fit_zone(source, &selection_blocks, zone, &sets, config, &solver);
             on_zone();
             fit
         })

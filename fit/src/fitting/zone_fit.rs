@@ -112,9 +112,12 @@ impl SharedPowers {
     }
 }
 
-/// Fits zone `zone` of `source` with the monomial set of each output.
+/// Fits zone `zone` of `source` with the monomial set of each output. Its blocks are taken
+/// from `traced` (blocks of `source` traced before: the ghost's selection blocks) where they
+/// are there, and traced or read from `source` otherwise: the same blocks either way.
 pub fn fit_zone(
     source: &BlockSource<'_>,
+    traced: &[DatasetBlock],
     zone: usize,
     sets: &[Vec<Monomial>],
     config: &FitConfig,
@@ -135,7 +138,13 @@ pub fn fit_zone(
         return Ok(fit);
     }
     for wavelength in 0..wavelengths {
-        let block = source.block(zone, wavelength)?;
+        let block = match traced
+            .iter()
+            .find(|b| b.zone as usize == zone && b.wavelength as usize == wavelength)
+        {
+            Some(block) => std::borrow::Cow::Borrowed(block),
+            None => source.block(zone, wavelength)?,
+        };
         let n = block.grid as f64;
         let d = &block.domain;
         let cell_area = (d.x_max_mm - d.x_min_mm) as f64 * (d.y_max_mm - d.y_min_mm) as f64
@@ -322,6 +331,39 @@ mod tests {
         }
     }
 
+    /// Blocks handed in as already traced (the ghost's selection blocks) give the zone fit
+    /// that tracing them again gives, bit for bit.
+    #[test]
+    fn blocks_traced_before_give_the_same_zone_fit() {
+        use crate::training::GhostTracer;
+        use flarefit_lenses::library::load_library_lens;
+        use flarefit_lenses::{Ghost, OpticalSystem};
+        let file = load_library_lens("heliar-tronnier").expect("library lens");
+        let system = OpticalSystem::from_lens_file(&file, None).expect("system");
+        let config = FitConfig {
+            grid: 16,
+            probe_grid: 16,
+            ..FitConfig::quick_preset()
+        };
+        let tracer = GhostTracer::new(&system, Ghost { a: 3, b: 0 }, &config.wavelengths_nm);
+        let source = BlockSource::traced(tracer, &[10.0, 10.5], config.grid, config.probe_grid);
+        let solver = vec![GreedyConfig::default(); OUTPUT_COUNT];
+        let sets: Vec<Vec<Monomial>> = (0..OUTPUT_COUNT)
+            .map(|_| vec![Monomial::CONSTANT, Monomial::new([0, 1, 0, 0])])
+            .collect();
+        // Zone 1's blocks traced before, and zone 0's (which must not be taken for zone 1).
+        let traced: Vec<DatasetBlock> = [(0, 1), (1, 0), (1, 2), (1, 1)]
+            .iter()
+            .map(|&(zone, wavelength)| source.block(zone, wavelength).unwrap().into_owned())
+            .collect();
+        let fresh = fit_zone(&source, &[], 1, &sets, &config, &solver).unwrap();
+        let reused = fit_zone(&source, &traced, 1, &sets, &config, &solver).unwrap();
+        assert!(fresh.valid_fraction > 0.5, "{}", fresh.valid_fraction);
+        assert_eq!(reused, fresh);
+        let other_zone = fit_zone(&source, &traced, 0, &sets, &config, &solver).unwrap();
+        assert_ne!(other_zone, fresh);
+    }
+
     #[test]
     fn shared_block_powers_fit_each_output_on_its_own_rows() {
         let block = mixed_block();
@@ -348,7 +390,7 @@ mod tests {
                 set
             })
             .collect();
-        let fit = fit_zone(&source, 0, &sets, &config, &solver).unwrap();
+        let fit = fit_zone(&source, &[], 0, &sets, &config, &solver).unwrap();
         let mut kept_counts = Vec::new();
         for (output, set) in sets.iter().enumerate() {
             let system = output_system(&block, output, &config.weights, None);

@@ -11,9 +11,11 @@
 //! the interval's second difference / 8).
 //!
 //! The measure, per ghost and interval [a, b]: an n × n grid of entrance points over the
-//! bounding box of the two zones' probed domains, traced at a, at b and at the midpoint m
-//! at the middle wavelength; over the rays valid at all three, the RMS of
-//! |s(m) − (s(a) + s(b)) / 2| on the sensor, in pixels at 1920 px across the sensor width.
+//! bounding box of the lit zones' probed domains (one end may be dark: where the ghost
+//! leaves the sensor), traced at a, at b and at the midpoint m at the middle wavelength;
+//! over the rays valid at m whose unclipped paths reach the sensor plane at a and b, the
+//! RMS of |s(m) − (s(a) + s(b)) / 2| on the sensor, in pixels at 1920 px across the sensor
+//! width.
 //! It is what the tracer itself says, independent of any fit. Only the brightest ghosts
 //! (those carrying `energy_share` of the light these rays bring to the sensor, measured on
 //! every fourth interval) may ask for a zone. Greedily, the interval with the largest error over those ghosts is halved (its
@@ -181,8 +183,14 @@ struct Measurer<'a> {
 
 impl Measurer<'_> {
     /// The midpoint measure of ghost `ghost` over [a, b], given the two zones' probes;
-    /// `None` when the ghost is not lit at both ends or too few rays are valid at all three
-    /// angles.
+    /// `None` when the ghost is lit at neither end or too few rays count.
+    ///
+    /// A ray counts where the tracer puts it on the sensor at the midpoint and its unclipped
+    /// path reaches the sensor plane at both ends: between the two zones the runtime draws
+    /// it at the blend of the two zones' positions, the zone past the ghost's edge included
+    /// (that zone holds the continuation of the ghost's rays, `fit_zone_continuation`). So
+    /// the interval where a ghost leaves the sensor, where its rays fan out fastest, is
+    /// measured too. Rays are spread over the lit ends' domains.
     fn measure(
         &self,
         ghost: usize,
@@ -191,12 +199,17 @@ impl Measurer<'_> {
         lower: &ProbedDomain,
         upper: &ProbedDomain,
     ) -> Option<IntervalMeasure> {
-        if lower.valid_probe_fraction <= 0.0 || upper.valid_probe_fraction <= 0.0 {
-            return None;
-        }
+        let domain = match (
+            lower.valid_probe_fraction > 0.0,
+            upper.valid_probe_fraction > 0.0,
+        ) {
+            (true, true) => bounding_box(&lower.domain, &upper.domain),
+            (true, false) => lower.domain,
+            (false, true) => upper.domain,
+            (false, false) => return None,
+        };
         let tracer = &self.tracers[ghost];
         let path = tracer.paths.get(tracer.paths.len() / 2)?;
-        let domain = bounding_box(&lower.domain, &upper.domain);
         let n = self.rays_per_side;
         let width = domain.x_max_mm as f64 - domain.x_min_mm as f64;
         let height = domain.y_max_mm as f64 - domain.y_min_mm as f64;
@@ -223,8 +236,8 @@ impl Measurer<'_> {
                 .iter()
                 .map(|trace| {
                     let outputs = trace.outputs?;
-                    is_valid_class(classify_trace(trace, tracer.sensor_half_mm))
-                        .then_some((outputs.sensor_mm, outputs.transmittance))
+                    let valid = is_valid_class(classify_trace(trace, tracer.sensor_half_mm));
+                    Some((outputs.sensor_mm, valid.then_some(outputs.transmittance)))
                 })
                 .collect::<Vec<_>>()
         };
@@ -235,13 +248,13 @@ impl Measurer<'_> {
         let mut counted = 0usize;
         let mut energy = 0.0;
         for ((a, m), b) in at_lower.iter().zip(&at_middle).zip(&at_upper) {
-            if let Some((_, tau)) = a {
+            if let Some((_, Some(tau))) = a {
                 energy += 0.5 * tau * lower_deg.to_radians().cos() * cell_area_mm2;
             }
-            if let Some((_, tau)) = b {
+            if let Some((_, Some(tau))) = b {
                 energy += 0.5 * tau * upper_deg.to_radians().cos() * cell_area_mm2;
             }
-            let (Some((a, _)), Some((m, _)), Some((b, _))) = (a, m, b) else {
+            let (Some((a, _)), Some((m, Some(_))), Some((b, _))) = (a, m, b) else {
                 continue;
             };
             let dx = m[0] - 0.5 * (a[0] + b[0]);
@@ -662,10 +675,14 @@ mod tests {
                         x,
                         y,
                     ));
-                    is_valid_class(classify_trace(&trace, tracer.sensor_half_mm))
-                        .then(|| trace.outputs.unwrap().sensor_mm)
+                    let valid = is_valid_class(classify_trace(&trace, tracer.sensor_half_mm));
+                    (trace.outputs.map(|o| o.sensor_mm), valid)
                 };
-                if let (Some(p), Some(q), Some(r)) = (at(a), at(0.5 * (a + b)), at(b)) {
+                // Valid at the midpoint, unclipped positions at both ends.
+                let (middle, valid_in_middle) = at(0.5 * (a + b));
+                if let (Some(p), Some(q), true, Some(r)) =
+                    (at(a).0, middle, valid_in_middle, at(b).0)
+                {
                     let error = (q[0] - 0.5 * (p[0] + r[0])).hypot(q[1] - 0.5 * (p[1] + r[1]));
                     sum += (error * measurer.px_per_mm).powi(2);
                     count += 1;
