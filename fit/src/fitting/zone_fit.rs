@@ -351,8 +351,8 @@ mod tests {
         let sets: Vec<Vec<Monomial>> = (0..OUTPUT_COUNT)
             .map(|_| vec![Monomial::CONSTANT, Monomial::new([0, 1, 0, 0])])
             .collect();
-        // Zone 1's blocks traced before, and zone 0's (which must not be taken for zone 1).
-        let traced: Vec<DatasetBlock> = [(0, 1), (1, 0), (1, 2), (1, 1)]
+        // Zone 1's blocks traced before, and one of zone 0's (never to be taken for zone 1).
+        let mut traced: Vec<DatasetBlock> = [(0, 1), (1, 0), (1, 2), (1, 1)]
             .iter()
             .map(|&(zone, wavelength)| source.block(zone, wavelength).unwrap().into_owned())
             .collect();
@@ -360,8 +360,15 @@ mod tests {
         let reused = fit_zone(&source, &traced, 1, &sets, &config, &solver).unwrap();
         assert!(fresh.valid_fraction > 0.5, "{}", fresh.valid_fraction);
         assert_eq!(reused, fresh);
-        let other_zone = fit_zone(&source, &traced, 0, &sets, &config, &solver).unwrap();
-        assert_ne!(other_zone, fresh);
+        // The handed-in blocks are what is fitted: a moved sensor position in zone 1's
+        // 550 nm block moves that wavelength's fit, and nothing else.
+        for sample in &mut traced[3].samples {
+            sample.outputs[2] += 1.0;
+        }
+        let moved = fit_zone(&source, &traced, 1, &sets, &config, &solver).unwrap();
+        assert_ne!(moved.coefficients[1][2], fresh.coefficients[1][2]);
+        assert_eq!(moved.coefficients[0], fresh.coefficients[0]);
+        assert_eq!(moved.coefficients[2], fresh.coefficients[2]);
     }
 
     #[test]
