@@ -359,3 +359,43 @@ fn zone_refinement_lowers_the_held_out_error_where_a_ghost_bends() {
     );
     assert!(after < 0.5 * before, "{before} px → {after} px");
 }
+
+/// Where dispersion carries a ghost past the zone where the fit last sees it lit:
+/// heliar-tronnier's (8,6) leaves the sensor near 37.2° at 550 nm but later at 650 nm, so
+/// zones 1/16° apart there hold under 5 % valid rays (fitted as the ghost's continuation)
+/// while 650 nm rays still light the sensor one and two zones further out. Measured against
+/// the exact tracer between those zones (odd multiples of 1/32°): the drawn rays sit within
+/// 2 px of the tracer and their τ within 1 % of the ghost's peak. When only the first zone
+/// past the edge held the continuation, the next one's frozen geometry and τ = 0 put these
+/// rays 17.6 px off at 37.22° with half their light.
+#[test]
+fn a_ghost_lit_past_its_last_fitted_zone_at_one_wavelength_is_drawn_where_the_tracer_puts_it() {
+    let lens = resolve_lens_argument("heliar-tronnier").unwrap();
+    let ghosts = [[8u16, 6u16]];
+    let mut config = stress_fit_config(37.5, 17);
+    config.zones.min_deg = 36.5;
+    config.grid = 48;
+    config.probe_grid = 32;
+    let table = fit_ghost_subset(&lens, &ghosts, &config).unwrap();
+    let options = HeldOutOptions {
+        angles_deg: (0..8).map(|k| 36.96875 + 0.0625 * k as f64).collect(),
+        pupil_samples_per_axis: 16,
+        seed: 5,
+        resolution: [1920, 1080],
+    };
+    let errors = measure_held_out_error(&lens.system, &table, &options).unwrap();
+    let ghost = &errors[0];
+    let lit_past_the_edge: usize = ghost
+        .per_angle
+        .iter()
+        .filter(|(angle, _)| *angle > 37.2)
+        .map(|(_, statistics)| statistics.samples)
+        .sum();
+    println!(
+        "(8,6) over 36.97–37.41°: sensor max {:.2} px, RMSE {:.3} px, τ RMSE {:.4} of peak, {lit_past_the_edge} drawn rays past 37.2°",
+        ghost.sensor_px.max, ghost.sensor_px.rmse, ghost.tau_relative.rmse
+    );
+    assert!(lit_past_the_edge > 0, "{:?}", ghost.per_angle);
+    assert!(ghost.sensor_px.max <= 2.0, "{:?}", ghost.per_angle);
+    assert!(ghost.tau_relative.rmse <= 0.01, "{:?}", ghost.tau_relative);
+}

@@ -232,16 +232,28 @@ fn fitting_from_a_written_dataset_equals_fitting_by_tracing() {
 
 /// Zones the ghost never reaches: the one next to the last lit zone continues the ghost's
 /// rays (its polynomials fitted on the clipped rays' unclipped outputs, so the blended ρ
-/// and stop outputs clip them), and zones further out copy that geometry, with its domain,
-/// and carry no energy (τ = 0).
+/// and stop outputs clip them), and so does each next one out, up to `CONTINUATION_REACH`
+/// zones, while the one before still lights the sensor at some wavelength; zones further
+/// out copy the outermost continued geometry (or the lit zone's), with its domain, and
+/// carry no energy (τ = 0).
 #[test]
 fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy() {
-    use flarefit_schemas::coefficient_table::ZoneFlag;
+    use flarefit::fitting::zone_fit::CONTINUATION_REACH;
+    use flarefit_schemas::coefficient_table::{ZoneFlag, OUTPUT_COUNT};
     let table = fit_heliar(&small_config());
     let wavelengths = table.header.wavelength_count();
     let mut empty_zones = 0;
     let mut continued_zones = 0;
     for ghost in &table.ghosts {
+        let dark = |zone: usize| {
+            (0..wavelengths).all(|w| {
+                ghost
+                    .coefficients_of(zone, w, 4)
+                    .unwrap()
+                    .iter()
+                    .all(|&c| c == 0.0)
+            })
+        };
         for (zone, flag) in ghost.zone_flags.iter().enumerate() {
             let ZoneFlag::UsedNeighbour { zone: neighbour } = *flag else {
                 continue;
@@ -254,14 +266,29 @@ fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy(
                 "{} zone {zone}",
                 ghost.label()
             );
-            let continued = neighbour.abs_diff(zone) == 1
-                && (0..wavelengths).any(|w| {
-                    ghost.coefficients_of(zone, w, 2) != ghost.coefficients_of(neighbour, w, 2)
-                });
-            if continued {
+            // From the zone towards the lit one, the lit one last.
+            let towards_lit: Vec<usize> = if zone > neighbour {
+                (neighbour..zone).rev().collect()
+            } else {
+                (zone + 1..=neighbour).collect()
+            };
+            if !dark(zone) {
                 continued_zones += 1;
+                assert!(
+                    neighbour.abs_diff(zone) <= CONTINUATION_REACH,
+                    "{} zone {zone}: continued {} zones from the lit zone {neighbour}",
+                    ghost.label(),
+                    neighbour.abs_diff(zone)
+                );
+                for &between in &towards_lit[..towards_lit.len() - 1] {
+                    assert!(
+                        !dark(between),
+                        "{} zone {zone} is continued past the dark zone {between}",
+                        ghost.label()
+                    );
+                }
                 for wavelength in 0..wavelengths {
-                    for output in 0..6 {
+                    for output in 0..OUTPUT_COUNT {
                         let c = ghost.coefficients_of(zone, wavelength, output).unwrap();
                         assert!(
                             c.iter().all(|v| v.is_finite()),
@@ -272,21 +299,11 @@ fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy(
                 }
                 continue;
             }
-            // A copy: of the continued zone next to the lit one, or of the lit zone itself.
-            let source = if neighbour.abs_diff(zone) >= 2 {
-                let next = if zone > neighbour {
-                    neighbour + 1
-                } else {
-                    neighbour - 1
-                };
-                if ghost.domains[zone] == ghost.domains[next] {
-                    next
-                } else {
-                    neighbour
-                }
-            } else {
-                neighbour
-            };
+            // A copy: of the outermost continued zone on the lit side, or of the lit zone.
+            let source = *towards_lit
+                .iter()
+                .find(|&&z| z == neighbour || !dark(z))
+                .unwrap();
             assert_eq!(
                 ghost.domains[zone],
                 ghost.domains[source],
@@ -294,13 +311,7 @@ fn zones_a_ghost_never_reaches_keep_the_neighbours_geometry_and_carry_no_energy(
                 ghost.label()
             );
             for wavelength in 0..wavelengths {
-                let tau = ghost.coefficients_of(zone, wavelength, 4).unwrap();
-                assert!(
-                    tau.iter().all(|&c| c == 0.0),
-                    "{} zone {zone}: τ {tau:?}",
-                    ghost.label()
-                );
-                for output in [0, 1, 2, 3, 5] {
+                for output in (0..OUTPUT_COUNT).filter(|&o| o != 4) {
                     assert_eq!(
                         ghost.coefficients_of(zone, wavelength, output),
                         ghost.coefficients_of(source, wavelength, output),

@@ -5,6 +5,7 @@ use flarefit_schemas::coefficient_table::SamplingDomain;
 use flarefit_schemas::dataset::{DatasetBlock, GhostDataset};
 use rayon::prelude::*;
 
+use super::zone_fit::CONTINUATION_REACH;
 use crate::training::rim_group_selection::{rim_interfaces_of, select_rim_groups};
 use crate::training::sampling_domain_probe::ProbedDomain;
 use crate::training::{probe_sampling_domain, trace_zone_block, GhostTracer};
@@ -152,18 +153,19 @@ impl<'a> BlockSource<'a> {
             }
         }
         let mut domains = domains_covering_neighbours(&probes);
-        // A zone the ghost has left, next to a lit one, is traced over the lit zone's domain:
-        // its block holds the ghost's continued (clipped) rays, which the fitter continues
-        // the lit zone's polynomials with (`zone_fit::fit_zone_continuation`).
+        // A zone the ghost has left, within `CONTINUATION_REACH` zones of a lit one, is
+        // traced over the nearest lit zone's domain (the one below on a tie): its block holds
+        // the ghost's continued (clipped) rays, which the fitter continues the lit zone's
+        // polynomials with (`zone_fit::fit_zone_continuation`).
         let lit = |z: usize| probes[z].valid_probe_fraction > 0.0;
         for zone in 0..zones {
             if lit(zone) {
                 continue;
             }
-            let neighbour = [zone.wrapping_sub(1), zone + 1]
-                .into_iter()
+            let nearest_lit = (1..=CONTINUATION_REACH)
+                .flat_map(|distance| [zone.wrapping_sub(distance), zone + distance])
                 .find(|&n| n < zones && lit(n));
-            if let Some(neighbour) = neighbour {
+            if let Some(neighbour) = nearest_lit {
                 domains[zone] = domains[neighbour];
             }
         }

@@ -14,7 +14,7 @@ use rayon::prelude::*;
 use super::block_source::BlockSource;
 use super::deterministic_subsample::{derived_seed, subsample_indices};
 use super::output_systems::output_system;
-use super::zone_fit::{fit_zone, fit_zone_continuation, ZoneFit};
+use super::zone_fit::{fit_zone, fit_zone_continuation, ZoneFit, CONTINUATION_REACH};
 use crate::solver::{greedy_fit, GreedyConfig, Monomial, Parity, SystemFlag};
 
 /// Below this share of valid rays a zone is flagged (the "at least half").
@@ -285,47 +285,76 @@ pub fn fit_ghost(
         // A zone next to a lit one is blended with it: give it the ghost's continued rays
         // over its own block (traced over the lit zone's domain when its probe found
         // nothing, see `BlockSource::traced`), τ included; its ρ and stop outputs then clip
-        // them where the tracer does, instead of dimming the whole ghost.
-        let lit = |z: usize| fits[z].valid_fraction >= MIN_FITTED_VALID_FRACTION;
-        let continued: Vec<(usize, usize)> = (0..zone_count)
+        // them where the tracer does, instead of dimming the whole ghost. While a continued
+        // zone still lights the sensor at some wavelength, the next zone out is continued
+        // too (up to `CONTINUATION_REACH` zones): blending towards a zone with τ = 0 would
+        // halve the light of the rays still lit halfway, and freeze their geometry.
+        let lit_zones: Vec<bool> = fits
+            .iter()
+            .map(|f| f.valid_fraction >= MIN_FITTED_VALID_FRACTION)
+            .collect();
+        let lit = |z: usize| lit_zones[z];
+        let mut frontier: Vec<(usize, isize)> = (0..zone_count)
             .filter(|&zone| !lit(zone))
             .filter_map(|zone| match flags[zone] {
                 ZoneFlag::UsedNeighbour { zone: nearest }
                     if (nearest as usize).abs_diff(zone) == 1 =>
                 {
-                    Some((zone, nearest as usize))
+                    Some((zone, zone as isize - nearest as isize))
                 }
                 _ => None,
             })
             .collect();
-        let continuations = continued
-            .par_iter()
-            .map(|&(zone, _)| fit_zone_continuation(source, zone, &sets, config, &solver))
-            .collect::<Result<Vec<_>>>()?;
-        let mut continued_zones = Vec::new();
-        for (&(zone, _), continuation) in continued.iter().zip(continuations) {
-            if let Some(coefficients) = continuation {
-                fits[zone].coefficients = coefficients;
+        let mut continued_zones: Vec<usize> = Vec::new();
+        for _ in 0..CONTINUATION_REACH {
+            if frontier.is_empty() {
+                break;
+            }
+            let continuations = frontier
+                .par_iter()
+                .map(|&(zone, _)| fit_zone_continuation(source, zone, &sets, config, &solver))
+                .collect::<Result<Vec<_>>>()?;
+            let mut next: Vec<(usize, isize)> = Vec::new();
+            for (&(zone, outward), continuation) in frontier.iter().zip(continuations) {
+                let Some(continuation) = continuation else {
+                    continue;
+                };
+                fits[zone].coefficients = continuation.coefficients;
                 continued_zones.push(zone);
                 domain_of[zone] = zone;
+                let further = zone as isize + outward;
+                if !continuation.lights_the_sensor || further < 0 {
+                    continue;
+                }
+                let further = further as usize;
+                let free = further < zone_count
+                    && !lit(further)
+                    && !continued_zones.contains(&further)
+                    && !frontier.iter().any(|&(z, _)| z == further)
+                    && !next.iter().any(|&(z, _)| z == further);
+                if free {
+                    next.push((further, outward));
+                }
             }
+            frontier = next;
         }
-        // Zones further out take the continued geometry with τ = 0: between them and the
-        // continued zone the ghost stays where its rays go, and dark.
+        // Zones further out take the outermost continued geometry on their lit side with
+        // τ = 0: between them and that zone the ghost stays where its rays go, and dark.
         for zone in 0..zone_count {
             let ZoneFlag::UsedNeighbour { zone: nearest } = flags[zone] else {
                 continue;
             };
             let nearest = nearest as usize;
-            if nearest.abs_diff(zone) < 2 {
+            if continued_zones.contains(&zone) || nearest.abs_diff(zone) < 2 {
                 continue;
             }
-            let continued_zone = if zone > nearest {
-                nearest + 1
+            let towards_lit: Vec<usize> = if zone > nearest {
+                (nearest + 1..zone).rev().collect()
             } else {
-                nearest - 1
+                (zone + 1..nearest).collect()
             };
-            if continued_zones.contains(&continued_zone) {
+            if let Some(&continued_zone) = towards_lit.iter().find(|z| continued_zones.contains(z))
+            {
                 fits[zone].coefficients = fits[continued_zone].coefficients.clone();
                 for per_output in &mut fits[zone].coefficients {
                     per_output[TAU_OUTPUT].iter_mut().for_each(|c| *c = 0.0);

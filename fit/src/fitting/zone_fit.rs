@@ -227,23 +227,42 @@ const CONTINUATION_WEIGHTS: ClassWeights = ClassWeights {
     outside_range: 1.0,
 };
 
+/// How many zones past a lit edge of a ghost may hold its continuation: the first zone
+/// out always does, and each further one while the zone before it still lights the sensor
+/// at some wavelength. Dispersion moves the angle where a ghost leaves the sensor by more
+/// than one zone where the zones are refined (canon-zoom@long's (15,12): dark at 550 nm
+/// from 4.75°, lit at 475 nm past 4.78°, zones 0.0625° apart there).
+pub const CONTINUATION_REACH: usize = 4;
+
+/// The continuation of a ghost into one zone it has left.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ZoneContinuation {
+    /// coefficients[wavelength][output][term].
+    pub coefficients: Vec<Vec<Vec<f64>>>,
+    /// Some ray of the zone's blocks reaches the sensor (at any wavelength): the ghost has
+    /// not left the sensor entirely at this zone's angle.
+    pub lights_the_sensor: bool,
+}
+
 /// The continuation of a ghost into `zone`, where (almost) none of its rays reach the
 /// sensor: every output fitted on the unclipped outputs of the zone's block (traced over
-/// the neighbouring lit zone's domain when the zone's own probe found nothing). The runtime blends a lit zone towards this one as the
-/// light turns; the ghost's rays then go where they really go and are clipped by the
-/// blended ρ and stop outputs, instead of staying frozen at the lit zone's geometry
-/// (heliar-tronnier's (4,2): 85 px halfway into its first empty zone) and dimming. `None`
-/// when too few rays have outputs.
+/// the nearest lit zone's domain when the zone's own probe found nothing). The runtime
+/// blends a lit zone towards this one as the light turns; the ghost's rays then go where
+/// they really go and are clipped by the blended ρ and stop outputs, instead of staying
+/// frozen at the lit zone's geometry (heliar-tronnier's (4,2): 85 px halfway into its first
+/// empty zone) and dimming. `None` when too few rays have outputs.
 pub fn fit_zone_continuation(
     source: &BlockSource<'_>,
     zone: usize,
     sets: &[Vec<Monomial>],
     config: &FitConfig,
     solver: &[GreedyConfig],
-) -> Result<Option<Vec<Vec<Vec<f64>>>>> {
+) -> Result<Option<ZoneContinuation>> {
     let mut per_wavelength = Vec::with_capacity(config.wavelengths_nm.len());
+    let mut lights_the_sensor = false;
     for wavelength in 0..config.wavelengths_nm.len() {
         let block = source.block(zone, wavelength)?;
+        lights_the_sensor |= block.samples.iter().any(|s| is_valid_class(s.class));
         let mut powers = SharedPowers::new(&block);
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
@@ -267,7 +286,10 @@ pub fn fit_zone_continuation(
         }
         per_wavelength.push(per_output);
     }
-    Ok(Some(per_wavelength))
+    Ok(Some(ZoneContinuation {
+        coefficients: per_wavelength,
+        lights_the_sensor,
+    }))
 }
 
 #[cfg(test)]

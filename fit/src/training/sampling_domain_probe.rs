@@ -17,7 +17,7 @@
 //! neighbouring domains differ by about what the ghost itself moves.
 
 use flarefit_lenses::collimated_beam::beam_ray;
-use flarefit_lenses::PreparedPath;
+use flarefit_lenses::{trace_packets, PreparedPath, Ray};
 use flarefit_schemas::coefficient_table::SamplingDomain;
 
 use super::probe_grid::valid_probe_cells;
@@ -57,8 +57,120 @@ struct BeamValidity<'a> {
     sensor_half_mm: [f64; 2],
 }
 
+/// One edge search: the line through the valid point `start` along `axis` (0: x, 1: y)
+/// towards `sign`, walked in steps of `step` mm up to `limit` (the coordinate along the axis
+/// where the front aperture ends).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct EdgeLine {
+    start: [f64; 2],
+    axis: usize,
+    sign: f64,
+    step: f64,
+    limit: f64,
+}
+
+impl EdgeLine {
+    /// The point of the line at coordinate `t` along its axis.
+    fn point(&self, t: f64) -> [f64; 2] {
+        let mut p = self.start;
+        p[self.axis] = t;
+        p
+    }
+
+    /// `t` lies at or past the aperture's end.
+    fn beyond(&self, t: f64) -> bool {
+        self.sign * (t - self.limit) >= 0.0
+    }
+}
+
+/// Where one edge search stands: walking outward a probe step at a time, bisecting between
+/// the last valid and the first invalid coordinate, or done.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum EdgeSearch {
+    Walking {
+        valid: f64,
+        walked: usize,
+    },
+    Bisecting {
+        valid: f64,
+        invalid: f64,
+        halvings: usize,
+    },
+    Found(f64),
+}
+
+impl EdgeSearch {
+    /// Finishes a search with no step left (the walk's last step still valid, or every
+    /// halving done).
+    fn settled(self) -> EdgeSearch {
+        match self {
+            EdgeSearch::Walking { valid, walked } if walked > CANDIDATE_LINES_WITHIN_STEPS + 1 => {
+                EdgeSearch::Found(valid)
+            }
+            EdgeSearch::Bisecting {
+                valid, halvings, ..
+            } if halvings >= BISECTION_STEPS => EdgeSearch::Found(valid),
+            other => other,
+        }
+    }
+
+    /// The coordinate whose validity the search asks next, `None` once found.
+    fn query(self, line: &EdgeLine) -> Option<f64> {
+        match self {
+            EdgeSearch::Walking { valid, .. } => {
+                let next = valid + line.sign * line.step;
+                Some(if line.beyond(next) { line.limit } else { next })
+            }
+            EdgeSearch::Bisecting { valid, invalid, .. } => Some(0.5 * (valid + invalid)),
+            EdgeSearch::Found(_) => None,
+        }
+    }
+
+    /// The search after learning that its query `t` is valid or not.
+    fn answered(self, line: &EdgeLine, t: f64, is_valid: bool) -> EdgeSearch {
+        match self {
+            EdgeSearch::Walking { valid, walked } => {
+                let reached_limit = line.beyond(valid + line.sign * line.step);
+                match (reached_limit, is_valid) {
+                    (true, true) => EdgeSearch::Found(line.limit),
+                    (false, true) => EdgeSearch::Walking {
+                        valid: t,
+                        walked: walked + 1,
+                    },
+                    (_, false) => EdgeSearch::Bisecting {
+                        valid,
+                        invalid: t,
+                        halvings: 0,
+                    },
+                }
+            }
+            EdgeSearch::Bisecting {
+                valid,
+                invalid,
+                halvings,
+            } => {
+                if is_valid {
+                    EdgeSearch::Bisecting {
+                        valid: t,
+                        invalid,
+                        halvings: halvings + 1,
+                    }
+                } else {
+                    EdgeSearch::Bisecting {
+                        valid,
+                        invalid: t,
+                        halvings: halvings + 1,
+                    }
+                }
+            }
+            found @ EdgeSearch::Found(_) => found,
+        }
+    }
+}
+
 impl BeamValidity<'_> {
     /// The ray entering at (`x`, `y`) mm reaches the sensor along `path`.
+    #[cfg(test)]
     fn valid_on(&self, path: &PreparedPath, x: f64, y: f64) -> bool {
         is_valid_class(classify_trace(
             &path.trace(beam_ray(self.theta_rad, self.entrance_z_mm, x, y)),
@@ -67,42 +179,96 @@ impl BeamValidity<'_> {
     }
 
     /// The ray entering at (`x`, `y`) mm reaches the sensor at some wavelength.
+    #[cfg(test)]
     fn valid_any(&self, x: f64, y: f64) -> bool {
         self.paths.iter().any(|path| self.valid_on(path, x, y))
     }
 
-    /// The farthest valid point of the line through the valid point `start` in direction
-    /// `direction` (a unit axis vector), within `limit` (the coordinate along the axis where
-    /// the front aperture ends): walks outward a probe step at a time until a ray fails,
-    /// then bisects between the last valid and the first invalid point. Returns the
-    /// coordinate along the axis.
-    fn farthest_valid(
-        &self,
-        start: [f64; 2],
-        axis: usize,
-        sign: f64,
-        step: f64,
-        limit: f64,
-    ) -> f64 {
-        let point = |t: f64| {
-            let mut p = start;
-            p[axis] = t;
-            p
-        };
-        let beyond = |t: f64| sign * (t - limit) >= 0.0;
-        let mut valid = start[axis];
-        let mut invalid = None;
-        for _ in 0..=CANDIDATE_LINES_WITHIN_STEPS + 1 {
-            let next = valid + sign * step;
-            if beyond(next) {
-                let edge = point(limit);
-                if self.valid_any(edge[0], edge[1]) {
-                    return limit;
-                }
-                invalid = Some(limit);
+    /// [`BeamValidity::valid_any`] of every point of `points`, traced as packets path by
+    /// path (a point valid on one path is not traced on the next): the same verdicts, the
+    /// packet tracer giving the scalar tracer's results bit for bit.
+    fn valid_any_of(&self, points: &[[f64; 2]]) -> Vec<bool> {
+        let mut valid = vec![false; points.len()];
+        for path in self.paths {
+            let pending: Vec<usize> = (0..points.len()).filter(|&i| !valid[i]).collect();
+            if pending.is_empty() {
                 break;
             }
-            let p = point(next);
+            let rays: Vec<Ray> = pending
+                .iter()
+                .map(|&i| {
+                    beam_ray(
+                        self.theta_rad,
+                        self.entrance_z_mm,
+                        points[i][0],
+                        points[i][1],
+                    )
+                })
+                .collect();
+            for (&i, trace) in pending.iter().zip(trace_packets(path, &rays)) {
+                valid[i] = is_valid_class(classify_trace(&trace, self.sensor_half_mm));
+            }
+        }
+        valid
+    }
+
+    /// The farthest valid point of each line of `lines` (as the coordinate along its
+    /// axis): walks outward a probe step at a time until a ray fails, then bisects between
+    /// the last valid and the first invalid point. The lines are searched in lockstep, one
+    /// packet of rays per step.
+    fn farthest_valid_of(&self, lines: &[EdgeLine]) -> Vec<f64> {
+        let mut searches: Vec<EdgeSearch> = lines
+            .iter()
+            .map(|line| EdgeSearch::Walking {
+                valid: line.start[line.axis],
+                walked: 0,
+            })
+            .collect();
+        loop {
+            let mut asked: Vec<(usize, f64)> = Vec::new();
+            for (index, (search, line)) in searches.iter_mut().zip(lines).enumerate() {
+                *search = search.settled();
+                if let Some(t) = search.query(line) {
+                    asked.push((index, t));
+                }
+            }
+            if asked.is_empty() {
+                break;
+            }
+            let points: Vec<[f64; 2]> = asked
+                .iter()
+                .map(|&(index, t)| lines[index].point(t))
+                .collect();
+            for (&(index, t), is_valid) in asked.iter().zip(self.valid_any_of(&points)) {
+                searches[index] = searches[index].answered(&lines[index], t, is_valid);
+            }
+        }
+        searches
+            .iter()
+            .map(|search| match *search {
+                EdgeSearch::Found(t) => t,
+                EdgeSearch::Walking { valid, .. } | EdgeSearch::Bisecting { valid, .. } => valid,
+            })
+            .collect()
+    }
+
+    /// The scalar reference of [`BeamValidity::farthest_valid_of`] for one line, one ray at
+    /// a time.
+    #[cfg(test)]
+    fn farthest_valid(&self, line: &EdgeLine) -> f64 {
+        let mut valid = line.start[line.axis];
+        let mut invalid = None;
+        for _ in 0..=CANDIDATE_LINES_WITHIN_STEPS + 1 {
+            let next = valid + line.sign * line.step;
+            if line.beyond(next) {
+                let edge = line.point(line.limit);
+                if self.valid_any(edge[0], edge[1]) {
+                    return line.limit;
+                }
+                invalid = Some(line.limit);
+                break;
+            }
+            let p = line.point(next);
             if self.valid_any(p[0], p[1]) {
                 valid = next;
             } else {
@@ -115,7 +281,7 @@ impl BeamValidity<'_> {
         };
         for _ in 0..BISECTION_STEPS {
             let middle = 0.5 * (valid + invalid);
-            let p = point(middle);
+            let p = line.point(middle);
             if self.valid_any(p[0], p[1]) {
                 valid = middle;
             } else {
@@ -236,28 +402,71 @@ pub fn probe_sampling_domain(
         .map(|&c| (c as f64 - centre).abs())
         .fold(0.0, f64::max);
     let near = CANDIDATE_LINES_WITHIN_STEPS;
-    let mut y_low = f64::INFINITY;
-    let mut y_high = f64::NEG_INFINITY;
+    // Every probe line that can hold an extreme: lowest and highest valid rows of the
+    // columns near the region's bottom and top, outermost valid columns of the rows near
+    // its widest reach; all refined together.
+    #[derive(Clone, Copy, PartialEq)]
+    enum Extreme {
+        Low,
+        High,
+        Wide,
+    }
+    let mut lines: Vec<(Extreme, EdgeLine)> = Vec::new();
     for (column, rows) in column_rows.iter().enumerate() {
         let Some((low, high)) = *rows else { continue };
         let x = coordinate(column);
         if low <= lowest_row + near {
-            let start = [x, y_coordinate(low)];
-            y_low = y_low.min(beam.farthest_valid(start, 1, -1.0, y_step, bottom));
+            lines.push((
+                Extreme::Low,
+                EdgeLine {
+                    start: [x, y_coordinate(low)],
+                    axis: 1,
+                    sign: -1.0,
+                    step: y_step,
+                    limit: bottom,
+                },
+            ));
         }
         if high + near >= highest_row {
-            let start = [x, y_coordinate(high)];
-            y_high = y_high.max(beam.farthest_valid(start, 1, 1.0, y_step, half));
+            lines.push((
+                Extreme::High,
+                EdgeLine {
+                    start: [x, y_coordinate(high)],
+                    axis: 1,
+                    sign: 1.0,
+                    step: y_step,
+                    limit: half,
+                },
+            ));
         }
     }
-    let mut x_extent: f64 = 0.0;
     for (row, reach) in row_reach.iter().enumerate() {
         let Some(column) = *reach else { continue };
         if (column as f64 - centre).abs() + near as f64 >= widest {
             let x = coordinate(column);
             let sign = if x < 0.0 { -1.0 } else { 1.0 };
-            let edge = beam.farthest_valid([x, y_coordinate(row)], 0, sign, step, sign * half);
-            x_extent = x_extent.max(edge.abs());
+            lines.push((
+                Extreme::Wide,
+                EdgeLine {
+                    start: [x, y_coordinate(row)],
+                    axis: 0,
+                    sign,
+                    step,
+                    limit: sign * half,
+                },
+            ));
+        }
+    }
+    let edge_lines: Vec<EdgeLine> = lines.iter().map(|&(_, line)| line).collect();
+    let edges = beam.farthest_valid_of(&edge_lines);
+    let mut y_low = f64::INFINITY;
+    let mut y_high = f64::NEG_INFINITY;
+    let mut x_extent: f64 = 0.0;
+    for (&(extreme, _), &edge) in lines.iter().zip(&edges) {
+        match extreme {
+            Extreme::Low => y_low = y_low.min(edge),
+            Extreme::High => y_high = y_high.max(edge),
+            Extreme::Wide => x_extent = x_extent.max(edge.abs()),
         }
     }
     let minimum_half = MIN_HALF_SIZE_SHARE * half;
@@ -299,6 +508,53 @@ mod tests {
             tracer.front_surface_depth_mm,
             tracer.sensor_half_mm,
         )
+    }
+
+    /// The lockstep packet search finds, on every line, the same edge as the scalar search
+    /// one ray at a time, bit for bit: lines walked out of the aperture, lines bisected
+    /// inside it, and lines that stay valid for the whole walk.
+    #[test]
+    fn lockstep_edge_search_equals_the_scalar_one() {
+        let (paths, z, half, _, sensor) = heliar_paths(Ghost { a: 4, b: 0 });
+        let step = 2.0 * half / 47.0;
+        let mut bisected = 0;
+        for angle in [0.0, 21.1, 38.6] {
+            let beam = BeamValidity {
+                paths: &paths,
+                theta_rad: f64::to_radians(angle),
+                entrance_z_mm: z,
+                sensor_half_mm: sensor,
+            };
+            let mut lines = Vec::new();
+            for i in 0..9 {
+                for j in 0..9 {
+                    let start = [-half + half * i as f64 / 4.0, -half + half * j as f64 / 4.0];
+                    if !beam.valid_any(start[0], start[1]) {
+                        continue;
+                    }
+                    for (axis, sign) in [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0)] {
+                        lines.push(EdgeLine {
+                            start,
+                            axis,
+                            sign,
+                            step,
+                            limit: sign * half,
+                        });
+                    }
+                }
+            }
+            assert!(!lines.is_empty(), "no valid start at {angle}°");
+            let lockstep = beam.farthest_valid_of(&lines);
+            for (line, &edge) in lines.iter().zip(&lockstep) {
+                let scalar = beam.farthest_valid(line);
+                assert_eq!(edge.to_bits(), scalar.to_bits(), "{line:?} at {angle}°");
+                let walked = (edge - line.start[line.axis]).abs();
+                if edge != line.limit && walked > 0.0 && walked < 3.0 * step {
+                    bisected += 1;
+                }
+            }
+        }
+        assert!(bisected > 0, "no line was bisected");
     }
 
     /// The domain's bounds follow the ghost's region continuously: between two angles 0.01°
