@@ -14,6 +14,9 @@ pub struct FlaggedZoneCounts {
     /// No valid rays: coefficients copied from a neighbouring zone (the ghost's continuation,
     /// or τ = 0 further out).
     pub used_neighbour: usize,
+    /// Of `used_neighbour`, the zones holding the ghost's continuation (fitted on its
+    /// unclipped rays past a lit edge); the others are dark copies.
+    pub continued: usize,
     /// Fitted with Tikhonov regularization.
     pub regularized: usize,
 }
@@ -41,6 +44,7 @@ impl FlaggedZoneCounts {
             few_valid_samples: self.few_valid_samples + other.few_valid_samples,
             ill_conditioned: self.ill_conditioned + other.ill_conditioned,
             used_neighbour: self.used_neighbour + other.used_neighbour,
+            continued: self.continued + other.continued,
             regularized: self.regularized + other.regularized,
         }
     }
@@ -54,9 +58,11 @@ impl FlaggedZoneCounts {
     pub fn describe(&self) -> String {
         let total = self.ok + self.flagged();
         format!(
-            "{} of {total} ghost-zones flagged: {} with no valid rays (copied from a neighbour: the ghost's continuation, or dark beyond it), {} fitted from few valid rays, {} ill conditioned, {} regularized",
+            "{} of {total} ghost-zones flagged: {} with no valid rays ({} holding the ghost's continuation past a lit edge, {} dark copies of a neighbour beyond it), {} fitted from few valid rays, {} ill conditioned, {} regularized",
             self.flagged(),
             self.used_neighbour,
+            self.continued,
+            self.used_neighbour.saturating_sub(self.continued),
             self.few_valid_samples,
             self.ill_conditioned,
             self.regularized
@@ -81,16 +87,23 @@ mod tests {
             ZoneFlag::IllConditioned { condition: 1e9 },
             ZoneFlag::Ok,
         ];
-        let counts = FlaggedZoneCounts::of(&flags);
+        let mut counts = FlaggedZoneCounts::of(&flags);
+        assert_eq!(counts.continued, 0);
+        counts.continued = 1;
         assert_eq!(counts.ok, 2);
         assert_eq!(counts.used_neighbour, 2);
         assert_eq!(counts.flagged(), 5);
         let doubled = counts.plus(counts);
         assert_eq!(doubled.flagged(), 10);
+        assert_eq!(doubled.continued, 2);
         assert_eq!(doubled.ok + doubled.flagged(), 2 * flags.len());
         let line = counts.describe();
         assert!(
             line.starts_with("5 of 7 ghost-zones flagged: 2 with no valid rays"),
+            "{line}"
+        );
+        assert!(
+            line.contains("(1 holding the ghost's continuation past a lit edge, 1 dark copies"),
             "{line}"
         );
         assert!(

@@ -264,6 +264,7 @@ pub fn fit_ghost(
         .collect();
     // Whose domain each zone's polynomials live on (its own unless copied).
     let mut domain_of: Vec<usize> = (0..zone_count).collect();
+    let mut continued_zones: Vec<usize> = Vec::new();
     if !with_data.is_empty() {
         for zone in 0..zone_count {
             if fits[zone].valid_fraction >= MIN_FITTED_VALID_FRACTION {
@@ -305,7 +306,6 @@ pub fn fit_ghost(
                 _ => None,
             })
             .collect();
-        let mut continued_zones: Vec<usize> = Vec::new();
         for _ in 0..CONTINUATION_REACH {
             if frontier.is_empty() {
                 break;
@@ -363,7 +363,8 @@ pub fn fit_ghost(
             }
         }
     }
-    let flagged_by_cause = FlaggedZoneCounts::of(&flags);
+    let mut flagged_by_cause = FlaggedZoneCounts::of(&flags);
+    flagged_by_cause.continued = continued_zones.len();
     let (monomials, output_terms) = merge_monomial_sets(&sets);
     let coefficient_steps: [f32; OUTPUT_COUNT] = std::array::from_fn(|output| {
         let exponents: Vec<[u8; 4]> = output_terms[output]
