@@ -55,8 +55,12 @@ pub const MAX_ZONE_REFINEMENT_DEPTH: u32 = crate::coefficient_table::MAX_ZONE_GA
 pub struct ZoneRefinementConfig {
     /// Most zone centres added (0: the even centres only). Each costs every ghost one
     /// zone of table bytes and fit time (heliar-tronnier at the reference preset: 42 KB
-    /// per ghost with 12, 47 KB with 48; the quick preset's 96 take it from 0.5° to
-    /// 1/32° zones where its (4,0) and (8,6) ghosts leave the sensor).
+    /// per ghost with 12, 47.7 KB with 48, 54.8 KB with 96; the quick preset's 96 take it
+    /// from 0.5° to 1/32° zones where its (4,0) and (8,6) ghosts leave the sensor).
+    /// The reference default is 96: held out, 48 → 96 took heliar-tronnier's worst bright
+    /// max 3.3 → 1.7 px and between/centre ratio 3.5 → 1.9, double-gauss-angenieux's
+    /// worst bright RMSE 0.115 → 0.082 px, and itoh-zoom@mid's worst validity 0.51 →
+    /// 0.47 %; double-gauss met the 0.1 px tolerance everywhere with 93.
     pub max_added_zones: usize,
     /// Halve no interval whose traced midpoint error is at or below this, pixels at
     /// 1920 px across the sensor width (RMS over the interval's rays).
@@ -73,7 +77,7 @@ pub struct ZoneRefinementConfig {
 impl Default for ZoneRefinementConfig {
     fn default() -> Self {
         ZoneRefinementConfig {
-            max_added_zones: 48,
+            max_added_zones: 96,
             tolerance_px: 0.1,
             max_depth: 3,
             rays_per_side: 10,

@@ -80,6 +80,11 @@ pub fn solver_configs(config: &FitConfig, peak_tau: f64) -> Vec<GreedyConfig> {
 }
 
 /// Evenly spread zone indices used to choose the monomials (first and last included).
+///
+/// Spread by index, not by angle: refined zones crowd where the bright ghosts change
+/// fastest, which is where their terms are hardest to choose. Spreading the selection
+/// evenly in angle instead took heliar-tronnier's (4,0) (its refined zones 1/32° apart over
+/// 28°–39°) from 0.206 to 0.421 px held-out RMSE at the reference preset.
 pub fn selection_zones(zone_count: usize, wanted: usize) -> Vec<usize> {
     let wanted = wanted.clamp(1, zone_count.max(1));
     if wanted == 1 || zone_count <= 1 {
