@@ -10,6 +10,7 @@ pub mod flagged_zone_counts;
 pub mod ghost_fit;
 pub mod lens_fit;
 pub mod output_systems;
+pub mod rim_crossing_reweighting;
 pub mod zone_fit;
 pub mod zone_refinement;
 

@@ -3,12 +3,13 @@
 //! outputs of one wavelength share its block's input powers (`BlockPowers`), computed once.
 
 use anyhow::Result;
-use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
+use flarefit_schemas::coefficient_table::{Output, OUTPUT_COUNT};
 use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::{ClassWeights, FitConfig};
 
 use super::block_source::BlockSource;
 use super::output_systems::{block_inputs, output_block_system};
+use super::rim_crossing_reweighting::refit_towards_the_rim;
 use crate::solver::{
     evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
     SystemFlag, INPUT_COUNT,
@@ -158,6 +159,7 @@ pub fn fit_zone(
             valid.len() as f64 / block.samples.len().max(1) as f64 / wavelengths as f64;
         fit.flux_mm2 +=
             valid.iter().map(|s| s.outputs[4]).sum::<f64>() * cell_area / wavelengths as f64;
+        let valid_tau: f64 = valid.iter().map(|s| s.outputs[4].max(0.0)).sum();
         fit.peak_tau = valid
             .iter()
             .map(|s| s.outputs[4])
@@ -181,20 +183,28 @@ pub fn fit_zone(
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
             let system = output_block_system(&block, output, weights);
-            let result = fit_coefficients_on_block(
-                powers.get(solver[output].max_exponent),
-                &system,
-                set,
-                &solver[output],
-            )?;
+            let powers_of_output = powers.get(solver[output].max_exponent);
+            let mut result =
+                fit_coefficients_on_block(powers_of_output, &system, set, &solver[output])?;
+            if Output::ALL[output].is_rim_ratio() && std::ptr::eq(weights, &config.weights) {
+                result = refit_towards_the_rim(
+                    powers_of_output,
+                    &block,
+                    &system,
+                    set,
+                    &solver[output],
+                    result,
+                    valid_tau,
+                )?;
+            }
             let coefficients = result
                 .coefficients
-                .into_iter()
-                .next()
+                .first()
+                .cloned()
                 .unwrap_or_else(|| vec![0.0; set.len()]);
             let rmse = valid_rmse_on_powers(
                 &block,
-                powers.get(solver[output].max_exponent),
+                powers_of_output,
                 &valid_rows,
                 output,
                 set,
@@ -296,6 +306,7 @@ pub fn fit_zone_continuation(
 mod tests {
     use super::*;
     use crate::fitting::output_systems::output_system;
+    use crate::fitting::rim_crossing_reweighting::misclassified_tau;
     use crate::solver::fit_coefficients;
     use flarefit_schemas::coefficient_table::SamplingDomain;
     use flarefit_schemas::dataset::{DatasetSample, GhostDataset, InvalidReason, SampleClass};
@@ -303,11 +314,16 @@ mod tests {
     /// A 16² block whose outputs keep different rows: classes vary over the grid, the rim
     /// ratios cross their band, and x_s is NaN on some exterior rays.
     fn mixed_block() -> DatasetBlock {
-        let grid = 16usize;
+        mixed_block_of_grid(16)
+    }
+
+    /// [`mixed_block`] on `grid`² samples over the same square.
+    fn mixed_block_of_grid(grid: usize) -> DatasetBlock {
+        let half = (grid - 1) as f64 / 2.0;
         let samples = (0..grid * grid)
             .map(|index| {
-                let x = (index % grid) as f64 / 7.5 - 1.0;
-                let y = (index / grid) as f64 / 7.5 - 1.0;
+                let x = (index % grid) as f64 / half - 1.0;
+                let y = (index / grid) as f64 / half - 1.0;
                 let r = x.hypot(y);
                 let class = match index % 11 {
                     _ if r > 1.3 => SampleClass::Invalid(InvalidReason::Clipped),
@@ -426,18 +442,32 @@ mod tests {
             kept_counts.push(system.targets.len());
             let own =
                 fit_coefficients(std::slice::from_ref(&system), set, &solver[output]).unwrap();
-            let expected: Vec<u64> = own.coefficients[0].iter().map(|c| c.to_bits()).collect();
-            let found: Vec<u64> = fit.coefficients[0][output]
-                .iter()
-                .map(|c| c.to_bits())
-                .collect();
-            assert_eq!(found, expected, "output {output}");
-            let rmse = valid_rmse(&block, output, set, &own.coefficients[0]);
-            assert_eq!(
-                fit.rmse[output].to_bits(),
-                rmse.to_bits(),
-                "output {output}"
-            );
+            let found = &fit.coefficients[0][output];
+            if Output::ALL[output].is_rim_ratio() {
+                // A rim ratio may be refitted with its misclassified rays weighed more; what
+                // it keeps never puts more light on the wrong side of its rim.
+                let wrong = |coefficients: &[f64]| {
+                    let predictions: Vec<f64> = system
+                        .inputs
+                        .iter()
+                        .map(|input| evaluate_polynomial(set, coefficients, input))
+                        .collect();
+                    let block_system = output_block_system(&block, output, &config.weights);
+                    misclassified_tau(&block, &block_system, &predictions)
+                };
+                let (kept, first) = (wrong(found), wrong(&own.coefficients[0]));
+                assert!(kept <= first, "output {output}: {kept} > {first}");
+            } else {
+                let expected: Vec<u64> = own.coefficients[0].iter().map(|c| c.to_bits()).collect();
+                let found: Vec<u64> = found.iter().map(|c| c.to_bits()).collect();
+                assert_eq!(found, expected, "output {output}");
+                let rmse = valid_rmse(&block, output, set, &own.coefficients[0]);
+                assert_eq!(
+                    fit.rmse[output].to_bits(),
+                    rmse.to_bits(),
+                    "output {output}"
+                );
+            }
         }
         kept_counts.sort();
         kept_counts.dedup();
@@ -445,5 +475,62 @@ mod tests {
             kept_counts.len() >= 3,
             "outputs keep the same rows: {kept_counts:?}"
         );
+    }
+
+    /// A squared rim ratio that its terms cannot follow (ρ² = 0.3 + 0.7 r⁸, crossing 1 at
+    /// r = 1, fitted by a + b r² + c x + d y on 32² rays) puts light on the wrong side of its
+    /// rim after one solve; the refit moves the crossing back and puts less τ there.
+    #[test]
+    fn a_rim_ratio_its_terms_cannot_follow_is_refitted_towards_its_rim() {
+        let mut block = mixed_block_of_grid(32);
+        for sample in &mut block.samples {
+            let r = sample.inputs[2];
+            sample.outputs[5] = 0.3 + 0.7 * r.powi(8);
+        }
+        let dataset = GhostDataset {
+            lens_name: "synthetic".into(),
+            lens_hash: [0; 32],
+            interfaces: [3, 1],
+            rim_interfaces: [1, 2, 4],
+            wavelengths_nm: vec![550.0],
+            zone_angles_deg: vec![5.0],
+            blocks: vec![block.clone()],
+        };
+        let source = BlockSource::Stored(&dataset);
+        let config = FitConfig {
+            wavelengths_nm: vec![550.0],
+            ..FitConfig::default()
+        };
+        let solver = vec![GreedyConfig::default(); OUTPUT_COUNT];
+        let set = vec![
+            Monomial::CONSTANT,
+            Monomial::new([0, 0, 2, 0]),
+            Monomial::new([1, 0, 0, 0]),
+            Monomial::new([0, 1, 0, 0]),
+        ];
+        let sets = vec![set.clone(); OUTPUT_COUNT];
+        let fit = fit_zone(&source, &[], 0, &sets, &config, &solver).unwrap();
+        let system = output_block_system(&block, 5, &config.weights);
+        let inputs: Vec<_> = system
+            .rows
+            .iter()
+            .map(|&r| block.samples[r as usize].inputs)
+            .collect();
+        let wrong = |coefficients: &[f64]| {
+            let predictions: Vec<f64> = inputs
+                .iter()
+                .map(|input| evaluate_polynomial(&set, coefficients, input))
+                .collect();
+            misclassified_tau(&block, &system, &predictions)
+        };
+        let fitted = output_system(&block, 5, &config.weights, None);
+        let once = fit_coefficients(std::slice::from_ref(&fitted), &set, &solver[5]).unwrap();
+        let first = wrong(&once.coefficients[0]);
+        let kept = wrong(&fit.coefficients[0][5]);
+        assert!(
+            first > 0.0,
+            "the plain fit already puts every ray on its side"
+        );
+        assert!(kept < first, "refit {kept} ≥ first solve {first}");
     }
 }

@@ -1,0 +1,167 @@
+//! A zone's squared rim-ratio fits refitted with more weight on the training rays they put
+//! on the wrong side of their rim.
+//!
+//! The runtime only compares each squared rim ratio with 1 (the largest of them decides
+//! whether a ray is drawn), so what matters of such a fit is where it crosses 1, and a
+//! least-squares fit of the ratio puts that crossing wherever the ratio's overall shape
+//! pulls it. After the zone's first solve, the rays of the output's system whose fitted
+//! ratio lies on the other side of 1 from the traced one (a ray the rim clips predicted
+//! inside it, or the reverse) get [`MISCLASSIFIED_WEIGHT_FACTOR`] times their weight and
+//! the output is solved again, up to [`REWEIGHTING_PASSES`] times. A pass is kept only if
+//! it lowers the τ-weighted share of such rays; otherwise the fit before it stays. If each
+//! output puts its own rim on the right side of every ray, their maximum does too.
+//!
+//! This is iteratively reweighted least squares towards a classification loss, as in
+//! boosting-style reweighting (Freund & Schapire 1997, "A decision-theoretic
+//! generalization of on-line learning"), applied here to the sign of ρ² − 1 only.
+
+use flarefit_schemas::dataset::DatasetBlock;
+
+use crate::solver::{
+    fit_coefficients_on_block, BlockPowers, BlockSystem, CoefficientFit, GreedyConfig, Monomial,
+    SolverError,
+};
+
+/// How much more a misclassified ray weighs in the next pass than in the last.
+pub const MISCLASSIFIED_WEIGHT_FACTOR: f64 = 4.0;
+
+/// Most refits per output and wavelength of a zone.
+pub const REWEIGHTING_PASSES: usize = 2;
+
+/// Below this share of a block's valid τ on the wrong side of one rim, the first solve
+/// stands: the validity target is 0.5 % of a ghost's light, and most lit blocks start far
+/// below this (the refits cost canon-zoom@long's zone solves 23 % more when every block
+/// with any misclassified ray was refitted).
+pub const MIN_MISCLASSIFIED_SHARE: f64 = 1e-3;
+
+/// Whether `misclassified` τ (Σ over rays, as [`misclassified_tau`]) is worth refitting
+/// for in a block whose valid rays carry `valid_tau` in all.
+pub fn worth_reweighting(misclassified: f64, valid_tau: f64) -> bool {
+    misclassified > MIN_MISCLASSIFIED_SHARE * valid_tau
+}
+
+/// The fit of one rim-ratio output over `system` (the block's system of that output, as
+/// [`output_block_system`](super::output_systems::output_block_system) gives it) after the
+/// reweighting passes: `first` (the plain solve of `monomials`) unless a pass puts less τ
+/// on the wrong side of 1; `valid_tau` is Σ τ over the block's valid rays.
+pub fn refit_towards_the_rim(
+    powers: &BlockPowers,
+    block: &DatasetBlock,
+    system: &BlockSystem,
+    monomials: &[Monomial],
+    config: &GreedyConfig,
+    first: CoefficientFit,
+    valid_tau: f64,
+) -> Result<CoefficientFit, SolverError> {
+    let Some(coefficients) = first.coefficients.first() else {
+        return Ok(first);
+    };
+    let mut predictions = powers.polynomial_at_rows(monomials, coefficients, &system.rows);
+    let mut wrong = misclassified_tau(block, system, &predictions);
+    if !worth_reweighting(wrong, valid_tau) {
+        return Ok(first);
+    }
+    let mut kept = first;
+    let mut weighted = system.clone();
+    for _ in 0..REWEIGHTING_PASSES {
+        let Some(next_system) = reweighted_system(&weighted, &predictions) else {
+            break;
+        };
+        let next = fit_coefficients_on_block(powers, &next_system, monomials, config)?;
+        let Some(next_coefficients) = next.coefficients.first() else {
+            break;
+        };
+        let next_predictions =
+            powers.polynomial_at_rows(monomials, next_coefficients, &system.rows);
+        let next_wrong = misclassified_tau(block, system, &next_predictions);
+        if next_wrong >= wrong || !next_wrong.is_finite() {
+            break;
+        }
+        (kept, predictions, wrong, weighted) = (next, next_predictions, next_wrong, next_system);
+    }
+    Ok(kept)
+}
+
+/// Whether a fitted squared ratio `predicted` and the traced one `traced` lie on different
+/// sides of 1 (exactly 1 counts as inside, as at run time: a ray is clipped where ρ > 1).
+pub fn on_the_wrong_side(predicted: f64, traced: f64) -> bool {
+    (predicted > 1.0) != (traced > 1.0)
+}
+
+/// Σ τ over the rows of `system` whose `predictions` (one per row, in row order) are on the
+/// wrong side of 1: light drawn or lost by this output alone, in τ units summed over rays.
+pub fn misclassified_tau(block: &DatasetBlock, system: &BlockSystem, predictions: &[f64]) -> f64 {
+    system
+        .rows
+        .iter()
+        .zip(&system.targets)
+        .zip(predictions)
+        .filter(|((_, &traced), &predicted)| on_the_wrong_side(predicted, traced))
+        .map(|((&row, _), _)| block.samples[row as usize].outputs[4].max(0.0))
+        .sum()
+}
+
+/// `system` with the weight of every row whose prediction is on the wrong side of 1
+/// multiplied by [`MISCLASSIFIED_WEIGHT_FACTOR`]; `None` when no row is.
+pub fn reweighted_system(system: &BlockSystem, predictions: &[f64]) -> Option<BlockSystem> {
+    let mut any = false;
+    let weights = system
+        .targets
+        .iter()
+        .zip(&system.weights)
+        .zip(predictions)
+        .map(|((&traced, &weight), &predicted)| {
+            if on_the_wrong_side(predicted, traced) {
+                any = true;
+                weight * MISCLASSIFIED_WEIGHT_FACTOR
+            } else {
+                weight
+            }
+        })
+        .collect();
+    any.then(|| BlockSystem {
+        rows: system.rows.clone(),
+        targets: system.targets.clone(),
+        weights,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn exactly_one_is_inside_and_a_crossing_either_way_is_wrong() {
+        assert!(!on_the_wrong_side(1.0, 0.5));
+        assert!(on_the_wrong_side(1.0 + 1e-12, 1.0));
+        assert!(on_the_wrong_side(0.9, 1.1));
+        assert!(!on_the_wrong_side(1.2, 1.01));
+    }
+
+    #[test]
+    fn a_block_is_refitted_only_above_the_share() {
+        assert!(!worth_reweighting(0.0, 0.0));
+        assert!(!worth_reweighting(MIN_MISCLASSIFIED_SHARE * 100.0, 100.0));
+        assert!(worth_reweighting(MIN_MISCLASSIFIED_SHARE * 101.0, 100.0));
+    }
+
+    #[test]
+    fn only_the_rows_on_the_wrong_side_weigh_more() {
+        let system = BlockSystem {
+            rows: vec![0, 1, 2],
+            targets: vec![0.8, 1.1, 1.05],
+            weights: vec![1.0, 2.0, 3.0],
+        };
+        let reweighted = reweighted_system(&system, &[1.2, 1.3, 0.9]).unwrap();
+        assert_eq!(
+            reweighted.weights,
+            vec![
+                MISCLASSIFIED_WEIGHT_FACTOR,
+                2.0,
+                3.0 * MISCLASSIFIED_WEIGHT_FACTOR
+            ]
+        );
+        assert_eq!(reweighted.rows, system.rows);
+        assert!(reweighted_system(&system, &[0.8, 1.1, 1.05]).is_none());
+    }
+}
