@@ -317,6 +317,25 @@ mod tests {
         mixed_block_of_grid(16)
     }
 
+    /// A dataset of `block` alone (zone 0 at 5°, 550 nm) and the reference config at that
+    /// one wavelength.
+    fn single_block_dataset(block: &DatasetBlock) -> (GhostDataset, FitConfig) {
+        let dataset = GhostDataset {
+            lens_name: "synthetic".into(),
+            lens_hash: [0; 32],
+            interfaces: [3, 1],
+            rim_interfaces: [1, 2, 4],
+            wavelengths_nm: vec![550.0],
+            zone_angles_deg: vec![5.0],
+            blocks: vec![block.clone()],
+        };
+        let config = FitConfig {
+            wavelengths_nm: vec![550.0],
+            ..FitConfig::default()
+        };
+        (dataset, config)
+    }
+
     /// [`mixed_block`] on `grid`² samples over the same square.
     fn mixed_block_of_grid(grid: usize) -> DatasetBlock {
         let half = (grid - 1) as f64 / 2.0;
@@ -412,20 +431,8 @@ mod tests {
     #[test]
     fn shared_block_powers_fit_each_output_on_its_own_rows() {
         let block = mixed_block();
-        let dataset = GhostDataset {
-            lens_name: "synthetic".into(),
-            lens_hash: [0; 32],
-            interfaces: [3, 1],
-            rim_interfaces: [1, 2, 4],
-            wavelengths_nm: vec![550.0],
-            zone_angles_deg: vec![5.0],
-            blocks: vec![block.clone()],
-        };
+        let (dataset, config) = single_block_dataset(&block);
         let source = BlockSource::Stored(&dataset);
-        let config = FitConfig {
-            wavelengths_nm: vec![550.0],
-            ..FitConfig::default()
-        };
         let solver = vec![GreedyConfig::default(); OUTPUT_COUNT];
         let sets: Vec<Vec<Monomial>> = (0..OUTPUT_COUNT)
             .map(|output| {
@@ -487,20 +494,8 @@ mod tests {
             let r = sample.inputs[2];
             sample.outputs[5] = 0.3 + 0.7 * r.powi(8);
         }
-        let dataset = GhostDataset {
-            lens_name: "synthetic".into(),
-            lens_hash: [0; 32],
-            interfaces: [3, 1],
-            rim_interfaces: [1, 2, 4],
-            wavelengths_nm: vec![550.0],
-            zone_angles_deg: vec![5.0],
-            blocks: vec![block.clone()],
-        };
+        let (dataset, config) = single_block_dataset(&block);
         let source = BlockSource::Stored(&dataset);
-        let config = FitConfig {
-            wavelengths_nm: vec![550.0],
-            ..FitConfig::default()
-        };
         let solver = vec![GreedyConfig::default(); OUTPUT_COUNT];
         let set = vec![
             Monomial::CONSTANT,
