@@ -22,16 +22,19 @@ use crate::solver::{
     SolverError,
 };
 
-/// How much more a misclassified ray weighs in the next pass than in the last.
-pub const MISCLASSIFIED_WEIGHT_FACTOR: f64 = 4.0;
+/// How much more a misclassified ray weighs in the next pass than in the last. Measured
+/// held out on double-gauss-angenieux (worst bright validity on the sensor, 0.86 % with no
+/// refit): 4× 0.79 %, 8× 0.75 %, 16× 0.61 %, 64× 0.41 %. The rays near a rim are few
+/// against the interior ones the ratio also fits, so only a large factor moves its crossing.
+pub const MISCLASSIFIED_WEIGHT_FACTOR: f64 = 64.0;
 
 /// Most refits per output and wavelength of a zone.
 pub const REWEIGHTING_PASSES: usize = 2;
 
 /// Below this share of a block's valid τ on the wrong side of one rim, the first solve
-/// stands: the validity target is 0.5 % of a ghost's light, and most lit blocks start far
-/// below this (the refits cost canon-zoom@long's zone solves 23 % more when every block
-/// with any misclassified ray was refitted).
+/// stands: the validity target is 0.5 % of a ghost's light. Measured with 4× weights on
+/// canon-zoom@long: refitting every block with any misclassified ray cost its zone solves
+/// 23 % more than no refit, this floor 16 %, for the same held-out figures.
 pub const MIN_MISCLASSIFIED_SHARE: f64 = 1e-3;
 
 /// Whether `misclassified` τ (Σ over rays, as [`misclassified_tau`]) is worth refitting
