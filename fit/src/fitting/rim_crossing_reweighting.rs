@@ -24,8 +24,9 @@ use crate::solver::{
 
 /// How much more a misclassified ray weighs in the next pass than in the last. Measured
 /// held out on double-gauss-angenieux (worst bright validity on the sensor, 0.86 % with no
-/// refit): 4× 0.79 %, 8× 0.75 %, 16× 0.61 %, 64× 0.41 %. The rays near a rim are few
-/// against the interior ones the ratio also fits, so only a large factor moves its crossing.
+/// refit): 4× 0.79 %, 8× 0.75 %, 16× 0.61 %, 64× 0.41 %, 256× 0.50 %. The rays near a
+/// rim are few against the interior ones the ratio also fits, so only a large factor moves
+/// its crossing; at 256× it was worse again.
 pub const MISCLASSIFIED_WEIGHT_FACTOR: f64 = 64.0;
 
 /// Most refits per output and wavelength of a zone.
