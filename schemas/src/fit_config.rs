@@ -138,6 +138,38 @@ impl Default for ClassWeights {
     }
 }
 
+/// The refits of each squared rim ratio towards its rim after a zone's plain solve
+/// (`fit/src/fitting/rim_crossing_reweighting.rs`): the training rays the fit puts on the
+/// wrong side of 1 weigh `weight_factor` times more in each further solve.
+///
+/// Measured held out on double-gauss-angenieux at the reference preset (worst bright
+/// validity on the sensor; 0.86 % with `passes = 0`): factor 4 0.79 %, 8 0.75 %, 16
+/// 0.61 %, 64 0.41 %, 256 0.50 %. The rays near a rim are few against the interior ones the
+/// ratio also fits, so only a large factor moves its crossing.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RimRefitConfig {
+    /// How much more a misclassified ray weighs in the next solve than in the last, ≥ 1.
+    pub weight_factor: f64,
+    /// Most refits per rim-ratio output, zone and wavelength (0: none).
+    pub passes: usize,
+    /// Below this share of a block's valid τ on the wrong side of one rim, the plain solve
+    /// stands. Measured with factor 4 on canon-zoom@long: refitting every block with any
+    /// misclassified ray (0) cost its zone solves 23 % more than no refit, 1e-3 16 %, for
+    /// the same held-out figures.
+    pub min_misclassified_share: f64,
+}
+
+impl Default for RimRefitConfig {
+    fn default() -> Self {
+        RimRefitConfig {
+            weight_factor: 64.0,
+            passes: 2,
+            min_misclassified_share: 1e-3,
+        }
+    }
+}
+
 /// The greedy search.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -245,6 +277,8 @@ pub struct FitConfig {
     pub all_pairs: bool,
     /// Class weights.
     pub weights: ClassWeights,
+    /// The rim ratios' refits towards their rims.
+    pub rim_refit: RimRefitConfig,
     /// The greedy search.
     pub search: SearchConfig,
     /// Seed of every random choice (subsampling); same seed, same bytes.
@@ -262,6 +296,7 @@ impl Default for FitConfig {
             probe_grid: 48,
             all_pairs: false,
             weights: ClassWeights::default(),
+            rim_refit: RimRefitConfig::default(),
             search: SearchConfig::default(),
             seed: 1,
         }
@@ -538,6 +573,28 @@ impl FitConfig {
                 "valid rays need a weight above 0",
             ));
         }
+        let rim = &self.rim_refit;
+        if !(rim.weight_factor.is_finite() && (1.0..=1e6).contains(&rim.weight_factor)) {
+            return Err(RuleViolation::new(
+                "rim_refit.weight_factor",
+                rim.weight_factor,
+                "must be a finite number in 1..=1e6",
+            ));
+        }
+        if rim.passes > 8 {
+            return Err(RuleViolation::new(
+                "rim_refit.passes",
+                rim.passes,
+                "must be at most 8",
+            ));
+        }
+        if !(0.0..=1.0).contains(&rim.min_misclassified_share) {
+            return Err(RuleViolation::new(
+                "rim_refit.min_misclassified_share",
+                rim.min_misclassified_share,
+                "must be a share in 0..=1",
+            ));
+        }
         let s = &self.search;
         if !(1..=64).contains(&s.max_terms) {
             return Err(RuleViolation::new(
@@ -646,6 +703,17 @@ mod tests {
             3,
         );
         check_error("[weights]\nexterior = -1.0\n", "weights.exterior", 2);
+        check_error(
+            "[rim_refit]\nweight_factor = 0.5\n",
+            "rim_refit.weight_factor",
+            2,
+        );
+        check_error("[rim_refit]\npasses = 9\n", "rim_refit.passes", 2);
+        check_error(
+            "[rim_refit]\nmin_misclassified_share = nan\n",
+            "rim_refit.min_misclassified_share",
+            2,
+        );
         check_error(
             "[zones.refine]\nmax_depth = 5\n",
             "zones.refine.max_depth",

@@ -6,8 +6,9 @@
 //! least-squares fit of the ratio puts that crossing wherever the ratio's overall shape
 //! pulls it. After the zone's first solve, the rays of the output's system whose fitted
 //! ratio lies on the other side of 1 from the traced one (a ray the rim clips predicted
-//! inside it, or the reverse) get [`MISCLASSIFIED_WEIGHT_FACTOR`] times their weight and
-//! the output is solved again, up to [`REWEIGHTING_PASSES`] times. A pass is kept only if
+//! inside it, or the reverse) get `weight_factor` times their weight and the output is
+//! solved again, up to `passes` times ([`RimRefitConfig`], where the defaults' measurements
+//! are). A pass is kept only if
 //! it lowers the τ-weighted share of such rays; otherwise the fit before it stays. If each
 //! output puts its own rim on the right side of every ray, their maximum does too.
 //!
@@ -15,40 +16,28 @@
 //! boosting-style reweighting (Freund & Schapire 1997, "A decision-theoretic
 //! generalization of on-line learning"), applied here to the sign of ρ² − 1 only.
 
+use flarefit_schemas::coefficient_table::Output;
 use flarefit_schemas::dataset::DatasetBlock;
+use flarefit_schemas::fit_config::RimRefitConfig;
 
 use crate::solver::{
     fit_coefficients_on_block, BlockPowers, BlockSystem, CoefficientFit, GreedyConfig, Monomial,
     SolverError,
 };
 
-/// How much more a misclassified ray weighs in the next pass than in the last. Measured
-/// held out on double-gauss-angenieux (worst bright validity on the sensor, 0.86 % with no
-/// refit): 4× 0.79 %, 8× 0.75 %, 16× 0.61 %, 64× 0.41 %, 256× 0.50 %. The rays near a
-/// rim are few against the interior ones the ratio also fits, so only a large factor moves
-/// its crossing; at 256× it was worse again.
-pub const MISCLASSIFIED_WEIGHT_FACTOR: f64 = 64.0;
-
-/// Most refits per output and wavelength of a zone.
-pub const REWEIGHTING_PASSES: usize = 2;
-
-/// Below this share of a block's valid τ on the wrong side of one rim, the first solve
-/// stands: the validity target is 0.5 % of a ghost's light. Measured with 4× weights on
-/// canon-zoom@long: refitting every block with any misclassified ray cost its zone solves
-/// 23 % more than no refit, this floor 16 %, for the same held-out figures.
-pub const MIN_MISCLASSIFIED_SHARE: f64 = 1e-3;
-
 /// Whether `misclassified` τ (Σ over rays, as [`misclassified_tau`]) is worth refitting
 /// for in a block whose valid rays carry `valid_tau` in all.
-pub fn worth_reweighting(misclassified: f64, valid_tau: f64) -> bool {
-    misclassified > MIN_MISCLASSIFIED_SHARE * valid_tau
+pub fn worth_reweighting(config: &RimRefitConfig, misclassified: f64, valid_tau: f64) -> bool {
+    misclassified > config.min_misclassified_share * valid_tau
 }
 
 /// The fit of one rim-ratio output over `system` (the block's system of that output, as
 /// [`output_block_system`](super::output_systems::output_block_system) gives it) after the
-/// reweighting passes: `first` (the plain solve of `monomials`) unless a pass puts less τ
-/// on the wrong side of 1; `valid_tau` is Σ τ over the block's valid rays.
+/// reweighting passes of `refit`: `first` (the plain solve of `monomials`) unless a pass
+/// puts less τ on the wrong side of 1; `valid_tau` is Σ τ over the block's valid rays.
+#[allow(clippy::too_many_arguments)]
 pub fn refit_towards_the_rim(
+    refit: &RimRefitConfig,
     powers: &BlockPowers,
     block: &DatasetBlock,
     system: &BlockSystem,
@@ -62,13 +51,14 @@ pub fn refit_towards_the_rim(
     };
     let mut predictions = powers.polynomial_at_rows(monomials, coefficients, &system.rows);
     let mut wrong = misclassified_tau(block, system, &predictions);
-    if !worth_reweighting(wrong, valid_tau) {
+    if !worth_reweighting(refit, wrong, valid_tau) {
         return Ok(first);
     }
     let mut kept = first;
     let mut weighted = system.clone();
-    for _ in 0..REWEIGHTING_PASSES {
-        let Some(next_system) = reweighted_system(&weighted, &predictions) else {
+    for _ in 0..refit.passes {
+        let Some(next_system) = reweighted_system(&weighted, &predictions, refit.weight_factor)
+        else {
             break;
         };
         let next = fit_coefficients_on_block(powers, &next_system, monomials, config)?;
@@ -95,19 +85,24 @@ pub fn on_the_wrong_side(predicted: f64, traced: f64) -> bool {
 /// Σ τ over the rows of `system` whose `predictions` (one per row, in row order) are on the
 /// wrong side of 1: light drawn or lost by this output alone, in τ units summed over rays.
 pub fn misclassified_tau(block: &DatasetBlock, system: &BlockSystem, predictions: &[f64]) -> f64 {
+    let tau = Output::Transmittance.index();
     system
         .rows
         .iter()
         .zip(&system.targets)
         .zip(predictions)
         .filter(|((_, &traced), &predicted)| on_the_wrong_side(predicted, traced))
-        .map(|((&row, _), _)| block.samples[row as usize].outputs[4].max(0.0))
+        .map(|((&row, _), _)| block.samples[row as usize].outputs[tau].max(0.0))
         .sum()
 }
 
 /// `system` with the weight of every row whose prediction is on the wrong side of 1
-/// multiplied by [`MISCLASSIFIED_WEIGHT_FACTOR`]; `None` when no row is.
-pub fn reweighted_system(system: &BlockSystem, predictions: &[f64]) -> Option<BlockSystem> {
+/// multiplied by `factor`; `None` when no row is.
+pub fn reweighted_system(
+    system: &BlockSystem,
+    predictions: &[f64],
+    factor: f64,
+) -> Option<BlockSystem> {
     let mut any = false;
     let weights = system
         .targets
@@ -117,7 +112,7 @@ pub fn reweighted_system(system: &BlockSystem, predictions: &[f64]) -> Option<Bl
         .map(|((&traced, &weight), &predicted)| {
             if on_the_wrong_side(predicted, traced) {
                 any = true;
-                weight * MISCLASSIFIED_WEIGHT_FACTOR
+                weight * factor
             } else {
                 weight
             }
@@ -144,9 +139,11 @@ mod tests {
 
     #[test]
     fn a_block_is_refitted_only_above_the_share() {
-        assert!(!worth_reweighting(0.0, 0.0));
-        assert!(!worth_reweighting(MIN_MISCLASSIFIED_SHARE * 100.0, 100.0));
-        assert!(worth_reweighting(MIN_MISCLASSIFIED_SHARE * 101.0, 100.0));
+        let config = RimRefitConfig::default();
+        let share = config.min_misclassified_share;
+        assert!(!worth_reweighting(&config, 0.0, 0.0));
+        assert!(!worth_reweighting(&config, share * 100.0, 100.0));
+        assert!(worth_reweighting(&config, share * 101.0, 100.0));
     }
 
     #[test]
@@ -156,16 +153,9 @@ mod tests {
             targets: vec![0.8, 1.1, 1.05],
             weights: vec![1.0, 2.0, 3.0],
         };
-        let reweighted = reweighted_system(&system, &[1.2, 1.3, 0.9]).unwrap();
-        assert_eq!(
-            reweighted.weights,
-            vec![
-                MISCLASSIFIED_WEIGHT_FACTOR,
-                2.0,
-                3.0 * MISCLASSIFIED_WEIGHT_FACTOR
-            ]
-        );
+        let reweighted = reweighted_system(&system, &[1.2, 1.3, 0.9], 64.0).unwrap();
+        assert_eq!(reweighted.weights, vec![64.0, 2.0, 192.0]);
         assert_eq!(reweighted.rows, system.rows);
-        assert!(reweighted_system(&system, &[0.8, 1.1, 1.05]).is_none());
+        assert!(reweighted_system(&system, &[0.8, 1.1, 1.05], 64.0).is_none());
     }
 }

@@ -170,7 +170,8 @@ pub fn fit_zone(
         // then blends towards rays at the lens axis (itoh-zoom@mid (16,12) at 475 nm, half
         // its sensor position halfway into such a zone). It gets the continuation of its
         // rays instead, every sample with outputs weighted alike.
-        let weights = if valid.len() < MIN_VALID_SAMPLES_PER_WAVELENGTH {
+        let continuation = valid.len() < MIN_VALID_SAMPLES_PER_WAVELENGTH;
+        let weights = if continuation {
             &CONTINUATION_WEIGHTS
         } else {
             &config.weights
@@ -186,8 +187,10 @@ pub fn fit_zone(
             let powers_of_output = powers.get(solver[output].max_exponent);
             let mut result =
                 fit_coefficients_on_block(powers_of_output, &system, set, &solver[output])?;
-            if Output::ALL[output].is_rim_ratio() && std::ptr::eq(weights, &config.weights) {
+            // A continuation's rays are all off the sensor: no rim of it decides what is drawn.
+            if Output::ALL[output].is_rim_ratio() && !continuation {
                 result = refit_towards_the_rim(
+                    &config.rim_refit,
                     powers_of_output,
                     &block,
                     &system,
@@ -310,6 +313,7 @@ mod tests {
     use crate::solver::fit_coefficients;
     use flarefit_schemas::coefficient_table::SamplingDomain;
     use flarefit_schemas::dataset::{DatasetSample, GhostDataset, InvalidReason, SampleClass};
+    use flarefit_schemas::fit_config::RimRefitConfig;
 
     /// A 16² block whose outputs keep different rows: classes vary over the grid, the rim
     /// ratios cross their band, and x_s is NaN on some exterior rays.
@@ -453,13 +457,13 @@ mod tests {
             if Output::ALL[output].is_rim_ratio() {
                 // A rim ratio may be refitted with its misclassified rays weighed more; what
                 // it keeps never puts more light on the wrong side of its rim.
+                let block_system = output_block_system(&block, output, &config.weights);
                 let wrong = |coefficients: &[f64]| {
                     let predictions: Vec<f64> = system
                         .inputs
                         .iter()
                         .map(|input| evaluate_polynomial(set, coefficients, input))
                         .collect();
-                    let block_system = output_block_system(&block, output, &config.weights);
                     misclassified_tau(&block, &block_system, &predictions)
                 };
                 let (kept, first) = (wrong(found), wrong(&own.coefficients[0]));
@@ -506,19 +510,15 @@ mod tests {
         let sets = vec![set.clone(); OUTPUT_COUNT];
         let fit = fit_zone(&source, &[], 0, &sets, &config, &solver).unwrap();
         let system = output_block_system(&block, 5, &config.weights);
-        let inputs: Vec<_> = system
-            .rows
-            .iter()
-            .map(|&r| block.samples[r as usize].inputs)
-            .collect();
+        let fitted = output_system(&block, 5, &config.weights, None);
         let wrong = |coefficients: &[f64]| {
-            let predictions: Vec<f64> = inputs
+            let predictions: Vec<f64> = fitted
+                .inputs
                 .iter()
                 .map(|input| evaluate_polynomial(&set, coefficients, input))
                 .collect();
             misclassified_tau(&block, &system, &predictions)
         };
-        let fitted = output_system(&block, 5, &config.weights, None);
         let once = fit_coefficients(std::slice::from_ref(&fitted), &set, &solver[5]).unwrap();
         let first = wrong(&once.coefficients[0]);
         let kept = wrong(&fit.coefficients[0][5]);
@@ -527,5 +527,15 @@ mod tests {
             "the plain fit already puts every ray on its side"
         );
         assert!(kept < first, "refit {kept} ≥ first solve {first}");
+        // No passes: the plain solve, bit for bit.
+        let plain_config = FitConfig {
+            rim_refit: RimRefitConfig {
+                passes: 0,
+                ..RimRefitConfig::default()
+            },
+            ..config.clone()
+        };
+        let plain = fit_zone(&source, &[], 0, &sets, &plain_config, &solver).unwrap();
+        assert_eq!(plain.coefficients[0][5], once.coefficients[0]);
     }
 }
