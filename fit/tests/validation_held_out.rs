@@ -313,6 +313,25 @@ fn validity_causes_add_up_and_follow_the_outputs_that_decide() {
         }),
         "{errors:?}"
     );
+    // The worst validity angle is one of the held-out angles, and it brings at most the
+    // ghost's whole disagreement and at least the mean over the angles.
+    let angles = held_out.angles_deg.len() as f64;
+    for e in &errors {
+        let total = e.sensor_validity.disagreement_share();
+        match e.worst_validity_angle {
+            Some(w) => {
+                assert!(held_out.angles_deg.contains(&w.angle_deg), "{w:?}");
+                assert!(w.share_of_ghost <= total * (1.0 + 1e-12), "{w:?} {total}");
+                assert!(
+                    w.share_of_ghost >= total / angles * (1.0 - 1e-12),
+                    "{w:?} {total}"
+                );
+                assert!(w.share_of_angle >= 0.0, "{w:?}");
+            }
+            None => assert_eq!(total, 0.0, "{:?}", e.sensor_validity),
+        }
+    }
+    assert!(errors.iter().any(|e| e.worst_validity_angle.is_some()));
 }
 
 /// Zone refinement where a ghost bends in θ: heliar-tronnier's (4,0) leaves the sensor near

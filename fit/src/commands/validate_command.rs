@@ -246,7 +246,7 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
     );
     say!(
         arguments,
-        "{:<10} {:>8} {:>8} {:>10} {:>9} {:>9} {:>11} {:>9} {:>10} {:>11} {:>8}",
+        "{:<10} {:>8} {:>8} {:>10} {:>9} {:>9} {:>11} {:>9} {:>10} {:>11} {:>13} {:>8}",
         "ghost",
         "energy",
         "rays",
@@ -257,6 +257,7 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
         "τ lost",
         "τ spurious",
         "centre RMSE",
+        "centre valid.",
         "ratio"
     );
     for figure in &summary.per_ghost {
@@ -266,7 +267,7 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
         let bright = summary.bright_ghosts.contains(&figure.ghost);
         say!(
             arguments,
-            "{:<10} {:>7.2}% {:>8} {:>10.3} {:>9.3} {:>9.3} {:>11.3e} {:>8.3}% {:>9.3}% {:>11} {:>8}{}",
+            "{:<10} {:>7.2}% {:>8} {:>10.3} {:>9.3} {:>9.3} {:>11.3e} {:>8.3}% {:>9.3}% {:>11} {:>13} {:>8}{}",
             format!("({},{}){}", figure.ghost.0, figure.ghost.1, if bright { "*" } else { "" }),
             100.0 * figure.energy_share,
             error.sensor_px.samples,
@@ -280,15 +281,18 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
                 .centre_sensor_rmse_px
                 .map_or("-".into(), |c| format!("{c:.3}")),
             figure
+                .centre_validity_share
+                .map_or("-".into(), |v| format!("{:.3}%", 100.0 * v)),
+            figure
                 .between_over_centre()
                 .map_or("-".into(), |r| format!("{r:.2}")),
             if figure.sensor_p99_px > POOR_GHOST_P99_PX { "  ⚠" } else { "" }
         );
     }
-    say!(arguments, "(* the ghosts carrying 90 % of the traced energy on the sensor; τ lost: traced flux on the sensor not drawn; τ spurious: drawn flux where the tracer clips; both as shares of the ghost's traced flux)");
+    say!(arguments, "(* the ghosts carrying 90 % of the traced energy on the sensor; τ lost: traced flux on the sensor not drawn; τ spurious: drawn flux where the tracer clips; both as shares of the ghost's traced flux; centre RMSE and centre valid.: the same ghost at zone centres, off-grid pupil samples, validity as τ lost + spurious there)");
     say!(
         arguments,
-        "validity on the sensor by cause, bright ghosts, % of the ghost's traced flux:\n{:<10} {:>9} {:>9} {:>9} {:>9} | {:>9} {:>9} {:>12}",
+        "validity on the sensor by cause, bright ghosts, % of the ghost's traced flux:\n{:<10} {:>9} {:>9} {:>9} {:>9} | {:>9} {:>9} {:>12} | {}",
         "ghost",
         "lost:stop",
         "rims",
@@ -296,7 +300,8 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
         "off grid",
         "spur:stop",
         "rims",
-        "missed/TIR"
+        "missed/TIR",
+        "worst angle (its share of the ghost's flux; of that angle's)"
     );
     for figure in summary
         .per_ghost
@@ -309,7 +314,7 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
         let validity = &error.sensor_validity;
         say!(
             arguments,
-            "{:<10} {:>8.3}% {:>8.3}% {:>8.3}% {:>8.3}% | {:>8.3}% {:>8.3}% {:>11.3}%",
+            "{:<10} {:>8.3}% {:>8.3}% {:>8.3}% {:>8.3}% | {:>8.3}% {:>8.3}% {:>11.3}% | {}",
             format!("({},{})", figure.ghost.0, figure.ghost.1),
             100.0 * validity.lost_by_cause.stop,
             100.0 * validity.lost_by_cause.rims,
@@ -317,7 +322,13 @@ fn print_held_out(arguments: &ValidateArguments, lens: &str, validation: &HeldOu
             100.0 * validity.lost_outside_domain_share,
             100.0 * validity.spurious_by_cause.stop,
             100.0 * validity.spurious_by_cause.rims,
-            100.0 * validity.spurious_by_cause.other
+            100.0 * validity.spurious_by_cause.other,
+            error.worst_validity_angle.map_or("-".into(), |w| format!(
+                "{:.3}° ({:.3} %; {:.2} %)",
+                w.angle_deg,
+                100.0 * w.share_of_ghost,
+                100.0 * w.share_of_angle
+            ))
         );
     }
     let mut headline = String::new();
@@ -590,7 +601,7 @@ fn validate_lenses(arguments: &ValidateArguments) -> Result<()> {
     say!(arguments, "\nheld-out summary ({:?} preset, pixels at {}x{}; the 90 % ghosts carry 90 % of each lens's traced energy):", arguments.preset, arguments.resolution[0], arguments.resolution[1]);
     say!(
         arguments,
-        "{:<24} {:>6} {:>7} {:>8} {:>9} {:>9} {:>9} {:>9} {:>10} {:>10} {:>9} {:>12}",
+        "{:<24} {:>6} {:>7} {:>8} {:>9} {:>9} {:>9} {:>9} {:>10} {:>13} {:>10} {:>9} {:>12}",
         "lens",
         "ghosts",
         "fit s",
@@ -600,6 +611,7 @@ fn validate_lenses(arguments: &ValidateArguments) -> Result<()> {
         "p99 px",
         "max px",
         "validity",
+        "centre valid.",
         "τ rel",
         "ratio",
         "energy OK"
@@ -608,7 +620,7 @@ fn validate_lenses(arguments: &ValidateArguments) -> Result<()> {
         let w = &row.summary.worst_bright;
         say!(
             arguments,
-            "{:<24} {:>6} {:>7.1} {:>8.1} {:>9} {:>9.3} {:>9.3} {:>9.3} {:>9.3}% {:>9.3}% {:>9.2} {:>11.1}%",
+            "{:<24} {:>6} {:>7.1} {:>8.1} {:>9} {:>9.3} {:>9.3} {:>9.3} {:>9.3}% {:>12.3}% {:>9.3}% {:>9.2} {:>11.1}%",
             row.lens,
             row.ghosts,
             row.fit_seconds,
@@ -618,12 +630,13 @@ fn validate_lenses(arguments: &ValidateArguments) -> Result<()> {
             w.sensor_p99_px,
             w.sensor_max_px,
             100.0 * w.validity_share,
+            100.0 * w.centre_validity_share,
             100.0 * w.tau_relative_rmse,
             w.between_over_centre,
             100.0 * row.summary.energy_meeting.all
         );
     }
-    say!(arguments, "(RMSE … ratio: the worst of each lens's 90 % ghosts, between zone centres; validity: τ lost + spurious on the sensor; ratio: between-centre over at-centre RMSE; energy OK: share of the energy in ghosts meeting every target)");
+    say!(arguments, "(RMSE … ratio: the worst of each lens's 90 % ghosts, between zone centres; validity: τ lost + spurious on the sensor; centre valid.: the same at zone centres, reported, not a target; ratio: between-centre over at-centre RMSE; energy OK: share of the energy in ghosts meeting every target)");
     let json = serde_json::to_string_pretty(&rows)?;
     write_file(&arguments.out, "lenses.json", json.as_bytes())?;
     if arguments.json {

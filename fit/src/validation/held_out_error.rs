@@ -75,6 +75,23 @@ pub struct GhostHeldOutError {
     pub sensor_validity: SensorValidity,
     /// The held-out ray with the largest sensor error, to reproduce with `flarefit trace`.
     pub worst_ray: Option<WorstRay>,
+    /// The held-out angle with the most validity disagreement on the sensor (lost plus
+    /// spurious flux), `None` when no angle has any.
+    pub worst_validity_angle: Option<WorstValidityAngle>,
+}
+
+/// Where a ghost's validity disagreement on the sensor concentrates: the held-out angle
+/// whose lost plus spurious flux is largest.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WorstValidityAngle {
+    /// Incidence angle, degrees.
+    pub angle_deg: f64,
+    /// Lost plus spurious flux at this angle, share of the ghost's traced flux over every
+    /// held-out angle (so it is the part of the ghost's validity figure this angle brings).
+    pub share_of_ghost: f64,
+    /// The same as a share of the traced flux at this angle alone (0 when nothing is
+    /// traced there: light drawn where the ghost has none).
+    pub share_of_angle: f64,
 }
 
 /// Validity counted where it shows: on the sensor, weighted by τ.
@@ -268,8 +285,11 @@ fn measure_ghost(
     let mut traced_peak_tau: f64 = 0.0;
     let mut flux = FluxTally::default();
     let mut worst_ray: Option<WorstRay> = None;
+    // Per angle: (angle, traced flux, lost + spurious flux), from the tally's growth.
+    let mut per_angle_flux: Vec<(f64, f64, f64)> = Vec::with_capacity(lights.len());
     let n = options.pupil_samples_per_axis;
     for (angle_index, (light, &angle_deg)) in lights.iter().zip(&options.angles_deg).enumerate() {
+        let (traced_before, disagreement_before) = (flux.traced, flux.disagreement());
         let theta = angle_deg.to_radians();
         let domain = interpolate_domain(ghost, &light.weights);
         let half_area_mm2 = 0.25
@@ -372,6 +392,11 @@ fn measure_ghost(
             }
         }
         per_angle.push((angle_deg, OutputErrorStatistics::of(&angle_sensor_px)));
+        per_angle_flux.push((
+            angle_deg,
+            flux.traced - traced_before,
+            flux.disagreement() - disagreement_before,
+        ));
     }
     let pairs = (lights.len() * tracer.paths.len()).max(1) as f64;
     let share = |value: f64| {
@@ -389,6 +414,22 @@ fn measure_ghost(
         lost_by_cause: flux.lost_by_cause.scaled(share(1.0)),
         spurious_by_cause: flux.spurious_by_cause.scaled(share(1.0)),
     };
+    let worst_validity_angle = per_angle_flux
+        .iter()
+        .filter(|(_, _, disagreement)| *disagreement > 0.0)
+        .fold(None::<&(f64, f64, f64)>, |worst, item| match worst {
+            Some(w) if w.2 >= item.2 => Some(w),
+            _ => Some(item),
+        })
+        .map(|&(angle_deg, traced, disagreement)| WorstValidityAngle {
+            angle_deg,
+            share_of_ghost: share(disagreement),
+            share_of_angle: if traced > 0.0 {
+                disagreement / traced
+            } else {
+                0.0
+            },
+        });
     let peak_tau = if ghost.peak_tau.is_finite() && ghost.peak_tau > 0.0 {
         ghost.peak_tau as f64
     } else {
@@ -415,6 +456,7 @@ fn measure_ghost(
         validity,
         sensor_validity,
         worst_ray,
+        worst_validity_angle,
     }
 }
 
@@ -427,6 +469,13 @@ struct FluxTally {
     spurious: f64,
     lost_by_cause: ValidityCauses,
     spurious_by_cause: ValidityCauses,
+}
+
+impl FluxTally {
+    /// Lost (inside the domain and outside it) plus spurious flux so far.
+    fn disagreement(&self) -> f64 {
+        self.lost_inside + self.lost_outside + self.spurious
+    }
 }
 
 impl ValidityCauses {

@@ -59,6 +59,10 @@ pub struct GhostTargetFigures {
     pub tau_relative_rmse: f64,
     /// Sensor RMSE at zone centres (off-grid pupil samples), pixels, when measured.
     pub centre_sensor_rmse_px: Option<f64>,
+    /// Lost plus spurious flux on the sensor at zone centres, share of the ghost's traced
+    /// flux there, when measured (reported beside `validity_share` to tell light the
+    /// table's own zones misplace from light lost between them; not a target of its own).
+    pub centre_validity_share: Option<f64>,
 }
 
 impl GhostTargetFigures {
@@ -110,6 +114,8 @@ pub struct WorstOfBrightGhosts {
     pub tau_relative_rmse: f64,
     /// Largest between/centre ratio.
     pub between_over_centre: f64,
+    /// Largest validity disagreement share at zone centres (0 when none was measured).
+    pub centre_validity_share: f64,
 }
 
 /// The headline of one table.
@@ -139,6 +145,11 @@ pub fn ghost_target_figures(
     between: &[GhostHeldOutError],
     at_centres: Option<&[GhostHeldOutError]>,
 ) -> Vec<GhostTargetFigures> {
+    let centre_of = |index: usize, ghost: (usize, usize)| {
+        at_centres
+            .and_then(|c| c.get(index))
+            .filter(|c| c.ghost == ghost)
+    };
     let total: f64 = between
         .iter()
         .map(|g| g.sensor_validity.traced_flux_mm2)
@@ -158,10 +169,9 @@ pub fn ghost_target_figures(
             sensor_max_px: g.sensor_px.max,
             validity_share: g.sensor_validity.disagreement_share(),
             tau_relative_rmse: g.tau_relative.rmse,
-            centre_sensor_rmse_px: at_centres
-                .and_then(|c| c.get(index))
-                .filter(|c| c.ghost == g.ghost)
-                .map(|c| c.sensor_px.rmse),
+            centre_sensor_rmse_px: centre_of(index, g.ghost).map(|c| c.sensor_px.rmse),
+            centre_validity_share: centre_of(index, g.ghost)
+                .map(|c| c.sensor_validity.disagreement_share()),
         })
         .collect();
     figures.sort_by(|a, b| {
@@ -215,6 +225,7 @@ pub fn summarize(figures: Vec<GhostTargetFigures>, targets: HeldOutTargets) -> H
         validity_share: worst(|f| f.validity_share),
         tau_relative_rmse: worst(|f| f.tau_relative_rmse),
         between_over_centre: worst(|f| f.between_over_centre().unwrap_or(0.0)),
+        centre_validity_share: worst(|f| f.centre_validity_share.unwrap_or(0.0)),
     };
     let bright_ghosts_meet_all = !bright.is_empty()
         && bright.iter().all(|f| {
@@ -258,6 +269,13 @@ pub fn summarize(figures: Vec<GhostTargetFigures>, targets: HeldOutTargets) -> H
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::validation::held_out_error::SensorValidity;
+    use crate::validation::output_error_statistics::OutputErrorStatistics;
+
+    /// A centre validity that differs per ghost, to tell whose worst the summary takes.
+    fn validity_at_centre(ghost: usize) -> f64 {
+        0.001 * ghost as f64
+    }
 
     fn figure(ghost: usize, energy: f64, rmse: f64, centre: f64) -> GhostTargetFigures {
         GhostTargetFigures {
@@ -269,6 +287,7 @@ mod tests {
             validity_share: 0.001,
             tau_relative_rmse: 0.002,
             centre_sensor_rmse_px: Some(centre),
+            centre_validity_share: Some(validity_at_centre(ghost)),
         }
     }
 
@@ -290,7 +309,63 @@ mod tests {
         assert!(!s.bright_ghosts_meet_all);
         assert!((s.worst_bright.sensor_rmse_px - 0.2).abs() < 1e-12);
         assert!((s.worst_bright.between_over_centre - 4.0).abs() < 1e-12);
+        // Centre validity is the worst of the bright ghosts (3), not of ghost 4 beyond them.
+        assert!((s.worst_bright.centre_validity_share - 0.003).abs() < 1e-15);
         // Energy-weighted median: sorted by RMSE 0.01 (0.1), 0.05 (0.6) → crosses 0.5 at 0.05.
         assert_eq!(s.energy_weighted_median_rmse_px, 0.05);
+    }
+
+    /// A held-out error of `ghost` with `rmse_px` and `lost` + `spurious` on the sensor.
+    fn held_out(
+        ghost: (usize, usize),
+        rmse_px: f64,
+        lost: f64,
+        spurious: f64,
+    ) -> GhostHeldOutError {
+        let sensor_px = OutputErrorStatistics::of(&[rmse_px]);
+        GhostHeldOutError {
+            ghost,
+            sensor_mm: sensor_px,
+            sensor_px,
+            aperture: Default::default(),
+            tau_relative: Default::default(),
+            rho: Default::default(),
+            predicted_valid_traced_clipped: 0.0,
+            predicted_invalid_traced_valid: 0.0,
+            per_angle: Vec::new(),
+            validity: Default::default(),
+            sensor_validity: SensorValidity {
+                traced_flux_mm2: 1.0,
+                lost_share: lost,
+                spurious_share: spurious,
+                ..Default::default()
+            },
+            worst_ray: None,
+            worst_validity_angle: None,
+        }
+    }
+
+    #[test]
+    fn centre_figures_come_from_the_same_ghost_at_the_centres() {
+        let between = [
+            held_out((3, 1), 0.4, 0.002, 0.001),
+            held_out((5, 2), 0.1, 0.0, 0.0),
+        ];
+        let centres = [
+            held_out((3, 1), 0.2, 0.0005, 0.0025),
+            held_out((5, 2), 0.1, 0.0, 0.0),
+        ];
+        let figures = ghost_target_figures(&between, Some(&centres));
+        let first = figures.iter().find(|f| f.ghost == (3, 1)).unwrap();
+        assert!((first.validity_share - 0.003).abs() < 1e-15);
+        assert!((first.centre_validity_share.unwrap() - 0.003).abs() < 1e-15);
+        assert!((first.between_over_centre().unwrap() - 2.0).abs() < 1e-12);
+        // A centre list of other ghosts (or none) gives no centre figures.
+        let swapped = [centres[1].clone(), centres[0].clone()];
+        let unmatched = ghost_target_figures(&between, Some(&swapped));
+        assert!(unmatched.iter().all(|f| f.centre_validity_share.is_none()));
+        assert!(ghost_target_figures(&between, None)
+            .iter()
+            .all(|f| f.centre_sensor_rmse_px.is_none() && f.centre_validity_share.is_none()));
     }
 }

@@ -307,6 +307,7 @@ pub fn write_headline(md: &mut String, summary: &HeldOutSummary, centre_angles: 
     );
     if centre_angles > 0 {
         let _ = writeln!(md, "| between-centre RMSE / at-centre RMSE ({centre_angles} centres) | ≤ {} | {:.1} % | {:.2} |", t.between_over_centre, 100.0 * e.between_over_centre, w.between_over_centre);
+        let _ = writeln!(md, "| validity at zone centres (reported beside the one above, not a target) | | | {:.3} % |", 100.0 * w.centre_validity_share);
     }
     let _ = writeln!(md, "| every target | | {:.1} % | |\n", 100.0 * e.all);
 }
