@@ -8,6 +8,7 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::coefficient_table::CoefficientTable;
+use flarefit_schemas::fit_config::{FitConfig, RimRefitConfig};
 use serde::Serialize;
 
 use super::budget_validation::GhostBudgetError;
@@ -38,6 +39,32 @@ impl TableCounts {
             wavelengths: table.header.wavelength_count(),
             terms: table.ghosts.iter().map(|g| g.total_terms()).sum(),
         })
+    }
+}
+
+/// The rim-crossing reweighting the cut squared rim ratios are refitted with: the table's
+/// own `[rim_refit]` settings when its stored fit config parses, else today's defaults.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RimRefitUsed {
+    /// The settings.
+    pub config: RimRefitConfig,
+    /// `table fit config`, or `defaults` and why the table's config was not used.
+    pub source: String,
+}
+
+impl RimRefitUsed {
+    /// The settings of `table`'s stored fit config.
+    pub fn of_table(table: &CoefficientTable) -> RimRefitUsed {
+        match FitConfig::from_toml_str(&table.header.fit_config_toml, "the table's fit config") {
+            Ok(config) => RimRefitUsed {
+                config: config.rim_refit,
+                source: "table fit config".into(),
+            },
+            Err(error) => RimRefitUsed {
+                config: RimRefitConfig::default(),
+                source: format!("defaults ({error})"),
+            },
+        }
     }
 }
 
@@ -117,6 +144,8 @@ pub struct ExportReport {
     pub after: TableCounts,
     /// Every ghost of the source table, in its order.
     pub ghosts: Vec<GhostExportEntry>,
+    /// How cut squared rim ratios were refitted towards their rim.
+    pub rim_refit: RimRefitUsed,
 }
 
 impl ExportReport {

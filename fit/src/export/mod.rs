@@ -28,11 +28,11 @@ use rayon::prelude::*;
 use budget_validation::{
     measure_against_full_table, measure_against_tracer, validation_angles_deg, GhostBudgetError,
 };
-use export_report::{ExportReport, GhostExportEntry, TableCounts};
+use export_report::{ExportReport, GhostExportEntry, RimRefitUsed, TableCounts};
 use ghost_energy::{table_peak_energies, traced_peak_energies};
 use ghost_selection::select_ghosts;
 use reference_samples::{reference_blocks, GridKind, Reference};
-use term_cutting::{cut_output, rebuild_ghost};
+use term_cutting::{cut_output, rebuild_ghost, FitBlocks};
 use zone_selection::{kept_zone_range, restrict_table};
 
 /// Share of each output's budget that cutting terms may use (the rest is left to zone
@@ -159,9 +159,11 @@ fn export_ghost(
     ghost: &GhostTable,
     scene: &SceneFile,
     options: &ExportOptions,
+    rim_refit: &flarefit_schemas::fit_config::RimRefitConfig,
 ) -> Result<(GhostTable, GhostTable)> {
     let n = options.reference_samples_per_axis;
     let fit_blocks = reference_blocks(reference, ghost, &table.header, n, GridKind::Fit);
+    let fit_blocks = FitBlocks::new(&fit_blocks);
     let held_out = reference_blocks(reference, ghost, &table.header, n, GridKind::HeldOut);
     let budgets = output_budgets(scene, ghost);
     let cuts = (0..OUTPUT_COUNT)
@@ -172,6 +174,7 @@ fn export_ghost(
                 &fit_blocks,
                 &held_out,
                 CUT_SHARE * budgets[output],
+                rim_refit,
             )
         })
         .collect::<Result<Vec<_>>>()?;
@@ -290,11 +293,12 @@ pub fn export_asset(
         Some(system) => Reference::Tracer(system),
         None => Reference::FullTable,
     };
+    let rim_refit = RimRefitUsed::of_table(table);
     let (cut_ghosts, mut ghosts): (Vec<GhostTable>, Vec<GhostTable>) = full
         .ghosts
         .par_iter()
         .map(|ghost| {
-            let exported = export_ghost(reference, &full, ghost, scene, options);
+            let exported = export_ghost(reference, &full, ghost, scene, options, &rim_refit.config);
             on_ghost();
             exported
         })
@@ -408,6 +412,7 @@ pub fn export_asset(
         after_cutting_bytes: unquantized_bytes,
         after: TableCounts::of(&asset)?,
         ghosts: entries,
+        rim_refit,
     };
     Ok((asset, report))
 }

@@ -3,18 +3,60 @@
 //! remaining terms by weighted least squares on the reference fit grid (the exact tracer
 //! with `--lens`: a refit; the full table's predictions without: a validated truncation),
 //! and stop before the held-out error would exceed the tolerance. Outputs whose terms all
-//! stay keep the table's coefficients untouched.
+//! stay keep the table's coefficients untouched. A squared rim ratio's refit is followed by
+//! the fit's rim-crossing reweighting ([`refit_towards_the_rim`]) with the table's
+//! `[rim_refit]` settings, as the fitter solved it, so that a cut ratio keeps its crossing
+//! of 1 where the reference has it.
 
 use anyhow::Result;
-use flarefit_schemas::coefficient_table::{GhostTable, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::{GhostTable, Output, OUTPUT_COUNT};
 use flarefit_schemas::dataset::DatasetBlock;
-use flarefit_schemas::fit_config::ClassWeights;
+use flarefit_schemas::fit_config::{ClassWeights, RimRefitConfig};
 
-use crate::fitting::output_systems::output_system;
+use crate::fitting::output_systems::{block_inputs, output_block_system};
+use crate::fitting::rim_crossing_reweighting::refit_towards_the_rim;
 use crate::solver::{
-    evaluate_polynomial, fit_coefficients, GreedyConfig, Monomial, MAX_SUPPORTED_EXPONENT,
+    evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
+    MAX_SUPPORTED_EXPONENT,
 };
 use crate::training::sample_classification::is_valid_class;
+
+/// The reference fit blocks a ghost's outputs are refitted on, with each block's power
+/// table built once for every output and candidate set.
+pub struct FitBlocks<'a> {
+    /// The blocks, zone-major then wavelength, as
+    /// [`reference_blocks`](super::reference_samples::reference_blocks) gives them.
+    pub blocks: &'a [DatasetBlock],
+    /// The power table of each block, up to [`MAX_SUPPORTED_EXPONENT`].
+    powers: Vec<BlockPowers>,
+    /// Σ τ over each block's valid rays (the rim refit's floor is a share of it).
+    valid_tau: Vec<f64>,
+}
+
+impl<'a> FitBlocks<'a> {
+    /// `blocks` with their power tables and valid τ.
+    pub fn new(blocks: &'a [DatasetBlock]) -> FitBlocks<'a> {
+        let tau = Output::Transmittance.index();
+        FitBlocks {
+            blocks,
+            powers: blocks
+                .iter()
+                .map(|block| BlockPowers::new(&block_inputs(block), MAX_SUPPORTED_EXPONENT))
+                .collect(),
+            valid_tau: blocks
+                .iter()
+                .map(|block| {
+                    block
+                        .samples
+                        .iter()
+                        .filter(|s| is_valid_class(s.class))
+                        .map(|s| s.outputs[tau].max(0.0))
+                        .sum()
+                })
+                .collect(),
+        }
+    }
+}
 
 /// One output after cutting.
 #[derive(Debug, Clone, PartialEq)]
@@ -70,28 +112,40 @@ fn table_coefficients(ghost: &GhostTable, output: usize, kept: &[usize]) -> Vec<
         .collect()
 }
 
-/// Least-squares coefficients of `monomials` per fit block; blocks with fewer weighted
-/// samples than terms keep the table's coefficients of those terms (`fallback`).
+/// Least-squares coefficients of `monomials` per fit block (a squared rim ratio then
+/// refitted towards its rim with `rim_refit`); blocks with fewer weighted samples than
+/// terms keep the table's coefficients of those terms (`fallback`).
 fn refit(
-    fit_blocks: &[DatasetBlock],
+    fit_blocks: &FitBlocks<'_>,
     output: usize,
     monomials: &[Monomial],
     fallback: &[Vec<f64>],
+    rim_refit: &RimRefitConfig,
 ) -> Result<Vec<Vec<f64>>> {
     let config = GreedyConfig {
         max_exponent: MAX_SUPPORTED_EXPONENT,
         ..GreedyConfig::default()
     };
     let weights = ClassWeights::default();
+    let rim_ratio = Output::ALL[output].is_rim_ratio();
     fit_blocks
+        .blocks
         .iter()
+        .zip(&fit_blocks.powers)
+        .zip(&fit_blocks.valid_tau)
         .zip(fallback)
-        .map(|(block, fallback)| {
-            let system = output_system(block, output, &weights, None);
-            if system.effective_sample_count() < monomials.len() {
+        .map(|(((block, powers), &valid_tau), fallback)| {
+            // The samples with a positive weight: as many as the system has rows.
+            let system = output_block_system(block, output, &weights);
+            if system.rows.len() < monomials.len() {
                 return Ok(fallback.clone());
             }
-            let fit = fit_coefficients(std::slice::from_ref(&system), monomials, &config)?;
+            let mut fit = fit_coefficients_on_block(powers, &system, monomials, &config)?;
+            if rim_ratio {
+                fit = refit_towards_the_rim(
+                    rim_refit, powers, block, &system, monomials, &config, fit, valid_tau,
+                )?;
+            }
             Ok(fit
                 .coefficients
                 .into_iter()
@@ -102,13 +156,15 @@ fn refit(
 }
 
 /// Cuts output `output` of `ghost` (whose zones and wavelengths match the blocks) to the
-/// fewest terms whose held-out RMSE is at most `tolerance` (output units).
+/// fewest terms whose held-out RMSE is at most `tolerance` (output units); `rim_refit` is
+/// how a squared rim ratio's refit is reweighted towards its rim (the table's fit config).
 pub fn cut_output(
     ghost: &GhostTable,
     output: usize,
-    fit_blocks: &[DatasetBlock],
+    fit_blocks: &FitBlocks<'_>,
     held_out_blocks: &[DatasetBlock],
     tolerance: f64,
+    rim_refit: &RimRefitConfig,
 ) -> Result<CutOutput> {
     let all_monomials = ghost.monomials_of(output).unwrap_or_default();
     let mut kept: Vec<usize> = (0..all_monomials.len()).collect();
@@ -131,7 +187,7 @@ pub fn cut_output(
                 .collect();
             let monomials = as_monomials(&candidate);
             let fallback = table_coefficients(ghost, output, &candidate);
-            let refitted = refit(fit_blocks, output, &monomials, &fallback)?;
+            let refitted = refit(fit_blocks, output, &monomials, &fallback, rim_refit)?;
             let error = pooled_rmse(held_out_blocks, output, &monomials, &refitted);
             if best
                 .as_ref()
@@ -228,6 +284,9 @@ mod tests {
     const X3: [u8; 4] = [3, 0, 0, 0];
     const Y2: [u8; 4] = [0, 2, 0, 0];
     const ONE: [u8; 4] = [0, 0, 0, 0];
+    const X2: [u8; 4] = [2, 0, 0, 0];
+    const X4: [u8; 4] = [4, 0, 0, 0];
+    const Y4: [u8; 4] = [0, 4, 0, 0];
 
     fn header() -> TableHeader {
         let (zone_angles_deg, zone_spacing_deg) = uniform_zone_angles_deg(0.0, 10.0, 3);
@@ -253,14 +312,27 @@ mod tests {
 
     /// x_s = 10 x_p + 1e-6 x_p³ (a negligible term), y_s = 8 y_p + 0.3 y_p² (a needed one).
     fn ghost(header: &TableHeader) -> GhostTable {
-        let monomials = vec![ONE, Y, Y2, X, X3];
+        ghost_with_rim(header, 0.5, &[])
+    }
+
+    /// [`ghost`] with `rho_sq_1` = `constant` + Σ c m(x_p, y_p) over `extra` (monomial m,
+    /// coefficient c; monomials the ghost does not have yet).
+    fn ghost_with_rim(header: &TableHeader, constant: f32, extra: &[([u8; 4], f32)]) -> GhostTable {
+        let mut monomials = vec![ONE, Y, Y2, X, X3];
+        let mut rim_terms = vec![0];
+        let mut rim = vec![constant];
+        for &(monomial, c) in extra {
+            rim_terms.push(monomials.len() as u16);
+            monomials.push(monomial);
+            rim.push(c);
+        }
         let output_terms = vec![
             vec![3],
             vec![1],
             vec![3, 4],
             vec![1, 2],
             vec![0],
-            vec![0],
+            rim_terms,
             vec![0],
             vec![0],
             vec![0],
@@ -271,7 +343,7 @@ mod tests {
             vec![10.0, 1e-6],
             vec![8.0, 0.3],
             vec![0.01],
-            vec![0.5],
+            rim,
             vec![0.25],
             vec![0.0],
             vec![0.0],
@@ -305,8 +377,10 @@ mod tests {
         let header = header();
         let ghost = ghost(&header);
         let fit = reference_blocks(Reference::FullTable, &ghost, &header, 10, GridKind::Fit);
+        let fit = FitBlocks::new(&fit);
         let held = reference_blocks(Reference::FullTable, &ghost, &header, 10, GridKind::HeldOut);
-        let x_s = cut_output(&ghost, 2, &fit, &held, 1e-4).unwrap();
+        let rim = RimRefitConfig::default();
+        let x_s = cut_output(&ghost, 2, &fit, &held, 1e-4, &rim).unwrap();
         assert_eq!(x_s.monomials, vec![X]);
         // Dropping 1e-6 x_p³ and refitting x_p leaves at most ~1e-6 mm.
         assert!(
@@ -314,13 +388,13 @@ mod tests {
             "{x_s:?}"
         );
         assert!(x_s.full_rmse < 1e-9);
-        let strict = cut_output(&ghost, 2, &fit, &held, 1e-12).unwrap();
+        let strict = cut_output(&ghost, 2, &fit, &held, 1e-12, &rim).unwrap();
         assert_eq!(strict.monomials, vec![X, X3]);
-        let y_s = cut_output(&ghost, 3, &fit, &held, 1e-4).unwrap();
+        let y_s = cut_output(&ghost, 3, &fit, &held, 1e-4, &rim).unwrap();
         assert_eq!(y_s.monomials, vec![Y, Y2]);
 
         let cuts: Vec<CutOutput> = (0..OUTPUT_COUNT)
-            .map(|o| cut_output(&ghost, o, &fit, &held, 1e-4).unwrap())
+            .map(|o| cut_output(&ghost, o, &fit, &held, 1e-4, &rim).unwrap())
             .collect();
         let rebuilt = rebuild_ghost(&ghost, &cuts, &held);
         rebuilt.validate(&header).unwrap();
@@ -328,5 +402,52 @@ mod tests {
         assert_eq!(rebuilt.total_terms(), ghost.total_terms() - 1);
         let x_coefficient = rebuilt.coefficients_of(1, 0, 2).unwrap()[0];
         assert!((x_coefficient - 10.0).abs() < 1e-5, "{x_coefficient}");
+    }
+
+    /// rho_sq_1 = 0.3 + 1.4 (x_p⁴ + y_p⁴) crosses 1 on the curve x_p⁴ + y_p⁴ = 1/2; cut to
+    /// 1, x_p² and y_p⁴, whose crossing can only approximate it in x_p, least squares alone
+    /// puts part of the grid's rays on the wrong side of 1, and the reweighting towards the
+    /// rim puts less τ there, while every other output's refit stays plain least squares,
+    /// bit for bit.
+    #[test]
+    fn a_cut_rim_ratio_is_refitted_towards_its_rim() {
+        let header = header();
+        let ghost = ghost_with_rim(&header, 0.3, &[(X4, 1.4), (Y4, 1.4)]);
+        let blocks = reference_blocks(Reference::FullTable, &ghost, &header, 24, GridKind::Fit);
+        let fit = FitBlocks::new(&blocks);
+        let plain = RimRefitConfig {
+            passes: 0,
+            ..RimRefitConfig::default()
+        };
+        let towards = RimRefitConfig::default();
+        let cut = [Monomial::new(ONE), Monomial::new(X2), Monomial::new(Y4)];
+        let fallback = vec![vec![0.0; 3]; blocks.len()];
+        let wrong_side = |config: &RimRefitConfig| -> f64 {
+            let coefficients = refit(&fit, 5, &cut, &fallback, config).unwrap();
+            let weights = ClassWeights::default();
+            blocks
+                .iter()
+                .zip(&fit.powers)
+                .zip(&coefficients)
+                .map(|((block, powers), c)| {
+                    let system = output_block_system(block, 5, &weights);
+                    let predictions = powers.polynomial_at_rows(&cut, c, &system.rows);
+                    crate::fitting::rim_crossing_reweighting::misclassified_tau(
+                        block,
+                        &system,
+                        &predictions,
+                    )
+                })
+                .sum()
+        };
+        let (before, after) = (wrong_side(&plain), wrong_side(&towards));
+        assert!(before > 0.0, "the cut must misplace the crossing: {before}");
+        assert!(after < before, "reweighted {after} against plain {before}");
+        let x_s = [Monomial::new(X)];
+        let x_fallback = vec![vec![0.0]; blocks.len()];
+        assert_eq!(
+            refit(&fit, 2, &x_s, &x_fallback, &plain).unwrap(),
+            refit(&fit, 2, &x_s, &x_fallback, &towards).unwrap()
+        );
     }
 }
