@@ -32,7 +32,7 @@ use export_report::{ExportReport, GhostExportEntry, RimRefitUsed, TableCounts};
 use ghost_energy::{table_peak_energies, traced_peak_energies};
 use ghost_selection::select_ghosts;
 use reference_samples::{reference_blocks, GridKind, Reference};
-use term_cutting::{cut_output, rebuild_ghost, FitBlocks};
+use term_cutting::{cut_output, rebuild_ghost, CutTolerance, FitBlocks};
 use zone_selection::{kept_zone_range, restrict_table};
 
 /// Share of each output's budget that cutting terms may use (the rest is left to zone
@@ -40,6 +40,10 @@ use zone_selection::{kept_zone_range, restrict_table};
 pub const CUT_SHARE: f64 = 0.7;
 /// Share of each output's budget that quantization may add at worst anywhere on the domain.
 pub const QUANTIZATION_SHARE: f64 = 0.2;
+/// τ that cutting each squared rim ratio may add on the wrong side of 1, as a share of the
+/// ghost's held-out valid τ: the four ratios together stay within 0.4 %, under the
+/// product's 0.5 % validity target (the scene's budget has no validity term).
+pub const CUT_MISCLASSIFIED_SHARE: f64 = 1e-3;
 /// Largest difference between the scene's and the table's sensor, mm.
 pub const SENSOR_TOLERANCE_MM: f64 = 0.01;
 
@@ -173,7 +177,10 @@ fn export_ghost(
                 output,
                 &fit_blocks,
                 &held_out,
-                CUT_SHARE * budgets[output],
+                CutTolerance {
+                    rmse: CUT_SHARE * budgets[output],
+                    added_misclassified_share: CUT_MISCLASSIFIED_SHARE,
+                },
                 rim_refit,
             )
         })

@@ -6,7 +6,9 @@
 //! stay keep the table's coefficients untouched. A squared rim ratio's refit is followed by
 //! the fit's rim-crossing reweighting ([`refit_towards_the_rim`]) with the table's
 //! `[rim_refit]` settings, as the fitter solved it, so that a cut ratio keeps its crossing
-//! of 1 where the reference has it.
+//! of 1 where the reference has it; and a rim ratio's term goes only while the τ the ratio
+//! puts on the wrong side of 1 on the held-out grid stays within
+//! [`CutTolerance::added_misclassified_share`] of what the full table's puts there.
 
 use anyhow::Result;
 use flarefit_schemas::coefficient_table::{GhostTable, Output, OUTPUT_COUNT};
@@ -14,7 +16,7 @@ use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::{ClassWeights, RimRefitConfig};
 
 use crate::fitting::output_systems::{block_inputs, output_block_system};
-use crate::fitting::rim_crossing_reweighting::refit_towards_the_rim;
+use crate::fitting::rim_crossing_reweighting::{on_the_wrong_side, refit_towards_the_rim};
 use crate::solver::{
     evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
     MAX_SUPPORTED_EXPONENT,
@@ -58,6 +60,17 @@ impl<'a> FitBlocks<'a> {
     }
 }
 
+/// How far a cut output may drift from the full table on the held-out grid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CutTolerance {
+    /// Largest held-out RMSE against the reference, output units.
+    pub rmse: f64,
+    /// For a squared rim ratio: the most τ it may put on the wrong side of 1 beyond what
+    /// the full table's ratio puts there, as a share of the held-out valid τ
+    /// ([`misclassified_share`]). Other outputs ignore it.
+    pub added_misclassified_share: f64,
+}
+
 /// One output after cutting.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CutOutput {
@@ -69,6 +82,51 @@ pub struct CutOutput {
     pub held_out_rmse: f64,
     /// The same with every term of the table.
     pub full_rmse: f64,
+    /// For a squared rim ratio, [`misclassified_share`] of the cut on the held-out blocks
+    /// (0 for other outputs).
+    pub held_out_misclassified_share: f64,
+    /// The same with every term of the table.
+    pub full_misclassified_share: f64,
+}
+
+/// For output `output` (a squared rim ratio) of `blocks` predicted by `monomials` with
+/// `coefficients[block]`: Σ τ over the samples whose prediction lies on the other side of 1
+/// from the reference's value, over Σ τ of the valid samples (0 when none is valid).
+/// Samples clipped by another output count too, so the share bounds what this output
+/// alone changes from above.
+pub fn misclassified_share(
+    blocks: &[DatasetBlock],
+    output: usize,
+    monomials: &[Monomial],
+    coefficients: &[Vec<f64>],
+) -> f64 {
+    let tau = Output::Transmittance.index();
+    let (mut wrong, mut valid) = (0.0, 0.0);
+    for (block, coefficients) in blocks.iter().zip(coefficients) {
+        for sample in &block.samples {
+            let weight = sample.outputs[tau].max(0.0);
+            if !weight.is_finite() {
+                continue;
+            }
+            if is_valid_class(sample.class) {
+                valid += weight;
+            }
+            let reference = sample.outputs[output];
+            if reference.is_finite()
+                && on_the_wrong_side(
+                    evaluate_polynomial(monomials, coefficients, &sample.inputs),
+                    reference,
+                )
+            {
+                wrong += weight;
+            }
+        }
+    }
+    if valid > 0.0 {
+        wrong / valid
+    } else {
+        0.0
+    }
 }
 
 /// Pooled RMSE over the valid rays of `blocks` of `output` predicted by `monomials` with
@@ -156,16 +214,24 @@ fn refit(
 }
 
 /// Cuts output `output` of `ghost` (whose zones and wavelengths match the blocks) to the
-/// fewest terms whose held-out RMSE is at most `tolerance` (output units); `rim_refit` is
-/// how a squared rim ratio's refit is reweighted towards its rim (the table's fit config).
+/// fewest terms within `tolerance` on the held-out blocks; `rim_refit` is how a squared
+/// rim ratio's refit is reweighted towards its rim (the table's fit config).
 pub fn cut_output(
     ghost: &GhostTable,
     output: usize,
     fit_blocks: &FitBlocks<'_>,
     held_out_blocks: &[DatasetBlock],
-    tolerance: f64,
+    tolerance: CutTolerance,
     rim_refit: &RimRefitConfig,
 ) -> Result<CutOutput> {
+    let rim_ratio = Output::ALL[output].is_rim_ratio();
+    let wrong_side_share = |monomials: &[Monomial], coefficients: &[Vec<f64>]| {
+        if rim_ratio {
+            misclassified_share(held_out_blocks, output, monomials, coefficients)
+        } else {
+            0.0
+        }
+    };
     let all_monomials = ghost.monomials_of(output).unwrap_or_default();
     let mut kept: Vec<usize> = (0..all_monomials.len()).collect();
     let as_monomials = |kept: &[usize]| -> Vec<Monomial> {
@@ -175,9 +241,13 @@ pub fn cut_output(
     };
     let mut coefficients = table_coefficients(ghost, output, &kept);
     let full_rmse = pooled_rmse(held_out_blocks, output, &as_monomials(&kept), &coefficients);
+    let full_misclassified_share = wrong_side_share(&as_monomials(&kept), &coefficients);
+    let allowed_share = full_misclassified_share + tolerance.added_misclassified_share;
     let mut held_out_rmse = full_rmse;
+    let mut held_out_misclassified_share = full_misclassified_share;
     while kept.len() > 1 {
-        let mut best: Option<(f64, Vec<usize>, Vec<Vec<f64>>)> = None;
+        // The candidate with the least held-out error of those within both tolerances.
+        let mut best: Option<(f64, f64, Vec<usize>, Vec<Vec<f64>>)> = None;
         for removed in 0..kept.len() {
             let candidate: Vec<usize> = kept
                 .iter()
@@ -189,20 +259,26 @@ pub fn cut_output(
             let fallback = table_coefficients(ghost, output, &candidate);
             let refitted = refit(fit_blocks, output, &monomials, &fallback, rim_refit)?;
             let error = pooled_rmse(held_out_blocks, output, &monomials, &refitted);
-            if best
-                .as_ref()
-                .is_none_or(|(best_error, _, _)| error < *best_error)
+            if !(error <= tolerance.rmse)
+                || best
+                    .as_ref()
+                    .is_some_and(|(best_error, ..)| error >= *best_error)
             {
-                best = Some((error, candidate, refitted));
+                continue;
+            }
+            let share = wrong_side_share(&monomials, &refitted);
+            if share <= allowed_share {
+                best = Some((error, share, candidate, refitted));
             }
         }
         match best {
-            Some((error, candidate, refitted)) if error <= tolerance => {
+            Some((error, share, candidate, refitted)) => {
                 kept = candidate;
                 coefficients = refitted;
                 held_out_rmse = error;
+                held_out_misclassified_share = share;
             }
-            _ => break,
+            None => break,
         }
     }
     Ok(CutOutput {
@@ -210,6 +286,8 @@ pub fn cut_output(
         coefficients,
         held_out_rmse,
         full_rmse,
+        held_out_misclassified_share,
+        full_misclassified_share,
     })
 }
 
@@ -287,6 +365,14 @@ mod tests {
     const X2: [u8; 4] = [2, 0, 0, 0];
     const X4: [u8; 4] = [4, 0, 0, 0];
     const Y4: [u8; 4] = [0, 4, 0, 0];
+
+    /// An RMSE tolerance, and the export's allowance for rim ratios.
+    fn rmse_within(rmse: f64) -> CutTolerance {
+        CutTolerance {
+            rmse,
+            added_misclassified_share: crate::export::CUT_MISCLASSIFIED_SHARE,
+        }
+    }
 
     fn header() -> TableHeader {
         let (zone_angles_deg, zone_spacing_deg) = uniform_zone_angles_deg(0.0, 10.0, 3);
@@ -380,7 +466,7 @@ mod tests {
         let fit = FitBlocks::new(&fit);
         let held = reference_blocks(Reference::FullTable, &ghost, &header, 10, GridKind::HeldOut);
         let rim = RimRefitConfig::default();
-        let x_s = cut_output(&ghost, 2, &fit, &held, 1e-4, &rim).unwrap();
+        let x_s = cut_output(&ghost, 2, &fit, &held, rmse_within(1e-4), &rim).unwrap();
         assert_eq!(x_s.monomials, vec![X]);
         // Dropping 1e-6 x_p³ and refitting x_p leaves at most ~1e-6 mm.
         assert!(
@@ -388,13 +474,13 @@ mod tests {
             "{x_s:?}"
         );
         assert!(x_s.full_rmse < 1e-9);
-        let strict = cut_output(&ghost, 2, &fit, &held, 1e-12, &rim).unwrap();
+        let strict = cut_output(&ghost, 2, &fit, &held, rmse_within(1e-12), &rim).unwrap();
         assert_eq!(strict.monomials, vec![X, X3]);
-        let y_s = cut_output(&ghost, 3, &fit, &held, 1e-4, &rim).unwrap();
+        let y_s = cut_output(&ghost, 3, &fit, &held, rmse_within(1e-4), &rim).unwrap();
         assert_eq!(y_s.monomials, vec![Y, Y2]);
 
         let cuts: Vec<CutOutput> = (0..OUTPUT_COUNT)
-            .map(|o| cut_output(&ghost, o, &fit, &held, 1e-4, &rim).unwrap())
+            .map(|o| cut_output(&ghost, o, &fit, &held, rmse_within(1e-4), &rim).unwrap())
             .collect();
         let rebuilt = rebuild_ghost(&ghost, &cuts, &held);
         rebuilt.validate(&header).unwrap();
@@ -449,5 +535,32 @@ mod tests {
             refit(&fit, 2, &x_s, &x_fallback, &plain).unwrap(),
             refit(&fit, 2, &x_s, &x_fallback, &towards).unwrap()
         );
+    }
+
+    /// The same quartic rim ratio as above: with a loose RMSE tolerance and no validity
+    /// allowance, cutting keeps every term (dropping any puts τ on the wrong side of 1,
+    /// which the full table does not); with an unbounded allowance the same tolerance cuts
+    /// terms and the cut misplaces light.
+    #[test]
+    fn a_rim_ratio_keeps_the_terms_its_crossing_needs() {
+        let header = header();
+        let ghost = ghost_with_rim(&header, 0.3, &[(X4, 1.4), (Y4, 1.4)]);
+        let blocks = reference_blocks(Reference::FullTable, &ghost, &header, 24, GridKind::Fit);
+        let fit = FitBlocks::new(&blocks);
+        let held = reference_blocks(Reference::FullTable, &ghost, &header, 24, GridKind::HeldOut);
+        let rim = RimRefitConfig::default();
+        let cut = |added_misclassified_share: f64| {
+            let tolerance = CutTolerance {
+                rmse: 1.0,
+                added_misclassified_share,
+            };
+            cut_output(&ghost, 5, &fit, &held, tolerance, &rim).unwrap()
+        };
+        let strict = cut(0.0);
+        assert_eq!(strict.full_misclassified_share, 0.0, "{strict:?}");
+        assert_eq!(strict.monomials, vec![ONE, X4, Y4], "{strict:?}");
+        let loose = cut(f64::INFINITY);
+        assert!(loose.monomials.len() < 3, "{loose:?}");
+        assert!(loose.held_out_misclassified_share > 0.0, "{loose:?}");
     }
 }
