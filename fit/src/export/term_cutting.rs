@@ -490,6 +490,15 @@ mod tests {
         assert!((x_coefficient - 10.0).abs() < 1e-5, "{x_coefficient}");
     }
 
+    /// The ghost whose rho_sq_1 is 0.3 + 1.4 (x_p⁴ + y_p⁴), and its full-table reference
+    /// blocks on the `kind` grid of 24 rays per side.
+    fn quartic_rim(kind: GridKind) -> (GhostTable, Vec<DatasetBlock>) {
+        let header = header();
+        let ghost = ghost_with_rim(&header, 0.3, &[(X4, 1.4), (Y4, 1.4)]);
+        let blocks = reference_blocks(Reference::FullTable, &ghost, &header, 24, kind);
+        (ghost, blocks)
+    }
+
     /// rho_sq_1 = 0.3 + 1.4 (x_p⁴ + y_p⁴) crosses 1 on the curve x_p⁴ + y_p⁴ = 1/2; cut to
     /// 1, x_p² and y_p⁴, whose crossing can only approximate it in x_p, least squares alone
     /// puts part of the grid's rays on the wrong side of 1, and the reweighting towards the
@@ -497,9 +506,7 @@ mod tests {
     /// bit for bit.
     #[test]
     fn a_cut_rim_ratio_is_refitted_towards_its_rim() {
-        let header = header();
-        let ghost = ghost_with_rim(&header, 0.3, &[(X4, 1.4), (Y4, 1.4)]);
-        let blocks = reference_blocks(Reference::FullTable, &ghost, &header, 24, GridKind::Fit);
+        let (_, blocks) = quartic_rim(GridKind::Fit);
         let fit = FitBlocks::new(&blocks);
         let plain = RimRefitConfig {
             passes: 0,
@@ -543,11 +550,9 @@ mod tests {
     /// terms and the cut misplaces light.
     #[test]
     fn a_rim_ratio_keeps_the_terms_its_crossing_needs() {
-        let header = header();
-        let ghost = ghost_with_rim(&header, 0.3, &[(X4, 1.4), (Y4, 1.4)]);
-        let blocks = reference_blocks(Reference::FullTable, &ghost, &header, 24, GridKind::Fit);
+        let (ghost, blocks) = quartic_rim(GridKind::Fit);
         let fit = FitBlocks::new(&blocks);
-        let held = reference_blocks(Reference::FullTable, &ghost, &header, 24, GridKind::HeldOut);
+        let (_, held) = quartic_rim(GridKind::HeldOut);
         let rim = RimRefitConfig::default();
         let cut = |added_misclassified_share: f64| {
             let tolerance = CutTolerance {
