@@ -226,7 +226,7 @@ fn the_validate_command_writes_a_complete_report() {
     assert_eq!(json["centre_angles_deg"].as_array().unwrap().len(), 3);
     assert!(per_ghost
         .iter()
-        .all(|g| g["centre_sensor_rmse_px"].is_number()));
+        .all(|g| g["centre_sensor_rmse_px"].is_number() && g["centre_validity_share"].is_number()));
     let worst = &json["ghosts"][0]["worst_ray"];
     assert!(
         worst["sensor_error_px"].as_f64().unwrap()
@@ -244,6 +244,26 @@ fn the_validate_command_writes_a_complete_report() {
         rmse(1)
     );
     let markdown = std::fs::read_to_string(out.join("report.md")).unwrap();
+    // Each ghost with validity disagreement lists its worst angle in the report (this
+    // small table has some).
+    assert!(json["ghosts"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|g| !g["worst_validity_angle"].is_null()));
+    for ghost in json["ghosts"].as_array().unwrap() {
+        let angle = &ghost["worst_validity_angle"];
+        if angle.is_null() {
+            continue;
+        }
+        let line = format!(
+            "- ({},{}) {:.3}°:",
+            ghost["ghost"][0],
+            ghost["ghost"][1],
+            angle["angle_deg"].as_f64().unwrap()
+        );
+        assert!(markdown.contains(&line), "report.md lacks {line}");
+    }
     for section in [
         "## Per ghost",
         "## Images",

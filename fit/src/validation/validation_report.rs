@@ -201,6 +201,28 @@ impl ValidationReport {
                 worst_rays.join("\n")
             );
         }
+        let validity_angles: Vec<String> = self
+            .ghosts
+            .iter()
+            .filter_map(|g| {
+                let w = g.error.worst_validity_angle?;
+                Some(format!(
+                    "- ({},{}) {:.3}°: {:.3} % of the ghost's traced light lost or added there ({:.2} % of that angle's)",
+                    g.error.ghost.0,
+                    g.error.ghost.1,
+                    w.angle_deg,
+                    100.0 * w.share_of_ghost,
+                    100.0 * w.share_of_angle
+                ))
+            })
+            .collect();
+        if !validity_angles.is_empty() {
+            let _ = writeln!(
+                md,
+                "\nWhere each ghost's validity on the sensor is worst (the held-out angle with the most τ lost plus spurious):\n\n{}",
+                validity_angles.join("\n")
+            );
+        }
         let _ = writeln!(
             md,
             "\nPlot: `error_vs_angle.svg` (sensor p99 px per held-out angle, per ghost).\n"
