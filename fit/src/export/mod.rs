@@ -22,6 +22,7 @@ pub mod zone_selection;
 use anyhow::{bail, Result};
 use flarefit_lenses::{paraxial_properties, OpticalSystem};
 use flarefit_schemas::coefficient_table::{CoefficientTable, GhostTable, OUTPUT_COUNT};
+use flarefit_schemas::fit_config::RimRefitConfig;
 use flarefit_schemas::scene::SceneFile;
 use rayon::prelude::*;
 
@@ -163,7 +164,7 @@ fn export_ghost(
     ghost: &GhostTable,
     scene: &SceneFile,
     options: &ExportOptions,
-    rim_refit: &flarefit_schemas::fit_config::RimRefitConfig,
+    rim_refit: &RimRefitConfig,
 ) -> Result<(GhostTable, GhostTable)> {
     let n = options.reference_samples_per_axis;
     let fit_blocks = reference_blocks(reference, ghost, &table.header, n, GridKind::Fit);

@@ -16,7 +16,9 @@ use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::{ClassWeights, RimRefitConfig};
 
 use crate::fitting::output_systems::{block_inputs, output_block_system};
-use crate::fitting::rim_crossing_reweighting::{on_the_wrong_side, refit_towards_the_rim};
+use crate::fitting::rim_crossing_reweighting::{
+    on_the_wrong_side, refit_towards_the_rim, valid_tau,
+};
 use crate::solver::{
     evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
     MAX_SUPPORTED_EXPONENT,
@@ -38,24 +40,13 @@ pub struct FitBlocks<'a> {
 impl<'a> FitBlocks<'a> {
     /// `blocks` with their power tables and valid τ.
     pub fn new(blocks: &'a [DatasetBlock]) -> FitBlocks<'a> {
-        let tau = Output::Transmittance.index();
         FitBlocks {
             blocks,
             powers: blocks
                 .iter()
                 .map(|block| BlockPowers::new(&block_inputs(block), MAX_SUPPORTED_EXPONENT))
                 .collect(),
-            valid_tau: blocks
-                .iter()
-                .map(|block| {
-                    block
-                        .samples
-                        .iter()
-                        .filter(|s| is_valid_class(s.class))
-                        .map(|s| s.outputs[tau].max(0.0))
-                        .sum()
-                })
-                .collect(),
+            valid_tau: blocks.iter().map(valid_tau).collect(),
         }
     }
 }

@@ -24,6 +24,18 @@ use crate::solver::{
     fit_coefficients_on_block, BlockPowers, BlockSystem, CoefficientFit, GreedyConfig, Monomial,
     SolverError,
 };
+use crate::training::sample_classification::is_valid_class;
+
+/// Σ τ over the valid rays of `block`: what [`worth_reweighting`]'s share is of.
+pub fn valid_tau(block: &DatasetBlock) -> f64 {
+    let tau = Output::Transmittance.index();
+    block
+        .samples
+        .iter()
+        .filter(|s| is_valid_class(s.class))
+        .map(|s| s.outputs[tau].max(0.0))
+        .sum()
+}
 
 /// Whether `misclassified` τ (Σ over rays, as [`misclassified_tau`]) is worth refitting
 /// for in a block whose valid rays carry `valid_tau` in all.

@@ -9,7 +9,7 @@ use flarefit_schemas::fit_config::{ClassWeights, FitConfig};
 
 use super::block_source::BlockSource;
 use super::output_systems::{block_inputs, output_block_system};
-use super::rim_crossing_reweighting::refit_towards_the_rim;
+use super::rim_crossing_reweighting::{refit_towards_the_rim, valid_tau};
 use crate::solver::{
     evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
     SystemFlag, INPUT_COUNT,
@@ -159,7 +159,6 @@ pub fn fit_zone(
             valid.len() as f64 / block.samples.len().max(1) as f64 / wavelengths as f64;
         fit.flux_mm2 +=
             valid.iter().map(|s| s.outputs[4]).sum::<f64>() * cell_area / wavelengths as f64;
-        let valid_tau: f64 = valid.iter().map(|s| s.outputs[4].max(0.0)).sum();
         fit.peak_tau = valid
             .iter()
             .map(|s| s.outputs[4])
@@ -197,7 +196,7 @@ pub fn fit_zone(
                     set,
                     &solver[output],
                     result,
-                    valid_tau,
+                    valid_tau(&block),
                 )?;
             }
             let coefficients = result
