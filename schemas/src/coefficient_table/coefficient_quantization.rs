@@ -1,19 +1,36 @@
 //! Coefficients as integer multiples of a per-output quantization step.
 //!
 //! A ghost stores, per output, a step `s ≥ 0`. With `s > 0` every coefficient `c` of that
-//! output is `f32(q · s)` for an integer `q` with `|q| ≤` [`MAX_QUANTIZED_MAGNITUDE`]. The
-//! rounding error of one coefficient is at most `s / 2`, and on the normalized domain
+//! output is `f32(q · s)` for an integer `q = round(c / s)` with `|q| ≤`
+//! [`MAX_QUANTIZED_MAGNITUDE`]. The rounding error of one coefficient is at most `s / 2`
+//! beyond the f32 rounding every stored coefficient has, and on the normalized domain
 //! every monomial is bounded by [`monomial_bound`], so the output error that quantization
 //! adds is at most `s / 2 · Σ_k monomial_bound(v_k)` ([`quantization_error_bound`]): the
 //! step is chosen from the error a user accepts, in output units, not from a bit count.
 //! `s = 0` keeps the f32 coefficients as they are (lossless).
 //!
+//! One step serves every zone of an output, and a few zones (a ghost's dim edges, where few
+//! rays are valid) have coefficients thousands of times larger than the rest. Where `|c|`
+//! reaches `2²³ s`, f32 is coarser than the step: `c` is already `f32(round(c / s) · s)`,
+//! so quantizing leaves it as f32 stored it, and the step stays the one the error bound
+//! asked for. (Table format 4 capped `|q|` at 2²² and enlarged the step of the whole output
+//! to cover its largest coefficient instead: heliar-tronnier's (4,0), whose step came from
+//! a 0.39-valid zone, stored y_s with a bound of 0.018 mm, 0.96 px, against the 5e-5 mm
+//! asked.)
+//!
+//! Where `ulp(c) < s`, `f32(q · s)` rounds back to `q` and so lies on its grid. Where
+//! `ulp(c) ≥ s` several integers give the same f32, and the canonical one is
+//! `round(c / s)`; a value next to a power of two can round into the finer binade below
+//! it, so [`on_grid_value`] projects again until the value stays put (it settles within
+//! two projections in every case the tests sweep) and reports a value that does not.
+//!
 //! Plain arithmetic on steps and integers: it knows no table type, so the encoder
 //! (`coefficient_stream`) and the table (`ghost_table_quantization`) both build on it.
 
-/// Largest `|q|`: below 2²³, `f32(q · s) / s` rounds back to `q` exactly, so a quantized
-/// coefficient survives the f32 round trip of encoding and decoding.
-pub const MAX_QUANTIZED_MAGNITUDE: i64 = 1 << 22;
+/// Largest `|q|`: up to 2⁵², `q` and `q · s` convert to f64 exactly enough that
+/// `f32(q · s)` is one rounding of the product (and an `i64` residual of two such
+/// integers cannot overflow).
+pub const MAX_QUANTIZED_MAGNITUDE: i64 = 1 << 52;
 
 /// Largest `|v|` of monomial `x_p^i y_p^j r_p^k (1 − r_p)^l` on the normalized domain,
 /// where `|x_p|, |y_p| ≤ 1`, `0 ≤ r_p ≤ √2` and so `|1 − r_p| ≤ 1`: `√2^k`.
@@ -66,6 +83,25 @@ pub fn dequantized(q: i64, step: f32) -> f32 {
     (q as f64 * step as f64) as f32
 }
 
+/// The grid value nearest `coefficient` on the grid of `step > 0`: `f32(q · s)` for
+/// `q = round(c / s)`, projected again until it is on the grid; `None` if four projections
+/// do not settle, or the integer exceeds [`MAX_QUANTIZED_MAGNITUDE`].
+pub fn on_grid_value(coefficient: f32, step: f32) -> Option<f32> {
+    let mut value = coefficient;
+    for _ in 0..4 {
+        let q = quantized_integer(value, step);
+        if q.abs() > MAX_QUANTIZED_MAGNITUDE {
+            return None;
+        }
+        let projected = dequantized(q, step);
+        if projected.to_bits() == value.to_bits() {
+            return Some(value);
+        }
+        value = projected;
+    }
+    is_on_grid(value, step).then_some(value)
+}
+
 /// Whether `coefficient` lies exactly on the grid of `step` (always, for `step = 0`).
 pub fn is_on_grid(coefficient: f32, step: f32) -> bool {
     if step == 0.0 {
@@ -95,15 +131,8 @@ mod tests {
     #[test]
     fn quantized_values_survive_the_f32_round_trip() {
         let step = 3.7e-6f32;
-        for q in [
-            -MAX_QUANTIZED_MAGNITUDE,
-            -12345,
-            -1,
-            0,
-            1,
-            777,
-            MAX_QUANTIZED_MAGNITUDE,
-        ] {
+        let finer_than_f32 = 1i64 << 22;
+        for q in [-finer_than_f32, -12345, -1, 0, 1, 777, finer_than_f32] {
             let c = dequantized(q, step);
             assert_eq!(quantized_integer(c, step), q);
             assert!(is_on_grid(c, step));
@@ -111,13 +140,57 @@ mod tests {
         assert!(!is_on_grid(1.0e-3 + 1.0e-9, 1.0e-3));
     }
 
+    /// Every magnitude from far below the step to far above 2²³ steps, the values next to
+    /// powers of two (where f32's spacing halves) included, for steps of several sizes.
+    #[test]
+    fn every_value_projected_onto_a_grid_stays_on_it_within_half_a_step() {
+        let mut sequence = crate::test_sequence::Sequence(0x9e1d_57e9);
+        let steps = [3.7e-6f32, 1.8e-4, 9.5e-4, 3.1e-2, 1.0, 0.7, 1.0e-9];
+        let mut values = Vec::new();
+        for &step in &steps {
+            for exponent in -4..40 {
+                let around = step as f64 * 2f64.powi(exponent);
+                let centre = around as f32;
+                for offset in -3i32..=3 {
+                    let bits = (centre.to_bits() as i64 + offset as i64) as u32;
+                    values.push((step, f32::from_bits(bits)));
+                }
+                let random = (sequence.next() % 1_000_000) as f64 / 1e6;
+                values.push((step, (around * (1.0 + random)) as f32));
+                values.push((step, -(around * (1.0 + random)) as f32));
+            }
+        }
+        for (step, coefficient) in values {
+            let projected = on_grid_value(coefficient, step)
+                .unwrap_or_else(|| panic!("{coefficient} did not settle on step {step}"));
+            assert!(
+                is_on_grid(projected, step),
+                "{coefficient} → {projected} on {step}"
+            );
+            let ulp = (f32::from_bits(coefficient.abs().to_bits() + 1) - coefficient.abs()) as f64;
+            let moved = (projected as f64 - coefficient as f64).abs();
+            assert!(
+                moved <= 0.5 * step as f64 + ulp,
+                "{coefficient} moved {moved} on step {step} (ulp {ulp})"
+            );
+            if coefficient.abs() as f64 >= step as f64 * 2f64.powi(24) {
+                assert_eq!(
+                    projected, coefficient,
+                    "a value coarser than its step moved"
+                );
+            }
+        }
+    }
+
     #[test]
     fn a_step_too_fine_for_the_largest_coefficient_is_enlarged() {
-        let step = step_covering(1e-9, 50.0);
-        assert!(step > 1e-9);
+        let step = step_covering(1e-20, 50.0);
+        assert!(step > 1e-20);
         assert!(quantized_integer(50.0, step).abs() <= MAX_QUANTIZED_MAGNITUDE);
         assert_eq!(step_covering(0.0, 50.0), 0.0);
         assert_eq!(step_covering(1e-3, 1.0), 1e-3);
+        // 2²² steps no longer enlarge it: the largest coefficient keeps its f32 value.
+        assert_eq!(step_covering(1e-9, 50.0), 1e-9);
     }
 
     #[test]

@@ -1,4 +1,4 @@
-//! The bit stream that stores a ghost's coefficients on disk (table format 4).
+//! The bit stream that stores a ghost's coefficients on disk (table format 5).
 //!
 //! Coefficients are written series by series: for each wavelength, output and term, the
 //! values of all zones in order. Coefficients vary smoothly with the incidence angle, so
@@ -11,7 +11,8 @@
 //! the last byte is padded with zero bits.
 //!
 //! The decoder is the exact inverse. It refuses, with a message, a stream that ends early,
-//! has bytes left over or nonzero padding, overflows i64, has a Rice parameter above the
+//! has bytes left over or nonzero padding, overflows i64, holds an integer other than the
+//! one its value is stored as, has a Rice parameter above the
 //! largest, or encodes any block other than as the encoder would. Before allocating it
 //! bounds the value count by the stream length: every block of up to 16 quantized values
 //! takes at least 5 bits and every lossless value 32, so a stream of `n` bytes holds at most
@@ -148,7 +149,16 @@ pub fn decode_coefficient_stream(
                 let q = prediction(zone, history)
                     .checked_add(unzigzag(residual))
                     .ok_or_else(|| "coefficient integer overflows".to_string())?;
-                coefficients[layout.index(zone, wavelength, position)] = dequantized(q, step);
+                let value = dequantized(q, step);
+                // Where f32 is coarser than the step several integers give one value; only
+                // the one the encoder writes, round(value / step), is accepted.
+                if quantized_integer(value, step) != q {
+                    return Err(format!(
+                        "zone {zone}, wavelength {wavelength}, term {position}: integer {q} \
+                         is not the one its value {value} is stored as"
+                    ));
+                }
+                coefficients[layout.index(zone, wavelength, position)] = value;
                 history = [history[1], q];
             }
         }
@@ -274,7 +284,7 @@ mod tests {
                 .collect();
             let values = coefficients_from(layout, &steps, |zone, wavelength, position| {
                 match position {
-                    // ±2²² alternating: residuals of 4 · 2²², escaped.
+                    // ±2⁵² alternating: residuals of 4 · 2⁵², escaped.
                     0 => {
                         if zone % 2 == 0 {
                             m
@@ -448,7 +458,7 @@ mod tests {
             let mut mutated = bytes.clone();
             mutated[bit / 8] ^= 1 << (bit % 8);
             match decode_coefficient_stream(&mutated, layout(), &steps) {
-                // Off-grid values (a flip to an integer beyond 2²²) fail table validation.
+                // Off-grid values (a flip to an integer beyond 2⁵²) fail table validation.
                 Ok(decoded) if on_grid(&decoded, &steps) => assert_eq!(
                     encode_coefficient_stream(&decoded, layout(), &steps),
                     mutated,

@@ -20,7 +20,9 @@ pub const TABLE_FRAME: FrameKind = FrameKind {
     // rho) and the rims they stand for. 4: zone gaps may be the spacing halved (refined
     // zones); the coefficient stream is Rice-coded in blocks of 16 zones instead of LEB128,
     // and rmse, zone_condition (bfloat16) and valid_fraction (IEEE half) take 16 bits each.
-    version: 4,
+    // 5: quantized integers up to 2⁵² instead of 2²² (a coefficient too large for its step
+    // keeps its f32 value instead of coarsening its output's step); same layout.
+    version: 5,
 };
 
 /// Largest payload a table file may declare (1 GiB; a 312-ghost table at the reference

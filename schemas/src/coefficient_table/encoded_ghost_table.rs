@@ -1,4 +1,4 @@
-//! The on-disk form of a [`GhostTable`] (table format 4): the same fields, with the
+//! The on-disk form of a [`GhostTable`] (table format 5): the same fields, with the
 //! coefficients replaced by their count and the predictive Rice-coded stream of
 //! `coefficient_stream`, and the per-zone statistics (`rmse`, `zone_condition`,
 //! `valid_fraction`) as 16-bit floats (`zone_statistics_precision`).

@@ -24,7 +24,8 @@ pub const PARAMETER_BITS: u32 = 5;
 pub const ZERO_BLOCK: u64 = (1 << PARAMETER_BITS) - 1;
 
 /// Largest Rice parameter; fields between it and [`ZERO_BLOCK`] are refused. Residuals of
-/// quantized coefficients (`|q| ≤ 2²²`) stay below 2²⁶, and the escape covers any larger.
+/// smoothly varying coefficients stay far below 2²⁴, and the escape covers any larger (up to
+/// the 2⁵⁴ of quantized integers `|q| ≤ 2⁵²`).
 pub const MAX_RICE_PARAMETER: u32 = 24;
 
 /// Unary quotients from this one up are escaped.

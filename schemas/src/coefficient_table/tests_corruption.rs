@@ -187,8 +187,13 @@ fn container_problems_have_their_own_errors() {
             Expected::BadMagic,
         ),
         (
-            "version 5",
-            changed(|bytes| bytes[8] = 5),
+            "version 6",
+            changed(|bytes| bytes[8] = 6),
+            Expected::UnsupportedVersion,
+        ),
+        (
+            "version 4 (quantized integers capped at 2²², steps enlarged to cover them)",
+            changed(|bytes| bytes[8] = 4),
             Expected::UnsupportedVersion,
         ),
         (

@@ -70,7 +70,7 @@ fn byte_size_is_the_length_of_the_bytes() {
 fn file_starts_with_magic_version_and_payload_length() {
     let bytes = small_table().to_bytes().unwrap();
     assert_eq!(&bytes[..8], b"FLRFTBL\0");
-    assert_eq!(bytes[8..12], 4u32.to_le_bytes());
+    assert_eq!(bytes[8..12], 5u32.to_le_bytes());
     let payload = u64::from_le_bytes(bytes[12..20].try_into().unwrap());
     assert_eq!(payload as usize, bytes.len() - FRAME_OVERHEAD_BYTES);
     let crc = u32::from_le_bytes(bytes[bytes.len() - 4..].try_into().unwrap());
@@ -329,9 +329,10 @@ fn a_coefficient_off_its_grid_is_refused_naming_it() {
 }
 
 /// The SHA-256 of the file bytes of [`small_table`], lossless and quantized, as the table
-/// format 4 encoder wrote them (recorded again when format 4 Rice-coded the coefficient
-/// stream and stored the per-zone statistics in 16 bits): the encoder may be reorganized,
-/// the bytes must not change.
+/// format 5 encoder wrote them (recorded again when format 4 Rice-coded the coefficient
+/// stream and stored the per-zone statistics in 16 bits, and when format 5 changed the
+/// version field only: with it set back to 4 the old hashes came out): the encoder may be
+/// reorganized, the bytes must not change.
 #[test]
 fn the_encoded_bytes_of_a_known_table_never_change() {
     let lossless = small_table();
@@ -346,10 +347,58 @@ fn the_encoded_bytes_of_a_known_table_never_change() {
     };
     assert_eq!(
         hash(&lossless),
-        "5f40d6064ebcdcd41efdd67187ac1062a6cf046cbcc717cda2ce5d37b18b67ef"
+        "4eb4472f38bd2ae529a5d871dd2332dc3146d5a5a7736c75bd23129e479ab184"
     );
     assert_eq!(
         hash(&quantized),
-        "446019985cdd1c19c4ec2e9e6ac2244904774d6af755424e91de5a6973e020b0"
+        "1165d61ff45bd089eab9a74bf80f22bd0a725da0bc23da680df9bd4c2aa5a6a3"
+    );
+}
+
+/// One zone whose coefficients are 10⁵ times its neighbours' (a dim edge of a ghost) no
+/// longer coarsens the step of every zone: the step stays the one asked for, every other
+/// zone moves by at most half of it, the large zone keeps its f32 values, and the file
+/// round-trips bit for bit. Format 4 enlarged the step to 2⁻²² of the largest coefficient.
+#[test]
+fn one_zone_of_large_coefficients_keeps_the_step_of_the_others() {
+    let mut table = small_table();
+    let ghost = &mut table.ghosts[0];
+    let total_terms = ghost.total_terms();
+    let wavelengths = ghost.coefficients.len() / (total_terms * ghost.domains.len());
+    let large_zone_values = total_terms * wavelengths;
+    for coefficient in &mut ghost.coefficients[..large_zone_values] {
+        *coefficient = *coefficient * 1.0e5 + 3.0e4;
+    }
+    let exact = ghost.clone();
+    let steps = [1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 1e-5, 1e-5, 2e-5, 1e-5];
+    ghost.requantize(&steps).unwrap();
+    assert_eq!(ghost.coefficient_steps, steps.to_vec());
+    let ranges = ghost.output_term_ranges();
+    for (index, (c0, c1)) in exact
+        .coefficients
+        .iter()
+        .zip(&ghost.coefficients)
+        .enumerate()
+    {
+        let position = index % total_terms;
+        let output = ranges.iter().position(|r| r.contains(&position)).unwrap();
+        let ulp = (f32::from_bits(c0.abs().to_bits() + 1) - c0.abs()) as f64;
+        assert!(
+            ((c0 - c1).abs() as f64) <= steps[output] as f64 * 0.5 + ulp,
+            "coefficient {index}: {c0} -> {c1} with step {}",
+            steps[output]
+        );
+        if index < large_zone_values && c0.abs() as f64 > steps[output] as f64 * 2f64.powi(24) {
+            assert_eq!(
+                c0.to_bits(),
+                c1.to_bits(),
+                "coefficient {index} of the large zone"
+            );
+        }
+    }
+    let bytes = table.to_bytes().unwrap();
+    assert_eq!(
+        CoefficientTable::from_bytes(&bytes, "q.fft").unwrap(),
+        table
     );
 }
