@@ -180,8 +180,22 @@ pub struct SearchConfig {
     /// Most terms of each sensor-position output (`x_s`, `y_s`): they decide where a ghost
     /// is drawn, in pixels, and a strongly aberrated ghost needs more of them than the other
     /// outputs do. heliar-tronnier's (4,0) at the reference preset, held out below 21°:
-    /// 0.38 px RMSE with 12 terms, 0.05–0.10 px with 20 (its sensor outputs use all 20).
+    /// 0.38 px RMSE with 12 terms, 0.05–0.10 px with 20 (its sensor outputs use all 20);
+    /// over all its angles 0.207 px with 20 and 0.146 px with 24 (0.163 → 0.074 px at zone
+    /// centres), once its coefficients were stored at their own step (table format 5).
+    /// 24 keeps a ghost's worst case at 6 × 12 + 2 × 24 + 20 = 140 distinct monomials,
+    /// within the GPU runtime's 144; ghosts that meet the stop error earlier stop earlier.
     pub max_sensor_terms: usize,
+    /// Sensor-position sets up to this many terms are kept as the search gives them; a
+    /// larger one (up to `max_sensor_terms`, searched only when the search used all of
+    /// these) is kept only where it also fits better off its training rays: fitted on half
+    /// of each selection block's grid (a checkerboard), its error on the other half must be
+    /// lower in RMS and no higher at its worst ray (`fitting/held_out_term_check.rs`).
+    /// Without the check, 24 terms took double-gauss-angenieux's (14,13) from 0.51 to
+    /// 3.4 px held-out max (condition 6e6 → 1.7e8) while they took heliar-tronnier's (4,0)
+    /// from 0.207 to 0.146 px RMSE. Values at or above `max_sensor_terms` turn the check
+    /// off.
+    pub sensor_terms_before_held_out_check: usize,
     /// Most terms of `rho_sq_rest`, the largest squared ratio over the rims without an
     /// output of their own: a maximum over many rims, kinked where the binding rim changes,
     /// it takes more terms than one rim's ratio does to keep ρ on the right side of 1.
@@ -245,7 +259,8 @@ impl Default for SearchConfig {
     fn default() -> Self {
         SearchConfig {
             max_terms: 12,
-            max_sensor_terms: 20,
+            max_sensor_terms: 24,
+            sensor_terms_before_held_out_check: 20,
             max_rest_rim_terms: 20,
             max_exponent: 5,
             stop_rmse: [1e-3, 1e-3, 1.5e-3, 1.5e-3, 5e-3, 2e-3],
@@ -610,6 +625,13 @@ impl FitConfig {
                 "must be 1..=64",
             ));
         }
+        if !(1..=64).contains(&s.sensor_terms_before_held_out_check) {
+            return Err(RuleViolation::new(
+                "search.sensor_terms_before_held_out_check",
+                s.sensor_terms_before_held_out_check,
+                "must be 1..=64",
+            ));
+        }
         if !(1..=64).contains(&s.max_rest_rim_terms) {
             return Err(RuleViolation::new(
                 "search.max_rest_rim_terms",
@@ -689,6 +711,11 @@ mod tests {
         check_error(
             "[search]\nmax_sensor_terms = 65\n",
             "search.max_sensor_terms",
+            2,
+        );
+        check_error(
+            "[search]\nsensor_terms_before_held_out_check = 0\n",
+            "search.sensor_terms_before_held_out_check",
             2,
         );
         check_error(

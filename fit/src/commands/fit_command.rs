@@ -2,6 +2,7 @@
 //! With no lens it fits the bundled default lens with the quick preset.
 
 use crate::fitting::flagged_zone_counts::FlaggedZoneCounts;
+use crate::fitting::LargerSetChecks;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
@@ -45,7 +46,9 @@ pub struct FitOptions {
     /// Most terms of every output (x_s, y_s and rho_sq_rest too, unless their own flags are given).
     #[arg(long)]
     pub max_terms: Option<usize>,
-    /// Most terms of each sensor-position output (x_s, y_s).
+    /// Most terms of each sensor-position output (x_s, y_s); past the config's
+    /// `search.sensor_terms_before_held_out_check` (20) a set is kept only where it also does
+    /// better on held-out grid rays.
     #[arg(long)]
     pub max_sensor_terms: Option<usize>,
     /// Most terms of rho_sq_rest (the squared ratio over the rims without their own output).
@@ -305,6 +308,22 @@ pub fn print_report(
         "  mean terms per output: x_a {:.1}, y_a {:.1}, x_s {:.1}, y_s {:.1}, tau {:.1}, squared rim ratios rho_sq_1 {:.1}, rho_sq_2 {:.1}, rho_sq_3 {:.1}, rho_sq_rest {:.1}",
         terms[0], terms[1], terms[2], terms[3], terms[4], terms[5], terms[6], terms[7], terms[8]
     );
+    let larger = report
+        .ghosts
+        .iter()
+        .fold(LargerSetChecks::default(), |sum, (_, g)| {
+            sum.plus(g.larger_sensor_sets)
+        });
+    if larger.kept + larger.refused > 0 {
+        println!(
+            "  sensor outputs searched past {} terms (up to {}): {} kept the larger set (lower error on held-out grid rays), {} kept {} (the larger set did worse there)",
+            config.search.sensor_terms_before_held_out_check,
+            config.search.max_sensor_terms,
+            larger.kept,
+            larger.refused,
+            config.search.sensor_terms_before_held_out_check
+        );
+    }
     println!(
         "  sensor RMSE (valid rays): median {:.2e} mm ({:.3} px at 1920 px across), worst zone {:.2e} mm ({:.2} px)",
         median,
@@ -400,12 +419,12 @@ mod tests {
 
     #[test]
     fn max_terms_on_the_command_line_bounds_every_output_unless_overridden() {
-        assert_eq!(budgets(&[]), [12, 20, 20]);
+        assert_eq!(budgets(&[]), [12, 24, 20]);
         assert_eq!(budgets(&["--max-terms", "7"]), [7, 7, 7]);
         assert_eq!(
             budgets(&["--max-terms", "7", "--max-sensor-terms", "9"]),
             [7, 9, 7]
         );
-        assert_eq!(budgets(&["--max-rest-rim-terms", "16"]), [12, 20, 16]);
+        assert_eq!(budgets(&["--max-rest-rim-terms", "16"]), [12, 24, 16]);
     }
 }

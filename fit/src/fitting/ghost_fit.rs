@@ -3,16 +3,17 @@
 
 use super::flagged_zone_counts::FlaggedZoneCounts;
 use anyhow::{Context, Result};
-use flarefit_schemas::coefficient_table::ZoneFlag;
 use flarefit_schemas::coefficient_table::{
     step_for_error_bound, GhostTableParts, OUTPUT_COUNT, OUTPUT_NAMES,
 };
+use flarefit_schemas::coefficient_table::{Output, ZoneFlag};
 use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::FitConfig;
 use rayon::prelude::*;
 
 use super::block_source::BlockSource;
 use super::deterministic_subsample::{derived_seed, subsample_indices};
+use super::held_out_term_check::checkerboard_error;
 use super::output_systems::output_system;
 use super::zone_fit::{fit_zone, fit_zone_continuation, ZoneFit, CONTINUATION_REACH};
 use crate::solver::{greedy_fit, GreedyConfig, Monomial, Parity, SystemFlag};
@@ -47,6 +48,9 @@ pub struct GhostFitReport {
     pub worst_sensor_rmse_mm: f64,
     /// The zones by flag (`flagged()`: flagged for any reason).
     pub flagged_by_cause: FlaggedZoneCounts,
+    /// Sensor-position outputs whose search went past
+    /// `search.sensor_terms_before_held_out_check` terms, by what the held-out check kept.
+    pub larger_sensor_sets: LargerSetChecks,
     /// Wall time of choosing the monomials (tracing the selection blocks included), s.
     pub selection_seconds: f64,
     /// Wall time of fitting every zone after the selection (tracing included), s.
@@ -79,6 +83,26 @@ pub fn solver_configs(config: &FitConfig, peak_tau: f64) -> Vec<GreedyConfig> {
         .collect()
 }
 
+/// Sensor-position outputs whose search went past the terms kept unchecked, by what the
+/// held-out check (`held_out_term_check`) decided.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct LargerSetChecks {
+    /// Outputs that kept the larger set (lower held-out error).
+    pub kept: usize,
+    /// Outputs that kept the smaller set (the larger one did worse off its training rays).
+    pub refused: usize,
+}
+
+impl LargerSetChecks {
+    /// The counts of `self` and `other` added.
+    pub fn plus(self, other: LargerSetChecks) -> LargerSetChecks {
+        LargerSetChecks {
+            kept: self.kept + other.kept,
+            refused: self.refused + other.refused,
+        }
+    }
+}
+
 /// Evenly spread zone indices used to choose the monomials (first and last included).
 ///
 /// Spread by index, not by angle: refined zones crowd where the bright ghosts change
@@ -101,6 +125,8 @@ pub fn selection_zones(zone_count: usize, wanted: usize) -> Vec<usize> {
 struct ChosenMonomials {
     /// Per output, its monomials.
     sets: Vec<Vec<Monomial>>,
+    /// What the held-out check of the sensor outputs decided.
+    larger_sensor_sets: LargerSetChecks,
     /// Per output, the solver settings used (they depend on the selection blocks' peak τ).
     solver: Vec<GreedyConfig>,
     /// The selection blocks, every wavelength of each selection zone: the zone fits read
@@ -146,7 +172,7 @@ fn choose_monomials(
     // The outputs' searches are independent: run side by side, each is the same search
     // (and gives the same set) as alone, and the cores stay busy between the rounds of one.
     // Collected in output order, so that the error reported is the first output's.
-    let sets = (0..OUTPUT_COUNT)
+    let chosen = (0..OUTPUT_COUNT)
         .into_par_iter()
         .map(|output| {
             choose_output_monomials(&blocks, &pairs, output, ghost_key, config, &solver[output])
@@ -154,15 +180,26 @@ fn choose_monomials(
         .collect::<Vec<Result<_>>>()
         .into_iter()
         .collect::<Result<Vec<_>>>()?;
+    let larger_sensor_sets = chosen
+        .iter()
+        .fold(LargerSetChecks::default(), |sum, (_, check)| {
+            sum.plus(*check)
+        });
     Ok(ChosenMonomials {
-        sets,
+        sets: chosen.into_iter().map(|(set, _)| set).collect(),
+        larger_sensor_sets,
         solver,
         blocks,
     })
 }
 
 /// The monomial set of one output, chosen on the selection `blocks` (one per (zone,
-/// wavelength) of `pairs`) from each block's fixed subsample.
+/// wavelength) of `pairs`) from each block's fixed subsample, and what the held-out check
+/// decided. A sensor output is first searched with at most
+/// `search.sensor_terms_before_held_out_check` terms; only when that search uses all of
+/// them is it searched again with `solver.max_terms`, and the larger set is kept only where
+/// [`holds_up_against`](super::held_out_term_check::CheckerboardError::holds_up_against)
+/// the smaller one.
 fn choose_output_monomials(
     blocks: &[DatasetBlock],
     pairs: &[(usize, usize)],
@@ -170,7 +207,7 @@ fn choose_output_monomials(
     ghost_key: u64,
     config: &FitConfig,
     solver: &GreedyConfig,
-) -> Result<Vec<Monomial>> {
+) -> Result<(Vec<Monomial>, LargerSetChecks)> {
     let systems: Vec<_> = blocks
         .iter()
         .zip(pairs)
@@ -189,11 +226,53 @@ fn choose_output_monomials(
         } else {
             [0, 0, 0, 0]
         };
-        return Ok(vec![Monomial::new(exponents)]);
+        return Ok((vec![Monomial::new(exponents)], LargerSetChecks::default()));
     }
-    let fit = greedy_fit(&systems, solver)
-        .with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))?;
-    Ok(fit.monomials)
+    let search = |solver: &GreedyConfig| {
+        greedy_fit(&systems, solver)
+            .map(|fit| fit.monomials)
+            .with_context(|| format!("choosing the terms of {}", OUTPUT_NAMES[output]))
+    };
+    let unchecked = config.search.sensor_terms_before_held_out_check;
+    let is_sensor = matches!(
+        Output::ALL.get(output),
+        Some(Output::SensorX | Output::SensorY)
+    );
+    if !is_sensor || unchecked >= solver.max_terms {
+        return Ok((search(solver)?, LargerSetChecks::default()));
+    }
+    let smaller = search(&GreedyConfig {
+        max_terms: unchecked,
+        ..solver.clone()
+    })?;
+    if smaller.len() < unchecked {
+        return Ok((smaller, LargerSetChecks::default()));
+    }
+    let larger = search(solver)?;
+    if larger.len() <= smaller.len() {
+        return Ok((smaller, LargerSetChecks::default()));
+    }
+    let error_of = |set: &[Monomial]| {
+        checkerboard_error(blocks, output, set, &config.weights, solver)
+            .with_context(|| format!("checking the terms of {}", OUTPUT_NAMES[output]))
+    };
+    if error_of(&larger)?.holds_up_against(&error_of(&smaller)?) {
+        Ok((
+            larger,
+            LargerSetChecks {
+                kept: 1,
+                refused: 0,
+            },
+        ))
+    } else {
+        Ok((
+            smaller,
+            LargerSetChecks {
+                kept: 0,
+                refused: 1,
+            },
+        ))
+    }
 }
 
 /// The ghost's distinct monomials, sorted, and each output's indices into them.
@@ -243,6 +322,7 @@ pub fn fit_ghost(
     let selection_start = std::time::Instant::now();
     let ChosenMonomials {
         sets,
+        larger_sensor_sets,
         solver,
         blocks: selection_blocks,
     } = choose_monomials(source, ghost_key, config)?;
@@ -432,6 +512,7 @@ pub fn fit_ghost(
         median_sensor_rmse_mm: median,
         worst_sensor_rmse_mm: worst,
         flagged_by_cause,
+        larger_sensor_sets,
         selection_seconds,
         zone_seconds: zones_start.elapsed().as_secs_f64(),
     };

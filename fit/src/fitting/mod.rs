@@ -8,6 +8,7 @@ pub mod deterministic_subsample;
 pub mod fit_phases;
 pub mod flagged_zone_counts;
 pub mod ghost_fit;
+pub mod held_out_term_check;
 pub mod lens_fit;
 pub mod output_systems;
 pub mod rim_crossing_reweighting;
@@ -15,7 +16,7 @@ pub mod zone_fit;
 pub mod zone_refinement;
 
 pub use fit_phases::FitPhases;
-pub use ghost_fit::{fit_ghost, GhostFitReport};
+pub use ghost_fit::{fit_ghost, GhostFitReport, LargerSetChecks};
 pub use lens_fit::{
     fit_lens, fit_lens_ghost_range, fit_lens_with_tracer, fitted_ghosts, FitProgress, LensFitReport,
 };
