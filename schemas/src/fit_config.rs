@@ -181,10 +181,11 @@ pub struct SearchConfig {
     /// is drawn, in pixels, and a strongly aberrated ghost needs more of them than the other
     /// outputs do. heliar-tronnier's (4,0) at the reference preset, held out below 21°:
     /// 0.38 px RMSE with 12 terms, 0.05–0.10 px with 20 (its sensor outputs use all 20);
-    /// over all its angles 0.207 px with 20 and 0.146 px with 24 (0.163 → 0.074 px at zone
-    /// centres), once its coefficients were stored at their own step (table format 5).
-    /// 24 keeps a ghost's worst case at 6 × 12 + 2 × 24 + 20 = 140 distinct monomials,
-    /// within the GPU runtime's 144; ghosts that meet the stop error earlier stop earlier.
+    /// over all its angles 0.207 px with 20, 0.146 px with 24 and 0.138 px with 26 (0.163 →
+    /// 0.074 → 0.059 px at zone centres), once its coefficients were stored at their own
+    /// step (table format 5). 26 keeps a ghost's worst case at 6 × 12 + 2 × 26 + 20 = 144
+    /// distinct monomials, the GPU runtime's 144; ghosts that meet the stop error earlier
+    /// stop earlier.
     pub max_sensor_terms: usize,
     /// Sensor-position sets up to this many terms are kept as the search gives them; a
     /// larger one (up to `max_sensor_terms`, searched only when the search used all of
@@ -193,7 +194,7 @@ pub struct SearchConfig {
     /// lower in RMS and no higher at its worst ray (`fitting/held_out_term_check.rs`).
     /// Without the check, 24 terms took double-gauss-angenieux's (14,13) from 0.51 to
     /// 3.4 px held-out max (condition 6e6 → 1.7e8) while they took heliar-tronnier's (4,0)
-    /// from 0.207 to 0.146 px RMSE. Values at or above `max_sensor_terms` turn the check
+    /// from 0.207 to 0.146 px RMSE (0.138 with 26). Values at or above `max_sensor_terms` turn the check
     /// off.
     pub sensor_terms_before_held_out_check: usize,
     /// Most terms of `rho_sq_rest`, the largest squared ratio over the rims without an
@@ -259,7 +260,7 @@ impl Default for SearchConfig {
     fn default() -> Self {
         SearchConfig {
             max_terms: 12,
-            max_sensor_terms: 24,
+            max_sensor_terms: 26,
             sensor_terms_before_held_out_check: 20,
             max_rest_rim_terms: 20,
             max_exponent: 5,

@@ -419,12 +419,12 @@ mod tests {
 
     #[test]
     fn max_terms_on_the_command_line_bounds_every_output_unless_overridden() {
-        assert_eq!(budgets(&[]), [12, 24, 20]);
+        assert_eq!(budgets(&[]), [12, 26, 20]);
         assert_eq!(budgets(&["--max-terms", "7"]), [7, 7, 7]);
         assert_eq!(
             budgets(&["--max-terms", "7", "--max-sensor-terms", "9"]),
             [7, 9, 7]
         );
-        assert_eq!(budgets(&["--max-rest-rim-terms", "16"]), [12, 24, 16]);
+        assert_eq!(budgets(&["--max-rest-rim-terms", "16"]), [12, 26, 16]);
     }
 }

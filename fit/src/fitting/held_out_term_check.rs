@@ -103,8 +103,8 @@ pub fn checkerboard_error(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::training::unit_square_block::unit_square_block;
     use crate::validation::held_out_sampling::SplitMix64;
-    use flarefit_schemas::coefficient_table::SamplingDomain;
     use flarefit_schemas::dataset::{DatasetSample, SampleClass};
 
     const SENSOR_Y: usize = 3;
@@ -129,18 +129,7 @@ mod tests {
                 }
             })
             .collect();
-        DatasetBlock {
-            zone: 0,
-            wavelength: 0,
-            domain: SamplingDomain {
-                x_min_mm: -1.0,
-                x_max_mm: 1.0,
-                y_min_mm: -1.0,
-                y_max_mm: 1.0,
-            },
-            grid: n as u16,
-            samples,
-        }
+        unit_square_block(n, samples)
     }
 
     fn monomials(exponents: &[[u8; 4]]) -> Vec<Monomial> {

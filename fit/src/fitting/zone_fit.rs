@@ -310,7 +310,7 @@ mod tests {
     use crate::fitting::output_systems::output_system;
     use crate::fitting::rim_crossing_reweighting::misclassified_tau;
     use crate::solver::fit_coefficients;
-    use flarefit_schemas::coefficient_table::SamplingDomain;
+    use crate::training::unit_square_block::unit_square_block;
     use flarefit_schemas::dataset::{DatasetSample, GhostDataset, InvalidReason, SampleClass};
     use flarefit_schemas::fit_config::RimRefitConfig;
 
@@ -377,18 +377,7 @@ mod tests {
                 }
             })
             .collect();
-        DatasetBlock {
-            zone: 0,
-            wavelength: 0,
-            domain: SamplingDomain {
-                x_min_mm: -1.0,
-                x_max_mm: 1.0,
-                y_min_mm: -1.0,
-                y_max_mm: 1.0,
-            },
-            grid: grid as u16,
-            samples,
-        }
+        unit_square_block(grid, samples)
     }
 
     /// Blocks handed in as already traced (the ghost's selection blocks) give the zone fit

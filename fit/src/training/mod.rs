@@ -9,6 +9,8 @@ pub mod sample_classification;
 pub mod sample_weights;
 pub mod sampling_domain_probe;
 pub mod trace_clock;
+#[cfg(test)]
+pub mod unit_square_block;
 pub mod zone_block;
 
 pub use sample_classification::classify_trace;

@@ -85,12 +85,13 @@ fn relative_radius_weight(rho: f64, class_weight: f64, weights: &ClassWeights) -
 #[cfg(test)]
 mod tests {
     use super::*;
-    use flarefit_schemas::coefficient_table::SamplingDomain;
+    use crate::training::unit_square_block::unit_square_block;
     use flarefit_schemas::dataset::{DatasetSample, InvalidReason};
 
     fn block_of(samples: &[(SampleClass, f64)]) -> DatasetBlock {
-        DatasetBlock {
-            samples: samples
+        unit_square_block(
+            0,
+            samples
                 .iter()
                 .map(|&(class, rho)| DatasetSample {
                     entrance_mm: [0.0, 0.0],
@@ -99,16 +100,7 @@ mod tests {
                     outputs: [0.0, 0.0, 0.0, 0.0, 0.5, rho * rho, 0.09, 0.01, 0.04],
                 })
                 .collect(),
-            zone: 0,
-            wavelength: 0,
-            domain: SamplingDomain {
-                x_min_mm: -1.0,
-                x_max_mm: 1.0,
-                y_min_mm: -1.0,
-                y_max_mm: 1.0,
-            },
-            grid: 0,
-        }
+        )
     }
 
     #[test]

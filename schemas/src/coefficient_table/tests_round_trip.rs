@@ -292,16 +292,7 @@ fn quantized_tables_round_trip_bit_for_bit_and_stay_within_half_a_step() {
     let loaded = CoefficientTable::from_bytes(&bytes, "q.fft").unwrap();
     assert_eq!(loaded, quantized);
     for (before, after) in exact.ghosts.iter().zip(&quantized.ghosts) {
-        let ranges = before.output_term_ranges();
-        let total_terms = before.total_terms();
-        for (index, (c0, c1)) in before
-            .coefficients
-            .iter()
-            .zip(&after.coefficients)
-            .enumerate()
-        {
-            let position = index % total_terms;
-            let output = ranges.iter().position(|r| r.contains(&position)).unwrap();
+        for (index, output, c0, c1) in coefficients_by_output(before, after) {
             let step = steps[output];
             assert!(
                 ((c0 - c1).abs() as f64)
@@ -373,15 +364,7 @@ fn one_zone_of_large_coefficients_keeps_the_step_of_the_others() {
     let steps = [1e-4, 2e-4, 5e-5, 5e-5, 1e-6, 1e-5, 1e-5, 2e-5, 1e-5];
     ghost.requantize(&steps).unwrap();
     assert_eq!(ghost.coefficient_steps, steps.to_vec());
-    let ranges = ghost.output_term_ranges();
-    for (index, (c0, c1)) in exact
-        .coefficients
-        .iter()
-        .zip(&ghost.coefficients)
-        .enumerate()
-    {
-        let position = index % total_terms;
-        let output = ranges.iter().position(|r| r.contains(&position)).unwrap();
+    for (index, output, c0, c1) in coefficients_by_output(&exact, ghost) {
         let ulp = (f32::from_bits(c0.abs().to_bits() + 1) - c0.abs()) as f64;
         assert!(
             ((c0 - c1).abs() as f64) <= steps[output] as f64 * 0.5 + ulp,
@@ -401,4 +384,25 @@ fn one_zone_of_large_coefficients_keeps_the_step_of_the_others() {
         CoefficientTable::from_bytes(&bytes, "q.fft").unwrap(),
         table
     );
+}
+
+/// Every coefficient of `before` with its flat index, its output and the same coefficient
+/// of `after` (a ghost of the same layout).
+fn coefficients_by_output(
+    before: &GhostTable,
+    after: &GhostTable,
+) -> Vec<(usize, usize, f32, f32)> {
+    let ranges = before.output_term_ranges();
+    let total_terms = before.total_terms();
+    before
+        .coefficients
+        .iter()
+        .zip(&after.coefficients)
+        .enumerate()
+        .map(|(index, (&c0, &c1))| {
+            let position = index % total_terms;
+            let output = ranges.iter().position(|r| r.contains(&position)).unwrap();
+            (index, output, c0, c1)
+        })
+        .collect()
 }
