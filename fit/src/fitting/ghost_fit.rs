@@ -253,7 +253,7 @@ fn choose_output_monomials(
         return Ok((smaller, LargerSetChecks::default()));
     }
     let error_of = |set: &[Monomial]| {
-        checkerboard_error(blocks, output, set, &config.weights, solver)
+        checkerboard_error(blocks, output, set, &config.weights, solver, larger.len())
             .with_context(|| format!("checking the terms of {}", OUTPUT_NAMES[output]))
     };
     if error_of(&larger)?.holds_up_against(&error_of(&smaller)?) {

@@ -7,7 +7,9 @@
 //! selection block's grid, the cells of one colour of a checkerboard (row + column even),
 //! exactly as a zone fit would (same weights, same solver settings), and measures it on
 //! the valid rays of the other colour: every such ray lies between fitted ones, and near a
-//! lit edge beyond the last of them, as a held-out pupil position does.
+//! lit edge beyond the last of them, as a held-out pupil position does. Columns are
+//! coloured from the nearer side edge, so that a ray and its mirror image (the grid of a
+//! symmetric domain is traced on one half and mirrored) are never on different colours.
 //!
 //! A larger set is kept only when its error there is lower in RMS and no higher at the
 //! worst ray than the smaller set's.
@@ -42,19 +44,29 @@ impl CheckerboardError {
 }
 
 /// Whether grid sample `index` of an `n × n` row-major block is on the fitted colour.
+///
+/// Columns are counted from the nearer side edge: a block's column `c` is the mirror
+/// image of column `n − 1 − c` (`trace_zone_block` traces one half of a symmetric domain),
+/// and with an even `n` a plain `row + column` colouring would put every held-out ray's
+/// mirror image in the fitted half, where a polynomial of the mirror's parity already
+/// fits it. Mirror pairs keep one colour.
 fn on_fitted_colour(index: usize, n: usize) -> bool {
-    let (row, column) = (index / n.max(1), index % n.max(1));
-    (row + column).is_multiple_of(2)
+    let n = n.max(1);
+    let (row, column) = (index / n, index % n);
+    (row + column.min(n - 1 - column)).is_multiple_of(2)
 }
 
 /// The error of `monomials` for `output` on the held-out colour of every block, each block
-/// fitted on its fitted colour with `weights` and the solver settings of `solver`.
+/// fitted on its fitted colour with `weights` and the solver settings of `solver`. Blocks
+/// whose fitted colour has fewer than `fewest_rows` rows are left out, so that two sets
+/// compared with the same `fewest_rows` are measured on the same rays.
 pub fn checkerboard_error(
     blocks: &[DatasetBlock],
     output: usize,
     monomials: &[Monomial],
     weights: &ClassWeights,
     solver: &GreedyConfig,
+    fewest_rows: usize,
 ) -> Result<CheckerboardError> {
     let mut squared_sum = 0.0;
     let mut max: f64 = 0.0;
@@ -65,7 +77,7 @@ pub fn checkerboard_error(
             .filter(|&i| on_fitted_colour(i, n))
             .collect();
         let system = output_system(block, output, weights, Some(&fitted));
-        if system.targets.len() < monomials.len() {
+        if system.targets.len() < fewest_rows.max(monomials.len()) {
             continue;
         }
         let fit = fit_coefficients(std::slice::from_ref(&system), monomials, solver).with_context(
@@ -158,6 +170,7 @@ mod tests {
                 max_exponent: 12,
                 ..GreedyConfig::default()
             },
+            0,
         )
         .unwrap()
     }
@@ -198,6 +211,57 @@ mod tests {
         let larger = all_up_to(9);
         let (small, large) = (error(&blocks, &smaller), error(&blocks, &larger));
         assert!(small.rms < 1e-3, "{small:?}");
+        assert!(large.rms > small.rms, "{large:?} against {small:?}");
+        assert!(!large.holds_up_against(&small));
+    }
+
+    /// Mirror pairs (columns c and n − 1 − c) share a colour on even and odd grids, and
+    /// neighbours within one half alternate.
+    #[test]
+    fn a_ray_and_its_mirror_image_share_a_colour() {
+        for n in [2, 3, 8, 11, 48, 80] {
+            for row in 0..n {
+                for column in 0..n {
+                    let mirror = n - 1 - column;
+                    assert_eq!(
+                        on_fitted_colour(row * n + column, n),
+                        on_fitted_colour(row * n + mirror, n),
+                        "n {n}, row {row}, column {column}"
+                    );
+                    if column + 1 < n.div_ceil(2) {
+                        assert_ne!(
+                            on_fitted_colour(row * n + column, n),
+                            on_fitted_colour(row * n + column + 1, n)
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// A block traced on one half of a symmetric domain and mirrored (as `trace_zone_block`
+    /// builds it), even grid, noise mirrored with it, and sets even in x as the fitter's
+    /// parity makes them: had the held-out half held the fitted rays' mirror images, the
+    /// larger set would look better there, as it is on its own rays.
+    #[test]
+    fn a_noise_fitting_set_is_refused_on_a_mirrored_even_grid() {
+        let n = 12;
+        let noise: Vec<f64> = {
+            let mut random = SplitMix64::new(7);
+            (0..n * n).map(|_| 2.0 * random.next_unit() - 1.0).collect()
+        };
+        let mut mirrored = block(n, |x, y| 0.3 + 2.0 * y - 0.5 * x * x, 0.0, 0);
+        for (index, sample) in mirrored.samples.iter_mut().enumerate() {
+            let (row, column) = (index / n, index % n);
+            sample.outputs[SENSOR_Y] += 1e-3 * noise[row * n + column.min(n - 1 - column)];
+        }
+        let smaller = monomials(&[[0, 0, 0, 0], [0, 1, 0, 0], [2, 0, 0, 0]]);
+        let larger: Vec<Monomial> = all_up_to(8)
+            .into_iter()
+            .filter(|m| m.exponents[0] % 2 == 0)
+            .collect();
+        let blocks = [mirrored];
+        let (small, large) = (error(&blocks, &smaller), error(&blocks, &larger));
         assert!(large.rms > small.rms, "{large:?} against {small:?}");
         assert!(!large.holds_up_against(&small));
     }

@@ -10,13 +10,13 @@
 //! `s = 0` keeps the f32 coefficients as they are (lossless).
 //!
 //! One step serves every zone of an output, and a few zones (a ghost's dim edges, where few
-//! rays are valid) have coefficients thousands of times larger than the rest. Where `|c|`
-//! reaches `2²³ s`, f32 is coarser than the step: `c` is already `f32(round(c / s) · s)`,
-//! so quantizing leaves it as f32 stored it, and the step stays the one the error bound
-//! asked for. (Table format 4 capped `|q|` at 2²² and enlarged the step of the whole output
-//! to cover its largest coefficient instead: heliar-tronnier's (4,0), whose step came from
-//! a 0.39-valid zone, stored y_s with a bound of 0.018 mm, 0.96 px, against the 5e-5 mm
-//! asked.)
+//! rays are valid) have coefficients thousands of times larger than the rest. Where f32 is
+//! coarser than the step (`ulp(c) ≥ s`, from between 2²³ and 2²⁴ steps up), `c` is
+//! already `f32(round(c / s) · s)`, so quantizing leaves it as f32 stored it, and the step
+//! stays the one the error bound asked for. (Table format 4 capped `|q|` at 2²² and
+//! enlarged the step of the whole output to cover its largest coefficient instead:
+//! heliar-tronnier's (4,0), whose step came from a 0.39-valid zone, stored y_s with a
+//! bound of 0.018 mm, 0.96 px, against the 7.5e-5 mm asked.)
 //!
 //! Where `ulp(c) < s`, `f32(q · s)` rounds back to `q` and so lies on its grid. Where
 //! `ulp(c) ≥ s` several integers give the same f32, and the canonical one is
@@ -27,9 +27,10 @@
 //! Plain arithmetic on steps and integers: it knows no table type, so the encoder
 //! (`coefficient_stream`) and the table (`ghost_table_quantization`) both build on it.
 
-/// Largest `|q|`: up to 2⁵², `q` and `q · s` convert to f64 exactly enough that
-/// `f32(q · s)` is one rounding of the product (and an `i64` residual of two such
-/// integers cannot overflow).
+/// Largest `|q|`: up to 2⁵², `q` converts to f64 exactly, `f32(q · s)` is the product
+/// rounded to f64 and then to f32 (the same two roundings wherever a coefficient is
+/// quantized, encoded or decoded), and the residual of two such integers cannot overflow
+/// an `i64`.
 pub const MAX_QUANTIZED_MAGNITUDE: i64 = 1 << 52;
 
 /// Largest `|v|` of monomial `x_p^i y_p^j r_p^k (1 − r_p)^l` on the normalized domain,
@@ -90,7 +91,7 @@ pub fn on_grid_value(coefficient: f32, step: f32) -> Option<f32> {
     let mut value = coefficient;
     for _ in 0..4 {
         let q = quantized_integer(value, step);
-        if q.abs() > MAX_QUANTIZED_MAGNITUDE {
+        if q.unsigned_abs() > MAX_QUANTIZED_MAGNITUDE as u64 {
             return None;
         }
         let projected = dequantized(q, step);
@@ -108,7 +109,8 @@ pub fn is_on_grid(coefficient: f32, step: f32) -> bool {
         return true;
     }
     let q = quantized_integer(coefficient, step);
-    q.abs() <= MAX_QUANTIZED_MAGNITUDE && dequantized(q, step).to_bits() == coefficient.to_bits()
+    q.unsigned_abs() <= MAX_QUANTIZED_MAGNITUDE as u64
+        && dequantized(q, step).to_bits() == coefficient.to_bits()
 }
 
 #[cfg(test)]
@@ -138,6 +140,12 @@ mod tests {
             assert!(is_on_grid(c, step));
         }
         assert!(!is_on_grid(1.0e-3 + 1.0e-9, 1.0e-3));
+        // Integers past i64 saturate to i64::MIN / MAX, whose magnitude is past the limit
+        // (i64::MIN has no i64 absolute value).
+        for coefficient in [-1.0e19f32, 1.0e19, -f32::MAX, f32::MAX] {
+            assert!(!is_on_grid(coefficient, 1.0), "{coefficient}");
+            assert_eq!(on_grid_value(coefficient, 1.0), None, "{coefficient}");
+        }
     }
 
     /// Every magnitude from far below the step to far above 2²³ steps, the values next to

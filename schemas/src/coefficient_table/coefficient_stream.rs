@@ -19,7 +19,7 @@
 //! `25.6 n` coefficients (about 100 bytes of f32 per stream byte).
 
 use super::bit_stream::{BitReader, BitWriter};
-use super::coefficient_quantization::{dequantized, quantized_integer};
+use super::coefficient_quantization::{dequantized, quantized_integer, MAX_QUANTIZED_MAGNITUDE};
 use super::rice_block::{read_block, write_block, BLOCK_ZONES, PARAMETER_BITS};
 
 /// How the flat `[zone][wavelength][output][term]` coefficient array is laid out.
@@ -149,6 +149,12 @@ pub fn decode_coefficient_stream(
                 let q = prediction(zone, history)
                     .checked_add(unzigzag(residual))
                     .ok_or_else(|| "coefficient integer overflows".to_string())?;
+                if q.unsigned_abs() > MAX_QUANTIZED_MAGNITUDE as u64 {
+                    return Err(format!(
+                        "zone {zone}, wavelength {wavelength}, term {position}: integer {q} \
+                         is past ±{MAX_QUANTIZED_MAGNITUDE}"
+                    ));
+                }
                 let value = dequantized(q, step);
                 // Where f32 is coarser than the step several integers give one value; only
                 // the one the encoder writes, round(value / step), is accepted.
@@ -190,7 +196,6 @@ mod tests {
     use super::super::coefficient_quantization::is_on_grid;
     use super::super::rice_block::ZERO_BLOCK;
     use super::*;
-    use crate::coefficient_table::MAX_QUANTIZED_MAGNITUDE;
     use crate::test_sequence::Sequence;
 
     fn layout() -> CoefficientLayout {
@@ -431,11 +436,16 @@ mod tests {
         assert!(decode_coefficient_stream(&[0x1e], one, &[1.0])
             .unwrap_err()
             .contains("Rice parameter 30"));
-        let overflowing = stream_of_residuals(&[zigzag(i64::MAX), zigzag(1)]);
+        let past = stream_of_residuals(&[zigzag(i64::MAX), zigzag(1)]);
+        assert!(decode_coefficient_stream(&past, one, &[1.0])
+            .unwrap_err()
+            .contains("is past"));
+        let m = MAX_QUANTIZED_MAGNITUDE;
+        let overflowing = stream_of_residuals(&[zigzag(m), zigzag(i64::MAX)]);
         assert!(decode_coefficient_stream(&overflowing, one, &[1.0])
             .unwrap_err()
             .contains("overflows"));
-        let below = stream_of_residuals(&[zigzag(i64::MIN), zigzag(-1)]);
+        let below = stream_of_residuals(&[zigzag(-m), zigzag(i64::MIN)]);
         assert!(decode_coefficient_stream(&below, one, &[1.0])
             .unwrap_err()
             .contains("overflows"));
