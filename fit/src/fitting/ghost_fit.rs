@@ -248,6 +248,9 @@ fn choose_output_monomials(
     if smaller.len() < unchecked {
         return Ok((smaller, LargerSetChecks::default()));
     }
+    // A fresh search, not one going on from `smaller` (`greedy_fit_from`): measured on
+    // heliar-tronnier's (4,0), going on from the 20 terms gave 0.143 / 0.521 / 1.316 px held
+    // out against 0.138 / 0.495 / 1.074, and double-gauss's searches did not grow at all.
     let larger = search(solver)?;
     if larger.len() <= smaller.len() {
         return Ok((smaller, LargerSetChecks::default()));
