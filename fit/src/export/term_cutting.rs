@@ -20,8 +20,8 @@ use crate::fitting::rim_crossing_reweighting::{
     on_the_wrong_side, refit_towards_the_rim, valid_tau,
 };
 use crate::solver::{
-    evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
-    MAX_SUPPORTED_EXPONENT,
+    evaluate_polynomial, fit_coefficients_on_block, fit_coefficients_on_block_with_factor,
+    BlockPowers, GreedyConfig, Monomial, MAX_SUPPORTED_EXPONENT,
 };
 use crate::training::sample_classification::is_valid_class;
 
@@ -189,12 +189,15 @@ fn refit(
             if system.rows.len() < monomials.len() {
                 return Ok(fallback.clone());
             }
-            let mut fit = fit_coefficients_on_block(powers, &system, monomials, &config)?;
-            if rim_ratio {
-                fit = refit_towards_the_rim(
-                    rim_refit, powers, block, &system, monomials, &config, fit, valid_tau,
-                )?;
-            }
+            let fit = if rim_ratio {
+                let (first, factor) =
+                    fit_coefficients_on_block_with_factor(powers, &system, monomials, &config)?;
+                refit_towards_the_rim(
+                    rim_refit, powers, block, &system, monomials, &config, first, factor, valid_tau,
+                )?
+            } else {
+                fit_coefficients_on_block(powers, &system, monomials, &config)?
+            };
             Ok(fit
                 .coefficients
                 .into_iter()

@@ -1,11 +1,11 @@
 //! Turning training blocks into least-squares systems of one output: the samples with a
 //! positive weight, their inputs, the target output and its weight.
 
-use flarefit_schemas::dataset::{DatasetBlock, DatasetSample};
+use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::ClassWeights;
 
 use crate::solver::{BlockSystem, FitSystem, INPUT_COUNT};
-use crate::training::block_weights;
+use crate::training::{block_weights_of_columns, BlockColumns};
 
 /// The system of `output` from the samples `indices` of `block` (all when `None`), keeping
 /// only samples with a positive weight.
@@ -15,7 +15,12 @@ pub fn output_system(
     weights: &ClassWeights,
     indices: Option<&[usize]>,
 ) -> FitSystem {
-    let kept = kept_samples(block, output, weights, indices);
+    let kept = kept_samples(
+        &BlockColumns::for_output(block, output),
+        output,
+        weights,
+        indices,
+    );
     FitSystem {
         inputs: kept
             .rows
@@ -34,7 +39,17 @@ pub fn output_block_system(
     output: usize,
     weights: &ClassWeights,
 ) -> BlockSystem {
-    kept_samples(block, output, weights, None)
+    output_block_system_of_columns(&BlockColumns::for_output(block, output), output, weights)
+}
+
+/// [`output_block_system`] of the block whose columns are `columns` (built once for all
+/// of a block's outputs).
+pub fn output_block_system_of_columns(
+    columns: &BlockColumns,
+    output: usize,
+    weights: &ClassWeights,
+) -> BlockSystem {
+    kept_samples(columns, output, weights, None)
 }
 
 /// The inputs of every sample of `block`, in sample order (dimensionless).
@@ -42,21 +57,21 @@ pub fn block_inputs(block: &DatasetBlock) -> Vec<[f64; INPUT_COUNT]> {
     block.samples.iter().map(|s| s.inputs).collect()
 }
 
-/// The samples of `indices` (all when `None`) with a positive weight for `output` and a
-/// finite target, as block rows with their targets and weights.
+/// The samples of `indices` (all when `None`) of the block of `columns` with a positive
+/// weight for `output` and a finite target, as block rows with their targets and weights.
 fn kept_samples(
-    block: &DatasetBlock,
+    columns: &BlockColumns,
     output: usize,
     weights: &ClassWeights,
     indices: Option<&[usize]>,
 ) -> BlockSystem {
-    let all_weights = block_weights(block, output, weights);
-    let capacity = indices.map_or(block.samples.len(), <[usize]>::len);
+    let all_weights = block_weights_of_columns(columns, output, weights);
+    let values = &columns.outputs[output];
+    let capacity = indices.map_or(columns.len(), <[usize]>::len);
     let mut rows = Vec::with_capacity(capacity);
     let mut targets = Vec::with_capacity(capacity);
     let mut kept_weights = Vec::with_capacity(capacity);
-    let mut push = |i: usize, w: f64, sample: &DatasetSample| {
-        let target = sample.outputs[output];
+    let mut push = |i: usize, w: f64, target: f64| {
         if w > 0.0 && target.is_finite() {
             rows.push(i as u32);
             targets.push(target);
@@ -66,12 +81,12 @@ fn kept_samples(
     match indices {
         Some(list) => list
             .iter()
-            .for_each(|&i| push(i, all_weights[i], &block.samples[i])),
+            .for_each(|&i| push(i, all_weights[i], values[i])),
         None => all_weights
             .iter()
-            .zip(&block.samples)
+            .zip(values)
             .enumerate()
-            .for_each(|(i, (&w, sample))| push(i, w, sample)),
+            .for_each(|(i, (&w, &target))| push(i, w, target)),
     }
     BlockSystem {
         rows,

@@ -21,8 +21,8 @@ use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::RimRefitConfig;
 
 use crate::solver::{
-    fit_coefficients_on_block, BlockPowers, BlockSystem, CoefficientFit, GreedyConfig, Monomial,
-    SolverError,
+    fit_coefficients_on_block_with_factor, refit_with_heavier_rows, BlockPowers, BlockSystem,
+    CoefficientFit, GreedyConfig, HeavierRows, Monomial, SolverError, TriangularFactor,
 };
 use crate::training::sample_classification::is_valid_class;
 
@@ -47,6 +47,10 @@ pub fn worth_reweighting(config: &RimRefitConfig, misclassified: f64, valid_tau:
 /// [`output_block_system`](super::output_systems::output_block_system) gives it) after the
 /// reweighting passes of `refit`: `first` (the plain solve of `monomials`) unless a pass
 /// puts less τ on the wrong side of 1; `valid_tau` is Σ τ over the block's valid rays.
+/// Each pass updates the triangular factor of the fit before it with the rows that weigh
+/// more (`first_factor` is `first`'s, where it had one: see the solver's
+/// `heavier_rows_refit`), and solves the reweighted system from scratch only where there is
+/// no factor to update or the update is refused.
 #[allow(clippy::too_many_arguments)]
 pub fn refit_towards_the_rim(
     refit: &RimRefitConfig,
@@ -56,6 +60,7 @@ pub fn refit_towards_the_rim(
     monomials: &[Monomial],
     config: &GreedyConfig,
     first: CoefficientFit,
+    first_factor: Option<TriangularFactor>,
     valid_tau: f64,
 ) -> Result<CoefficientFit, SolverError> {
     let Some(coefficients) = first.coefficients.first() else {
@@ -68,12 +73,20 @@ pub fn refit_towards_the_rim(
     }
     let mut kept = first;
     let mut weighted = system.clone();
+    let mut factor = first_factor;
     for _ in 0..refit.passes {
         let Some(next_system) = reweighted_system(&weighted, &predictions, refit.weight_factor)
         else {
             break;
         };
-        let next = fit_coefficients_on_block(powers, &next_system, monomials, config)?;
+        let updated = factor.as_ref().and_then(|f| {
+            let heavier = heavier_rows(&weighted, &predictions, refit.weight_factor);
+            refit_with_heavier_rows(f, powers, monomials, &heavier, config)
+        });
+        let (next, next_factor) = match updated {
+            Some((fit, factor)) => (fit, Some(factor)),
+            None => fit_coefficients_on_block_with_factor(powers, &next_system, monomials, config)?,
+        };
         let Some(next_coefficients) = next.coefficients.first() else {
             break;
         };
@@ -83,7 +96,8 @@ pub fn refit_towards_the_rim(
         if next_wrong >= wrong || !next_wrong.is_finite() {
             break;
         }
-        (kept, predictions, wrong, weighted) = (next, next_predictions, next_wrong, next_system);
+        (kept, predictions, wrong, weighted, factor) =
+            (next, next_predictions, next_wrong, next_system, next_factor);
     }
     Ok(kept)
 }
@@ -137,6 +151,27 @@ pub fn reweighted_system(
     })
 }
 
+/// The rows of `system` with a positive weight whose `predictions` are on the wrong side of
+/// 1, with the weight each gains when multiplied by `factor`: what
+/// [`reweighted_system`] changes, as rows added to the fit.
+pub fn heavier_rows(system: &BlockSystem, predictions: &[f64], factor: f64) -> HeavierRows {
+    let mut heavier = HeavierRows::default();
+    for (((&row, &traced), &weight), &predicted) in system
+        .rows
+        .iter()
+        .zip(&system.targets)
+        .zip(&system.weights)
+        .zip(predictions)
+    {
+        if weight > 0.0 && on_the_wrong_side(predicted, traced) {
+            heavier.rows.push(row);
+            heavier.added_weights.push(weight * (factor - 1.0));
+            heavier.targets.push(traced);
+        }
+    }
+    heavier
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -169,5 +204,35 @@ mod tests {
         assert_eq!(reweighted.weights, vec![64.0, 2.0, 192.0]);
         assert_eq!(reweighted.rows, system.rows);
         assert!(reweighted_system(&system, &[0.8, 1.1, 1.05], 64.0).is_none());
+    }
+
+    #[test]
+    fn the_heavier_rows_are_what_the_reweighting_adds() {
+        let system = BlockSystem {
+            rows: vec![4, 5, 6, 7],
+            targets: vec![0.8, 1.1, 1.05, 0.9],
+            weights: vec![1.0, 2.0, 3.0, 0.0],
+        };
+        let predictions = [1.2, 1.3, 0.9, 1.4];
+        let heavier = heavier_rows(&system, &predictions, 64.0);
+        assert_eq!(heavier.rows, vec![4, 6]);
+        assert_eq!(heavier.added_weights, vec![63.0, 189.0]);
+        assert_eq!(heavier.targets, vec![0.8, 1.05]);
+        let reweighted = reweighted_system(&system, &predictions, 64.0).unwrap();
+        for ((row, added), target) in heavier
+            .rows
+            .iter()
+            .zip(&heavier.added_weights)
+            .zip(&heavier.targets)
+        {
+            let i = system.rows.iter().position(|r| r == row).unwrap();
+            assert_eq!(reweighted.weights[i], system.weights[i] + added);
+            assert_eq!(system.targets[i], *target);
+        }
+        for (i, row) in system.rows.iter().enumerate() {
+            if !heavier.rows.contains(row) {
+                assert_eq!(reweighted.weights[i], system.weights[i], "row {row}");
+            }
+        }
     }
 }

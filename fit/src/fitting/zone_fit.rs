@@ -8,13 +8,14 @@ use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::{ClassWeights, FitConfig};
 
 use super::block_source::BlockSource;
-use super::output_systems::{block_inputs, output_block_system};
+use super::output_systems::{block_inputs, output_block_system_of_columns};
 use super::rim_crossing_reweighting::{refit_towards_the_rim, valid_tau};
 use crate::solver::{
-    evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
-    SystemFlag, INPUT_COUNT,
+    evaluate_polynomial, fit_coefficients_on_block, fit_coefficients_on_block_with_factor,
+    BlockPowers, GreedyConfig, Monomial, SystemFlag, INPUT_COUNT,
 };
 use crate::training::sample_classification::is_valid_class;
+use crate::training::BlockColumns;
 
 /// The fit of one zone.
 #[derive(Debug, Clone, PartialEq)]
@@ -56,21 +57,20 @@ pub fn valid_rmse(
     }
 }
 
-/// RMSE of the polynomial of `output` over the samples `valid_rows` of `block` (its valid
-/// samples, in order), evaluated on the block's shared powers: bit-identical to
-/// [`valid_rmse`].
+/// RMSE of a polynomial over the samples `valid_rows` of a block (its valid samples, in
+/// order) against `traced` (the output's column of the block), evaluated on the block's
+/// shared powers: bit-identical to [`valid_rmse`].
 fn valid_rmse_on_powers(
-    block: &DatasetBlock,
+    traced: &[f64],
     powers: &BlockPowers,
     valid_rows: &[u32],
-    output: usize,
     monomials: &[Monomial],
     coefficients: &[f64],
 ) -> f64 {
     let predictions = powers.polynomial_at_rows(monomials, coefficients, valid_rows);
     let mut sum = 0.0;
     for (prediction, &row) in predictions.iter().zip(valid_rows) {
-        let error = prediction - block.samples[row as usize].outputs[output];
+        let error = prediction - traced[row as usize];
         sum += error * error;
     }
     if valid_rows.is_empty() {
@@ -180,35 +180,42 @@ pub fn fit_zone(
             .map(|r| r as u32)
             .collect();
         let mut powers = SharedPowers::new(&block);
+        let columns = BlockColumns::new(&block);
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
-            let system = output_block_system(&block, output, weights);
+            let system = output_block_system_of_columns(&columns, output, weights);
             let powers_of_output = powers.get(solver[output].max_exponent);
-            let mut result =
-                fit_coefficients_on_block(powers_of_output, &system, set, &solver[output])?;
             // A continuation's rays are all off the sensor: no rim of it decides what is drawn.
-            if Output::ALL[output].is_rim_ratio() && !continuation {
-                result = refit_towards_the_rim(
+            let result = if Output::ALL[output].is_rim_ratio() && !continuation {
+                let (first, factor) = fit_coefficients_on_block_with_factor(
+                    powers_of_output,
+                    &system,
+                    set,
+                    &solver[output],
+                )?;
+                refit_towards_the_rim(
                     &config.rim_refit,
                     powers_of_output,
                     &block,
                     &system,
                     set,
                     &solver[output],
-                    result,
+                    first,
+                    factor,
                     valid_tau(&block),
-                )?;
-            }
+                )?
+            } else {
+                fit_coefficients_on_block(powers_of_output, &system, set, &solver[output])?
+            };
             let coefficients = result
                 .coefficients
                 .first()
                 .cloned()
                 .unwrap_or_else(|| vec![0.0; set.len()]);
             let rmse = valid_rmse_on_powers(
-                &block,
+                &columns.outputs[output],
                 powers_of_output,
                 &valid_rows,
-                output,
                 set,
                 &coefficients,
             );
@@ -276,9 +283,10 @@ pub fn fit_zone_continuation(
         let block = source.block(zone, wavelength)?;
         lights_the_sensor |= block.samples.iter().any(|s| is_valid_class(s.class));
         let mut powers = SharedPowers::new(&block);
+        let columns = BlockColumns::new(&block);
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
-            let system = output_block_system(&block, output, &CONTINUATION_WEIGHTS);
+            let system = output_block_system_of_columns(&columns, output, &CONTINUATION_WEIGHTS);
             if system.rows.len() < 4 * set.len().max(1) {
                 return Ok(None);
             }
@@ -307,7 +315,7 @@ pub fn fit_zone_continuation(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fitting::output_systems::output_system;
+    use crate::fitting::output_systems::{output_block_system, output_system};
     use crate::fitting::rim_crossing_reweighting::misclassified_tau;
     use crate::solver::fit_coefficients;
     use crate::training::unit_square_block::unit_square_block;
@@ -476,25 +484,31 @@ mod tests {
         );
     }
 
-    /// A squared rim ratio that its terms cannot follow (ρ² = 0.3 + 0.7 r⁸, crossing 1 at
-    /// r = 1, fitted by a + b r² + c x + d y on 32² rays) puts light on the wrong side of its
-    /// rim after one solve; the refit moves the crossing back and puts less τ there.
-    #[test]
-    fn a_rim_ratio_its_terms_cannot_follow_is_refitted_towards_its_rim() {
+    /// A 32² block whose squared rim ratio ρ² = 0.3 + 0.7 r⁸ (crossing 1 at r = 1) the set
+    /// a + b r² + c x + d y cannot follow.
+    fn rim_ratio_its_terms_cannot_follow() -> (DatasetBlock, Vec<Monomial>) {
         let mut block = mixed_block_of_grid(32);
         for sample in &mut block.samples {
             let r = sample.inputs[2];
             sample.outputs[5] = 0.3 + 0.7 * r.powi(8);
         }
-        let (dataset, config) = single_block_dataset(&block);
-        let source = BlockSource::Stored(&dataset);
-        let solver = vec![GreedyConfig::default(); OUTPUT_COUNT];
         let set = vec![
             Monomial::CONSTANT,
             Monomial::new([0, 0, 2, 0]),
             Monomial::new([1, 0, 0, 0]),
             Monomial::new([0, 1, 0, 0]),
         ];
+        (block, set)
+    }
+
+    /// The rim ratio of [`rim_ratio_its_terms_cannot_follow`] puts light on the wrong side
+    /// of its rim after one solve; the refit moves the crossing back and puts less τ there.
+    #[test]
+    fn a_rim_ratio_its_terms_cannot_follow_is_refitted_towards_its_rim() {
+        let (block, set) = rim_ratio_its_terms_cannot_follow();
+        let (dataset, config) = single_block_dataset(&block);
+        let source = BlockSource::Stored(&dataset);
+        let solver = vec![GreedyConfig::default(); OUTPUT_COUNT];
         let sets = vec![set.clone(); OUTPUT_COUNT];
         let fit = fit_zone(&source, &[], 0, &sets, &config, &solver).unwrap();
         let system = output_block_system(&block, 5, &config.weights);
@@ -525,5 +539,47 @@ mod tests {
         };
         let plain = fit_zone(&source, &[], 0, &sets, &plain_config, &solver).unwrap();
         assert_eq!(plain.coefficients[0][5], once.coefficients[0]);
+    }
+
+    /// The refits that update the first solve's triangular factor give the refits solved
+    /// from scratch (no factor), to rounding: the same coefficients, RMSE and condition.
+    #[test]
+    fn refits_from_the_factor_equal_refits_from_scratch() {
+        let (block, set) = rim_ratio_its_terms_cannot_follow();
+        let config = FitConfig::default();
+        let solver = GreedyConfig::default();
+        let powers = BlockPowers::new(&block_inputs(&block), solver.max_exponent);
+        let system = output_block_system(&block, 5, &config.weights);
+        let refit = |with_factor: bool| {
+            let (first, factor) =
+                fit_coefficients_on_block_with_factor(&powers, &system, &set, &solver).unwrap();
+            assert!(factor.is_some());
+            let refit = RimRefitConfig {
+                passes: 2,
+                ..RimRefitConfig::default()
+            };
+            let factor = factor.filter(|_| with_factor);
+            let tau = valid_tau(&block);
+            refit_towards_the_rim(
+                &refit, &powers, &block, &system, &set, &solver, first, factor, tau,
+            )
+            .unwrap()
+        };
+        let (updated, scratch) = (refit(true), refit(false));
+        let plain = fit_coefficients_on_block(&powers, &system, &set, &solver).unwrap();
+        assert_ne!(
+            scratch.coefficients, plain.coefficients,
+            "no refit was kept"
+        );
+        for (a, b) in updated.coefficients[0].iter().zip(&scratch.coefficients[0]) {
+            assert!((a - b).abs() <= 1e-9 * b.abs().max(1e-3), "{a} against {b}");
+        }
+        let rmse = (updated.system_rmse[0], scratch.system_rmse[0]);
+        assert!((rmse.0 - rmse.1).abs() <= 1e-9 * rmse.1, "{rmse:?}");
+        let condition = (updated.condition_numbers[0], scratch.condition_numbers[0]);
+        assert!(
+            (condition.0 - condition.1).abs() <= 1e-8 * condition.1,
+            "{condition:?}"
+        );
     }
 }

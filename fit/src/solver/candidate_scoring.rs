@@ -158,6 +158,15 @@ impl ScoringState {
         self.positions.iter().all(Option::is_some)
     }
 
+    /// Whether every column was factored and column i of R is term i of the set (a state
+    /// extended by [`with_appended_term`](Self::with_appended_term) holds the new term last).
+    pub(crate) fn is_in_set_order(&self) -> bool {
+        self.positions
+            .iter()
+            .enumerate()
+            .all(|(term, &position)| position == Some(term))
+    }
+
     /// Residual ‖√w (V c − y)‖² of the unregularized fit of the factored columns.
     #[cfg(test)]
     pub(crate) fn residual_sum_of_squares(&self) -> f64 {

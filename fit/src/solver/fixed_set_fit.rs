@@ -91,6 +91,17 @@ pub fn fit_coefficients_on_block(
     monomials: &[Monomial],
     config: &GreedyConfig,
 ) -> Result<CoefficientFit, SolverError> {
+    let (_, evaluation) = block_evaluation(block, system, monomials, config)?;
+    Ok(coefficient_fit(evaluation))
+}
+
+/// The checks and exact solve of [`fit_coefficients_on_block`], with the prepared system.
+pub(crate) fn block_evaluation(
+    block: &BlockPowers,
+    system: &BlockSystem,
+    monomials: &[Monomial],
+    config: &GreedyConfig,
+) -> Result<(PreparedSystem, SetEvaluation), SolverError> {
     config.validate()?;
     validate_monomial_set(monomials, config.max_exponent)?;
     if config.max_exponent != block.max_exponent() {
@@ -107,5 +118,5 @@ pub fn fit_coefficients_on_block(
         monomials,
         solve_settings(config),
     )?;
-    Ok(coefficient_fit(evaluation))
+    Ok((prepared, evaluation))
 }

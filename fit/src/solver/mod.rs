@@ -36,6 +36,7 @@ mod greedy_config;
 mod greedy_moves;
 mod greedy_result;
 mod greedy_search;
+mod heavier_rows_refit;
 mod incremental_qr;
 mod monomial;
 mod objective;
@@ -54,6 +55,9 @@ pub use fixed_set_fit::{fit_coefficients, fit_coefficients_on_block};
 pub use greedy_config::{GreedyConfig, MAX_SUPPORTED_EXPONENT};
 pub use greedy_result::{AcceptedMove, CoefficientFit, GreedyFit, MoveKind, StopReason};
 pub use greedy_search::{greedy_fit, greedy_fit_from};
+pub use heavier_rows_refit::{
+    fit_coefficients_on_block_with_factor, refit_with_heavier_rows, HeavierRows, TriangularFactor,
+};
 pub use monomial::{evaluate_polynomial, Monomial, INPUT_COUNT};
 pub use parity::Parity;
 pub use solver_error::{FitSystemError, SolverError};

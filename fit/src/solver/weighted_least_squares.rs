@@ -164,7 +164,7 @@ fn full_condition_and_rank(system: &PreparedSystem, columns: &[f64], terms: usiz
 
 /// Condition number σ_max/σ_min of the square R factor and its numerical rank
 /// (singular values above σ_max · max(n, k) · ε).
-fn condition_and_rank(qr: &IncrementalQr, rows: usize) -> (f64, usize) {
+pub(crate) fn condition_and_rank(qr: &IncrementalQr, rows: usize) -> (f64, usize) {
     let k = qr.rank();
     let r = DMatrix::from_fn(k, k, |i, j| qr.r(i, j));
     let Some(svd) = nalgebra::linalg::SVD::try_new(r, false, false, f64::EPSILON, 1000) else {

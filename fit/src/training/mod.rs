@@ -3,6 +3,7 @@
 //! and weight. Generated ghost by ghost (and zone by zone) so that memory never grows with
 //! the number of ghosts.
 
+pub mod block_columns;
 pub mod probe_grid;
 pub mod rim_group_selection;
 pub mod sample_classification;
@@ -13,7 +14,8 @@ pub mod trace_clock;
 pub mod unit_square_block;
 pub mod zone_block;
 
+pub use block_columns::BlockColumns;
 pub use sample_classification::classify_trace;
-pub use sample_weights::block_weights;
+pub use sample_weights::{block_weights, block_weights_of_columns};
 pub use sampling_domain_probe::probe_sampling_domain;
 pub use zone_block::{trace_zone_block, GhostTracer, TrainingTracer};

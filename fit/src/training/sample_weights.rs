@@ -2,10 +2,11 @@
 //! w(r) = w_class if y_min ≤ y(r) ≤ y_max, else `outside_range`, where [y_min, y_max] is the
 //! range of the output over the block's valid rays. Rays without outputs weigh 0.
 
-use flarefit_schemas::coefficient_table::{relative_radius_of, Output, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::Output;
 use flarefit_schemas::dataset::{DatasetBlock, SampleClass};
 use flarefit_schemas::fit_config::ClassWeights;
 
+use super::block_columns::BlockColumns;
 use super::sample_classification::is_valid_class;
 
 /// The class weight w_r of `class`.
@@ -20,23 +21,39 @@ pub fn class_weight(weights: &ClassWeights, class: SampleClass) -> f64 {
 
 /// Weights of every sample of `block` for output `output`.
 pub fn block_weights(block: &DatasetBlock, output: usize, weights: &ClassWeights) -> Vec<f64> {
+    block_weights_of_columns(&BlockColumns::for_output(block, output), output, weights)
+}
+
+/// [`block_weights`] of the block whose columns are `columns` (gathered for every output,
+/// or for `output`).
+pub fn block_weights_of_columns(
+    columns: &BlockColumns,
+    output: usize,
+    weights: &ClassWeights,
+) -> Vec<f64> {
+    let values = &columns.outputs[output];
     let (mut low, mut high) = (f64::INFINITY, f64::NEG_INFINITY);
-    for sample in block.samples.iter().filter(|s| is_valid_class(s.class)) {
-        low = low.min(sample.outputs[output]);
-        high = high.max(sample.outputs[output]);
+    for (&class, &value) in columns.classes.iter().zip(values) {
+        if is_valid_class(class) {
+            low = low.min(value);
+            high = high.max(value);
+        }
     }
-    block
-        .samples
+    let rim_ratio = Output::ALL[output].is_rim_ratio();
+    columns
+        .classes
         .iter()
-        .map(|sample| {
-            let w = class_weight(weights, sample.class);
+        .zip(values)
+        .enumerate()
+        .map(|(r, (&class, &value))| {
+            let w = class_weight(weights, class);
             if w == 0.0 {
                 return 0.0;
             }
-            if Output::ALL[output].is_rim_ratio() {
-                return rim_ratio_weight(&sample.outputs, output, w, weights);
+            if rim_ratio {
+                return rim_ratio_weight(columns.relative_radius[r], value, w, weights);
             }
-            if is_valid_class(sample.class) || (low..=high).contains(&sample.outputs[output]) {
+            if is_valid_class(class) || (low..=high).contains(&value) {
                 w
             } else {
                 weights.outside_range.min(w)
@@ -51,20 +68,21 @@ pub const RELATIVE_RADIUS_BAND: f64 = 0.15;
 /// Share of the class weight kept by rays whose ρ lies below the band.
 pub const RELATIVE_RADIUS_INTERIOR_SHARE: f64 = 0.1;
 
-/// The weight of a sample of squared rim-ratio output `output` (outputs in storage order).
-/// The runtime only compares the largest rim ratio, ρ, with 1: a ray clipped beyond the band
-/// by any rim is not drawn whatever this ratio is, so it weighs 0, and otherwise the ratio's
-/// own value (the root of the output) weighs it as in [`relative_radius_weight`].
+/// The weight of a sample of a squared rim-ratio output whose value is `squared_ratio`, for
+/// a ray of relative radius `relative_radius` (ρ, the largest of its rim ratios). The
+/// runtime only compares ρ with 1: a ray clipped beyond the band by any rim is not drawn
+/// whatever this ratio is, so it weighs 0, and otherwise the ratio's own value (the root
+/// of the output) weighs it as in [`relative_radius_weight`].
 fn rim_ratio_weight(
-    outputs: &[f64; OUTPUT_COUNT],
-    output: usize,
+    relative_radius: f64,
+    squared_ratio: f64,
     class_weight: f64,
     weights: &ClassWeights,
 ) -> f64 {
-    if relative_radius_of(outputs) > 1.0 + RELATIVE_RADIUS_BAND {
+    if relative_radius > 1.0 + RELATIVE_RADIUS_BAND {
         return 0.0;
     }
-    relative_radius_weight(outputs[output].max(0.0).sqrt(), class_weight, weights)
+    relative_radius_weight(squared_ratio.max(0.0).sqrt(), class_weight, weights)
 }
 
 /// The weight of a rim ratio `rho`. The runtime only compares it with 1, so the fit spends
