@@ -16,12 +16,10 @@ use flarefit_schemas::dataset::DatasetBlock;
 use flarefit_schemas::fit_config::{ClassWeights, RimRefitConfig};
 
 use crate::fitting::output_systems::{block_inputs, output_block_system};
-use crate::fitting::rim_crossing_reweighting::{
-    on_the_wrong_side, refit_towards_the_rim, valid_tau,
-};
+use crate::fitting::rim_crossing_reweighting::{fit_towards_the_rim, on_the_wrong_side, valid_tau};
 use crate::solver::{
-    evaluate_polynomial, fit_coefficients_on_block, fit_coefficients_on_block_with_factor,
-    BlockPowers, GreedyConfig, Monomial, MAX_SUPPORTED_EXPONENT,
+    evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
+    MAX_SUPPORTED_EXPONENT,
 };
 use crate::training::sample_classification::is_valid_class;
 
@@ -190,10 +188,8 @@ fn refit(
                 return Ok(fallback.clone());
             }
             let fit = if rim_ratio {
-                let (first, factor) =
-                    fit_coefficients_on_block_with_factor(powers, &system, monomials, &config)?;
-                refit_towards_the_rim(
-                    rim_refit, powers, block, &system, monomials, &config, first, factor, valid_tau,
+                fit_towards_the_rim(
+                    rim_refit, powers, block, &system, monomials, &config, valid_tau,
                 )?
             } else {
                 fit_coefficients_on_block(powers, &system, monomials, &config)?

@@ -43,6 +43,24 @@ pub fn worth_reweighting(config: &RimRefitConfig, misclassified: f64, valid_tau:
     misclassified > config.min_misclassified_share * valid_tau
 }
 
+/// The fit of one rim-ratio output over `system` (as [`refit_towards_the_rim`] takes it):
+/// the plain solve of `monomials`, then the reweighting passes of `refit` from its factor.
+#[allow(clippy::too_many_arguments)]
+pub fn fit_towards_the_rim(
+    refit: &RimRefitConfig,
+    powers: &BlockPowers,
+    block: &DatasetBlock,
+    system: &BlockSystem,
+    monomials: &[Monomial],
+    config: &GreedyConfig,
+    valid_tau: f64,
+) -> Result<CoefficientFit, SolverError> {
+    let (first, factor) = fit_coefficients_on_block_with_factor(powers, system, monomials, config)?;
+    refit_towards_the_rim(
+        refit, powers, block, system, monomials, config, first, factor, valid_tau,
+    )
+}
+
 /// The fit of one rim-ratio output over `system` (the block's system of that output, as
 /// [`output_block_system`](super::output_systems::output_block_system) gives it) after the
 /// reweighting passes of `refit`: `first` (the plain solve of `monomials`) unless a pass

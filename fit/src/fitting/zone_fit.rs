@@ -9,10 +9,10 @@ use flarefit_schemas::fit_config::{ClassWeights, FitConfig};
 
 use super::block_source::BlockSource;
 use super::output_systems::{block_inputs, output_block_system_of_columns};
-use super::rim_crossing_reweighting::{refit_towards_the_rim, valid_tau};
+use super::rim_crossing_reweighting::{fit_towards_the_rim, valid_tau};
 use crate::solver::{
-    evaluate_polynomial, fit_coefficients_on_block, fit_coefficients_on_block_with_factor,
-    BlockPowers, GreedyConfig, Monomial, SystemFlag, INPUT_COUNT,
+    evaluate_polynomial, fit_coefficients_on_block, BlockPowers, GreedyConfig, Monomial,
+    SystemFlag, INPUT_COUNT,
 };
 use crate::training::sample_classification::is_valid_class;
 use crate::training::BlockColumns;
@@ -181,28 +181,21 @@ pub fn fit_zone(
             .collect();
         let mut powers = SharedPowers::new(&block);
         let columns = BlockColumns::new(&block);
+        let block_valid_tau = valid_tau(&block);
         let mut per_output = Vec::with_capacity(OUTPUT_COUNT);
         for (output, set) in sets.iter().enumerate() {
             let system = output_block_system_of_columns(&columns, output, weights);
             let powers_of_output = powers.get(solver[output].max_exponent);
             // A continuation's rays are all off the sensor: no rim of it decides what is drawn.
             let result = if Output::ALL[output].is_rim_ratio() && !continuation {
-                let (first, factor) = fit_coefficients_on_block_with_factor(
-                    powers_of_output,
-                    &system,
-                    set,
-                    &solver[output],
-                )?;
-                refit_towards_the_rim(
+                fit_towards_the_rim(
                     &config.rim_refit,
                     powers_of_output,
                     &block,
                     &system,
                     set,
                     &solver[output],
-                    first,
-                    factor,
-                    valid_tau(&block),
+                    block_valid_tau,
                 )?
             } else {
                 fit_coefficients_on_block(powers_of_output, &system, set, &solver[output])?
@@ -316,8 +309,8 @@ pub fn fit_zone_continuation(
 mod tests {
     use super::*;
     use crate::fitting::output_systems::{output_block_system, output_system};
-    use crate::fitting::rim_crossing_reweighting::misclassified_tau;
-    use crate::solver::fit_coefficients;
+    use crate::fitting::rim_crossing_reweighting::{misclassified_tau, refit_towards_the_rim};
+    use crate::solver::{fit_coefficients, fit_coefficients_on_block_with_factor};
     use crate::training::unit_square_block::unit_square_block;
     use flarefit_schemas::dataset::{DatasetSample, GhostDataset, InvalidReason, SampleClass};
     use flarefit_schemas::fit_config::RimRefitConfig;

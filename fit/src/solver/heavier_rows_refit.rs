@@ -93,24 +93,25 @@ pub fn refit_with_heavier_rows(
     {
         return None;
     }
-    let scales: Vec<f64> = heavier.added_weights.iter().map(|w| w.sqrt()).collect();
-    let valid = |v: &f64| v.is_finite();
-    if !scales.iter().all(|s| valid(s) && *s >= 0.0) || !heavier.targets.iter().all(valid) {
+    let weights_valid = heavier
+        .added_weights
+        .iter()
+        .all(|w| w.is_finite() && *w >= 0.0);
+    if !weights_valid || !heavier.targets.iter().all(|y| y.is_finite()) {
         return None;
     }
+    let scales: Vec<f64> = heavier.added_weights.iter().map(|w| w.sqrt()).collect();
     let stacked_rows = k + m;
     let mut rhs = Vec::with_capacity(stacked_rows);
     rhs.extend_from_slice(&factor.rotated_targets);
     rhs.extend(scales.iter().zip(&heavier.targets).map(|(s, y)| s * y));
+    // Column j: R's column j, then the heavier rows' weighted monomial j.
     let mut columns = Vec::with_capacity(stacked_rows * k);
-    let mut added = Vec::with_capacity(m);
     for (j, monomial) in monomials.iter().enumerate() {
         columns.extend_from_slice(&factor.r[j * k..(j + 1) * k]);
-        added.clear();
         block
             .table()
-            .push_scaled_column_of_rows(monomial, &scales, &heavier.rows, &mut added);
-        columns.extend_from_slice(&added);
+            .push_scaled_column_of_rows(monomial, &scales, &heavier.rows, &mut columns);
     }
     let mut qr = IncrementalQr::new(&rhs, k);
     let relative_tolerance = 1.0 / config.condition_limit;
