@@ -57,7 +57,7 @@ fn table() -> &'static CoefficientTable {
     })
 }
 
-/// A scene over 0–9° in mono with the given budget and relative threshold.
+/// A scene over 0–7° in mono with the given budget and relative threshold.
 fn scene_text(sensor_px: f64, tau_relative: f64, relative: f64) -> String {
     format!(
         r#"format = "flarefit-scene"
@@ -70,7 +70,7 @@ sensor_height_mm = 40.2
 resolution = [640, 360]
 
 [angles]
-range_deg = [0.0, 9.0]
+range_deg = [0.0, 7.0]
 
 [iris]
 shape = "round"
@@ -115,7 +115,8 @@ fn an_asset_exported_with_the_lens_meets_its_budget_and_threshold() {
     let lens_f_number = flarefit_lenses::paraxial_properties(&lens.system, 587.56).f_number;
     assert!(report.iris_from_lens);
     assert_eq!(report.iris_open_fraction, (lens_f_number / 4.0).min(1.0));
-    // Zones 0 to 10° of 0–12° (10° is the neighbour past 9°), the wavelength nearest 550.
+    // Zones 0 to 10° of 0–12° (8° brackets 7°, and the cubic blend weighs 10° beyond it),
+    // the wavelength nearest 550.
     assert_eq!(
         asset.header.zone_angles_deg,
         vec![0.0, 2.0, 4.0, 6.0, 8.0, 10.0]
@@ -303,7 +304,7 @@ fn a_scene_the_table_cannot_serve_is_refused_with_the_reason() {
         sensor.contains("camera.sensor_width_mm = 36 mm"),
         "{sensor}"
     );
-    let angles = refuse("range_deg = [0.0, 9.0]", "range_deg = [0.0, 30.0]");
+    let angles = refuse("range_deg = [0.0, 7.0]", "range_deg = [0.0, 30.0]");
     assert!(
         angles.contains("leave the table's zones 0°–12°"),
         "{angles}"

@@ -9,7 +9,7 @@ use flarefit::validation::held_out_error::{measure_held_out_error, HeldOutOption
 use flarefit::validation::held_out_sampling::held_out_angles_deg;
 use flarefit::validation::image_comparison::render_and_compare;
 use flarefit::validation::stress_fixtures::{brightest_ghosts, stress_fit_config};
-use flarefit_runtime::{FlareTable, SensorMapping};
+use flarefit_runtime::{FlareTable, InterpolationMode, SensorMapping};
 use flarefit_schemas::coefficient_table::{CoefficientTable, OUTPUT_COUNT};
 
 fn small_heliar_table() -> (ResolvedLens, CoefficientTable) {
@@ -159,7 +159,15 @@ fn with_zeroed_predictions_the_errors_are_the_traced_values_of_valid_rays() {
 fn table_and_tracer_images_agree_between_zones() {
     let (lens, table) = small_heliar_table();
     let flare = FlareTable::new(table).unwrap();
-    let pairs = render_and_compare(&lens, &flare, &[5.0, 15.0], [192, 128], 32).unwrap();
+    let pairs = render_and_compare(
+        &lens,
+        &flare,
+        &[5.0, 15.0],
+        InterpolationMode::default(),
+        [192, 128],
+        32,
+    )
+    .unwrap();
     for pair in &pairs {
         let d = pair.difference;
         assert_eq!(d.non_finite_pixels, 0);
@@ -208,7 +216,7 @@ fn the_validate_command_writes_a_complete_report() {
         lenses: vec![],
         preset: flarefit::commands::fit_command::Preset::Reference,
         json: false,
-        cubic: false,
+        linear: false,
         centre_angles: 3,
     };
     run(&arguments).unwrap();

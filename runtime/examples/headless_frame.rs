@@ -37,7 +37,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         grid_size: 48,
         max_lights: 1,
         target_format: format,
-        interpolation: InterpolationMode::Linear,
+        interpolation: InterpolationMode::default(),
         max_ray_buffer_bytes: None,
     };
     let mut renderer = GpuFlareRenderer::new(&gpu.device, &table, config)?;

@@ -3,8 +3,8 @@
 // spans the blended domain; at each grid ray's entrance point every zone of the blend with
 // a non-zero weight evaluates its own polynomials in its own normalized coordinates (the
 // powers of each input once, each distinct monomial once from them, every output's terms
-// reusing them) and the outputs are blended with the zone weights; positions are rotated
-// by the light's azimuth. One invocation per (ray, slot, light).
+// reusing them) and the outputs are blended with the zone weights, a cubic blend's weighed
+// by the ray's trust in its outer zones; positions are rotated by the light's azimuth. One invocation per (ray, slot, light).
 
 // Largest exponent + 1 (the table format's bound is 15).
 const POWER_SLOTS: u32 = 16u;
@@ -19,6 +19,39 @@ const MAX_MONOMIALS: u32 = 144u;
 @group(0) @binding(5) var<storage, read> coefficients: array<f32>;
 @group(0) @binding(6) var<storage, read_write> rays: array<Ray>;
 @group(0) @binding(7) var<storage, read> domains: array<vec4<f32>>;
+
+// Squared rim ratio past 1 over which an outer zone's trust falls to 0
+// (`OUTER_ZONE_TRUST_BAND`, 1/32).
+const OUTER_ZONE_TRUST_BAND: f32 = 0.03125;
+
+// An outer zone's trust at a ray from its own outputs (`outer_zone_trust`):
+// (1 + band − largest ρ²) / band within [0, 1].
+fn outer_zone_trust(outputs: array<f32, OUTPUT_COUNT>) -> f32 {
+    let largest = max(max(outputs[5], outputs[6]), max(outputs[7], outputs[8]));
+    return unit_clamped(((1.0 + OUTER_ZONE_TRUST_BAND) - largest) * (1.0 / OUTER_ZONE_TRUST_BAND));
+}
+
+// Normalized distance past a zone's domain edge over which the cubic's trust in it falls
+// to 0 (`OUTER_ZONE_DOMAIN_MARGIN`, 1/16; every zone of a cubic blend).
+const OUTER_ZONE_DOMAIN_MARGIN: f32 = 0.0625;
+
+// The trust in a zone at a ray from its normalized coordinates (`outer_zone_domain_trust`).
+fn outer_zone_domain_trust(x_p: f32, y_p: f32) -> f32 {
+    let farther = max(abs(x_p), abs(y_p));
+    return unit_clamped(((1.0 + OUTER_ZONE_DOMAIN_MARGIN) - farther) * (1.0 / OUTER_ZONE_DOMAIN_MARGIN));
+}
+
+// `value` clamped to [0, 1], 0 for NaN (`clamped_to_unit`; WGSL's clamp leaves NaN to the
+// implementation).
+fn unit_clamped(value: f32) -> f32 {
+    if (value >= 1.0) {
+        return 1.0;
+    }
+    if (value > 0.0) {
+        return value;
+    }
+    return 0.0;
+}
 
 @compute @workgroup_size(64)
 fn main(@builtin(global_invocation_id) id: vec3<u32>) {
@@ -53,10 +86,16 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
     let entrance_x = blended_domain.x + (grid_x + 1.0) * (0.5 * (blended_domain.y - blended_domain.x));
     let entrance_y = blended_domain.z + (grid_y + 1.0) * (0.5 * (blended_domain.w - blended_domain.z));
 
-    var outputs = array<f32, OUTPUT_COUNT>(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    // Every zone of the blend with a weight (cubic) or a fallback weight (linear) evaluates
+    // its own outputs; the outer zones of a cubic blend (fallback weight 0) set the ray's
+    // trust in them.
+    var zone_outputs: array<array<f32, OUTPUT_COUNT>, 4>;
+    var trust = 1.0;
+    let cubic = any(light.weights != light.fallback_weights);
     for (var k = 0u; k < 4u; k = k + 1u) {
         let weight = light.weights[k];
-        if (weight == 0.0) {
+        let fallback = light.fallback_weights[k];
+        if (weight == 0.0 && fallback == 0.0) {
             continue;
         }
         let zone = light.zones[k];
@@ -83,14 +122,57 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>) {
                 * powers[3u * POWER_SLOTS + (packed >> 24u)];
         }
         let zone_base = coefficient_base + zone * per_zone;
+        // A dark zone (every τ coefficient 0) is trusted nowhere.
+        var dark = true;
         for (var output = 0u; output < OUTPUT_COUNT; output = output + 1u) {
+            // An outer zone (fallback weight 0) weighs only in the sensor position, and its
+            // τ and rim ratios decide its trust; its stop outputs are not needed.
+            if (fallback == 0.0 && output < 2u) {
+                continue;
+            }
             var sum = 0.0;
             let first = ghost_words[base + 6u + output];
             let last = ghost_words[base + 7u + output];
             for (var term = first; term < last; term = term + 1u) {
-                sum = sum + coefficients[zone_base + term] * values[term_monomials[term_offset + term]];
+                let coefficient = coefficients[zone_base + term];
+                if (output == 4u && coefficient != 0.0) {
+                    dark = false;
+                }
+                sum = sum + coefficient * values[term_monomials[term_offset + term]];
             }
-            outputs[output] = outputs[output] + weight * sum;
+            zone_outputs[k][output] = sum;
+        }
+        // In a cubic blend every zone is trusted only inside its domain, and an outer zone
+        // only where it draws the ray.
+        if (cubic) {
+            trust = min(trust, outer_zone_domain_trust(x_p, y_p));
+        }
+        if (fallback == 0.0) {
+            var zone_trust = 0.0;
+            if (!dark) {
+                zone_trust = outer_zone_trust(zone_outputs[k]);
+            }
+            trust = min(trust, zone_trust);
+        }
+    }
+    var outputs = array<f32, OUTPUT_COUNT>(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0);
+    for (var k = 0u; k < 4u; k = k + 1u) {
+        let weight = light.weights[k];
+        let fallback = light.fallback_weights[k];
+        if (weight == 0.0 && fallback == 0.0) {
+            continue;
+        }
+        var blend_weight = weight;
+        if (weight != fallback) {
+            blend_weight = fallback + trust * (weight - fallback);
+        }
+        // The cubic blends the sensor position (outputs 2 and 3); the others blend linearly.
+        for (var output = 0u; output < OUTPUT_COUNT; output = output + 1u) {
+            var output_weight = fallback;
+            if (output == 2u || output == 3u) {
+                output_weight = blend_weight;
+            }
+            outputs[output] = outputs[output] + output_weight * zone_outputs[k][output];
         }
     }
     let c = lights[light_index].rotation.x;

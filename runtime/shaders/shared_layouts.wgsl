@@ -20,6 +20,7 @@ struct Frame {
 struct LightParameters {
     zones: vec4<u32>,
     weights: vec4<f32>,
+    fallback_weights: vec4<f32>,
     domain_zones: vec2<u32>,
     domain_weights: vec2<f32>,
     rotation: vec2<f32>,

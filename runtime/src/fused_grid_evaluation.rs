@@ -9,7 +9,10 @@
 //! packet and group: the normalized coordinates (x_p, y_p) of the entrance points (mm,
 //! azimuth-0 lens frame), r_p and 1 − r_p, the powers up to each input's largest exponent,
 //! the products, then every output's terms as one chain of fused multiply-adds; the groups'
-//! sums are added in group order. Then the azimuth rotation (unfused, as
+//! sums are added in group order (a group of outer zones alone has no linear part and skips
+//! it). A cubic blend also sums each group's corrections of the sensor position and, for
+//! each outer zone in the group, its own rim ratios, whose trust s (the least over the zones)
+//! then scales the corrections into the sensor position. Then the azimuth rotation (unfused, as
 //! [`crate::grid_evaluation`] rotates), ρ = √max(ρ²_k, 0) (NaN stays NaN) and the samples.
 //!
 //! Between zone centres a ray costs one polynomial evaluation where the two zones share
@@ -19,19 +22,20 @@
 //! [`crate::precision_bound::f32_error_bound`] (tested), they depend only on the inputs,
 //! and a grid's bits do not depend on the other grids of a frame.
 
-use flarefit_schemas::coefficient_table::OUTPUT_COUNT;
+use flarefit_schemas::coefficient_table::{FIRST_RIM_RATIO_OUTPUT, OUTPUT_COUNT};
 
 use crate::flare_table::GhostStructure;
 use crate::monomial_products::{MonomialProducts, POWER_SLOTS, POWER_VALUES};
 use crate::normalization_groups::NormalizationGroups;
 use crate::ray_grid::RaySample;
-use crate::zone_blend_evaluation::DomainPlacement;
+use crate::zone_blend_evaluation::{DomainPlacement, CUBIC_OUTPUTS};
 
 #[cfg(target_arch = "x86_64")]
 use std::arch::x86_64::{
-    __m256, _mm256_add_ps, _mm256_blendv_ps, _mm256_cmp_ps, _mm256_fmadd_ps, _mm256_loadu_ps,
-    _mm256_mul_ps, _mm256_or_ps, _mm256_set1_ps, _mm256_setzero_ps, _mm256_sqrt_ps,
-    _mm256_storeu_ps, _mm256_sub_ps, _CMP_GT_OQ, _CMP_LT_OQ, _CMP_UNORD_Q,
+    __m256, _mm256_add_ps, _mm256_andnot_ps, _mm256_blendv_ps, _mm256_cmp_ps, _mm256_fmadd_ps,
+    _mm256_loadu_ps, _mm256_max_ps, _mm256_min_ps, _mm256_mul_ps, _mm256_or_ps, _mm256_set1_ps,
+    _mm256_setzero_ps, _mm256_sqrt_ps, _mm256_storeu_ps, _mm256_sub_ps, _CMP_GT_OQ, _CMP_LT_OQ,
+    _CMP_UNORD_Q,
 };
 
 /// f32 lanes of one AVX register.
@@ -72,6 +76,8 @@ pub struct FusedGridScratch {
     #[cfg(target_arch = "x86_64")]
     values: Vec<Packet>,
     terms: Vec<PackedTerm>,
+    correction_terms: Vec<PackedTerm>,
+    outer_zone_terms: Vec<PackedTerm>,
     row_x_mm: Vec<f32>,
 }
 
@@ -105,14 +111,26 @@ pub fn evaluate_grid_fused(
         return false;
     }
     let total_terms = grid.structure.total_terms();
-    scratch.terms.clear();
-    for group in grid.groups.coefficients.chunks_exact(total_terms.max(1)) {
-        scratch.terms.extend(
-            group
-                .iter()
-                .zip(&grid.products.term_values)
-                .map(|(&coefficient, &value)| PackedTerm { coefficient, value }),
-        );
+    for (packed, coefficients) in [
+        (&mut scratch.terms, &grid.groups.coefficients),
+        (
+            &mut scratch.correction_terms,
+            &grid.groups.cubic_corrections,
+        ),
+        (
+            &mut scratch.outer_zone_terms,
+            &grid.groups.outer_zone_coefficients,
+        ),
+    ] {
+        packed.clear();
+        for group in coefficients.chunks_exact(total_terms.max(1)) {
+            packed.extend(
+                group
+                    .iter()
+                    .zip(&grid.products.term_values)
+                    .map(|(&coefficient, &value)| PackedTerm { coefficient, value }),
+            );
+        }
     }
     // Entrance x depends on the column alone; lanes past the row's end repeat its last ray
     // and are dropped.
@@ -135,7 +153,9 @@ pub fn evaluate_grid_fused(
             .resize(grid.products.value_count(), [zeroed_register(); REGISTERS]);
         // SAFETY: the CPU has AVX2 and FMA (checked above), and `parts_fit_together` checked
         // every index the kernel reads: products and term values below `value_count`, terms
-        // of every group within `scratch.terms`, which has `total_terms` per group.
+        // of every group within `scratch.terms` (and `scratch.correction_terms` where the
+        // blend is cubic), `total_terms` per group, and `total_terms` per outer zone within
+        // `scratch.outer_zone_terms`, each outer zone's group below the group count.
         unsafe { evaluate_with_avx2_fma(grid, samples, scratch) };
         true
     }
@@ -184,6 +204,16 @@ fn parts_fit_together(grid: &FusedGrid<'_>) -> bool {
             .windows(2)
             .all(|w| w[0] <= w[1] && w[1] <= total_terms)
         && grid.groups.coefficients.len() == grid.groups.group_count() * total_terms
+        && (grid.groups.cubic_corrections.is_empty()
+            || grid.groups.cubic_corrections.len() == grid.groups.coefficients.len())
+        && grid.groups.outer_zone_coefficients.len()
+            == grid.groups.outer_zone_groups.len() * total_terms
+        && grid
+            .groups
+            .outer_zone_groups
+            .iter()
+            .all(|&group| group < grid.groups.group_count())
+        && grid.groups.has_linear_part.len() == grid.groups.group_count()
 }
 
 /// The kernel, compiled for AVX2 and FMA.
@@ -191,7 +221,9 @@ fn parts_fit_together(grid: &FusedGrid<'_>) -> bool {
 /// # Safety
 /// The CPU must have AVX2 and FMA; `parts_fit_together(grid)` must hold, `scratch.values`
 /// must hold `grid.products.value_count()` registers, `scratch.terms` the packed terms of
-/// every group, and `scratch.row_x_mm` a whole number of packets.
+/// every group (`scratch.correction_terms` too where the blend is cubic),
+/// `scratch.outer_zone_terms` those of every outer zone, and `scratch.row_x_mm` a whole
+/// number of packets.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn evaluate_with_avx2_fma(
@@ -208,6 +240,8 @@ unsafe fn evaluate_with_avx2_fma(
     let zero = _mm256_setzero_ps();
     let cos = _mm256_set1_ps(grid.rotation[0]);
     let sin = _mm256_set1_ps(grid.rotation[1]);
+    let cubic = !grid.groups.cubic_corrections.is_empty();
+    let outer_groups = &grid.groups.outer_zone_groups;
     for input in 0..4 {
         *values.add(input * POWER_SLOTS) = [one; REGISTERS];
     }
@@ -224,6 +258,8 @@ unsafe fn evaluate_with_avx2_fma(
                 );
             }
             let mut outputs = [[zero; REGISTERS]; OUTPUT_COUNT];
+            let mut corrections = [[zero; REGISTERS]; OUTPUT_COUNT];
+            let mut trust = [one; REGISTERS];
             for (group, normalization) in grid.groups.normalizations.iter().enumerate() {
                 let origin_x = _mm256_set1_ps(normalization.origin_mm[0]);
                 let scale_x = _mm256_set1_ps(normalization.scale[0]);
@@ -267,24 +303,48 @@ unsafe fn evaluate_with_avx2_fma(
                     }
                     *values.add(POWER_VALUES + p) = product;
                 }
-                let terms = scratch.terms.as_ptr().add(group * total_terms);
-                for (output, sum) in outputs.iter_mut().enumerate() {
-                    let mut partial = [zero; REGISTERS];
-                    for term in starts[output]..starts[output + 1] {
-                        let PackedTerm { coefficient, value } = *terms.add(term);
-                        let coefficient = _mm256_set1_ps(coefficient);
-                        let monomial = &*values.add(value as usize);
-                        for register in 0..REGISTERS {
-                            partial[register] =
-                                _mm256_fmadd_ps(coefficient, monomial[register], partial[register]);
-                        }
-                    }
+                if grid.groups.has_linear_part[group] {
+                    let terms = scratch.terms.as_ptr().add(group * total_terms);
+                    add_group_outputs(terms, starts, 0..OUTPUT_COUNT, values, group, &mut outputs);
+                }
+                if cubic {
+                    // Every zone of a cubic blend is trusted only inside its domain.
                     for register in 0..REGISTERS {
-                        sum[register] = if group == 0 {
-                            partial[register]
-                        } else {
-                            _mm256_add_ps(sum[register], partial[register])
-                        };
+                        let inside =
+                            outer_zone_domain_trust(inputs[0][register], inputs[1][register]);
+                        trust[register] = _mm256_min_ps(trust[register], inside);
+                    }
+                    let terms = scratch.correction_terms.as_ptr().add(group * total_terms);
+                    add_group_outputs(
+                        terms,
+                        starts,
+                        CUBIC_OUTPUTS,
+                        values,
+                        group,
+                        &mut corrections,
+                    );
+                }
+                for (outer, _) in outer_groups
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, &outer_group)| outer_group == group)
+                {
+                    let terms = scratch.outer_zone_terms.as_ptr().add(outer * total_terms);
+                    let mut own = [[zero; REGISTERS]; OUTPUT_COUNT];
+                    add_group_outputs(terms, starts, TRUST_OUTPUTS, values, 0, &mut own);
+                    for register in 0..REGISTERS {
+                        let zone_trust =
+                            outer_zone_trust(std::array::from_fn(|o| own[o][register]));
+                        trust[register] = _mm256_min_ps(trust[register], zone_trust);
+                    }
+                }
+            }
+            if cubic {
+                for output in CUBIC_OUTPUTS {
+                    let (sum, correction) = (&mut outputs[output], &corrections[output]);
+                    for register in 0..REGISTERS {
+                        sum[register] =
+                            _mm256_fmadd_ps(trust[register], correction[register], sum[register]);
                     }
                 }
             }
@@ -316,6 +376,96 @@ unsafe fn evaluate_with_avx2_fma(
     }
 }
 
+/// The outputs an outer zone's trust is found from: the squared rim ratios.
+const TRUST_OUTPUTS: std::ops::Range<usize> = FIRST_RIM_RATIO_OUTPUT..OUTPUT_COUNT;
+
+/// Adds one group's sums of the outputs in `outputs_range` to `sums` (or sets them, for
+/// group 0): per output, its terms of `terms` as one chain of fused multiply-adds over the
+/// monomial values `values`.
+///
+/// # Safety
+/// The CPU must have AVX2 and FMA; `terms` must hold the group's `total_terms` packed terms
+/// and every value they name must be within `values`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn add_group_outputs(
+    terms: *const PackedTerm,
+    starts: &[usize],
+    outputs_range: std::ops::Range<usize>,
+    values: *const Packet,
+    group: usize,
+    sums: &mut [Packet; OUTPUT_COUNT],
+) {
+    let zero = _mm256_setzero_ps();
+    for output in outputs_range {
+        let mut partial = [zero; REGISTERS];
+        for term in starts[output]..starts[output + 1] {
+            let PackedTerm { coefficient, value } = *terms.add(term);
+            let coefficient = _mm256_set1_ps(coefficient);
+            let monomial = &*values.add(value as usize);
+            for register in 0..REGISTERS {
+                partial[register] =
+                    _mm256_fmadd_ps(coefficient, monomial[register], partial[register]);
+            }
+        }
+        for register in 0..REGISTERS {
+            sums[output][register] = if group == 0 {
+                partial[register]
+            } else {
+                _mm256_add_ps(sums[output][register], partial[register])
+            };
+        }
+    }
+}
+
+/// An outer zone's trust in each lane from its own outputs (`crate::zone_blend_evaluation::
+/// outer_zone_trust`): (1 + band − largest ρ²) / band within [0, 1], 0 where a ratio is NaN.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn outer_zone_trust(outputs: [__m256; OUTPUT_COUNT]) -> __m256 {
+    use crate::zone_blend_evaluation::OUTER_ZONE_TRUST_BAND;
+    let mut largest = outputs[FIRST_RIM_RATIO_OUTPUT];
+    let mut unordered = _mm256_cmp_ps(largest, largest, _CMP_UNORD_Q);
+    for &ratio in &outputs[FIRST_RIM_RATIO_OUTPUT + 1..] {
+        largest = _mm256_max_ps(largest, ratio);
+        unordered = _mm256_or_ps(unordered, _mm256_cmp_ps(ratio, ratio, _CMP_UNORD_Q));
+    }
+    let trust = _mm256_mul_ps(
+        _mm256_sub_ps(
+            _mm256_set1_ps((1.0 + OUTER_ZONE_TRUST_BAND) as f32),
+            largest,
+        ),
+        _mm256_set1_ps((1.0 / OUTER_ZONE_TRUST_BAND) as f32),
+    );
+    let clamped = _mm256_min_ps(
+        _mm256_max_ps(trust, _mm256_setzero_ps()),
+        _mm256_set1_ps(1.0),
+    );
+    _mm256_blendv_ps(clamped, _mm256_setzero_ps(), unordered)
+}
+
+/// The trust in each lane from a zone's normalized coordinates
+/// (`crate::zone_blend_evaluation::outer_zone_domain_trust`): (1 + margin − max(|x_p|, |y_p|))
+/// / margin within [0, 1].
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn outer_zone_domain_trust(x_p: __m256, y_p: __m256) -> __m256 {
+    use crate::zone_blend_evaluation::OUTER_ZONE_DOMAIN_MARGIN;
+    let sign = _mm256_set1_ps(-0.0);
+    let farther = _mm256_max_ps(_mm256_andnot_ps(sign, x_p), _mm256_andnot_ps(sign, y_p));
+    let trust = _mm256_mul_ps(
+        _mm256_sub_ps(
+            _mm256_set1_ps((1.0 + OUTER_ZONE_DOMAIN_MARGIN) as f32),
+            farther,
+        ),
+        _mm256_set1_ps((1.0 / OUTER_ZONE_DOMAIN_MARGIN) as f32),
+    );
+    _mm256_min_ps(
+        _mm256_max_ps(trust, _mm256_setzero_ps()),
+        _mm256_set1_ps(1.0),
+    )
+}
+
 /// (x, y) rotated by (cos φ, sin φ) in each lane, each product and sum rounded, as
 /// `grid_evaluation` rotates a sample.
 #[cfg(target_arch = "x86_64")]
@@ -332,7 +482,6 @@ fn rotated(x: __m256, y: __m256, cos: __m256, sin: __m256) -> [__m256; 2] {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn relative_radius(outputs: &[__m256; OUTPUT_COUNT]) -> __m256 {
-    use flarefit_schemas::coefficient_table::FIRST_RIM_RATIO_OUTPUT;
     let mut largest = outputs[FIRST_RIM_RATIO_OUTPUT];
     for &ratio in &outputs[FIRST_RIM_RATIO_OUTPUT + 1..] {
         let replaces = _mm256_or_ps(

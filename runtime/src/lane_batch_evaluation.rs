@@ -18,7 +18,9 @@ use flarefit_schemas::coefficient_table::{MAX_MONOMIAL_EXPONENT, OUTPUT_COUNT};
 
 use crate::flare_table::GhostStructure;
 use crate::scalar::EvalScalar;
-use crate::zone_blend_evaluation::ZoneTerm;
+use crate::zone_blend_evaluation::{
+    is_cubic_blend, is_cubic_output, normalized_point, trusted_weight, zone_trust, ZoneTerm,
+};
 
 /// Rays evaluated together: 8 f32 fill an AVX register, 8 f64 two.
 pub const LANES: usize = 8;
@@ -118,7 +120,9 @@ fn evaluate_lanes_portable<S: EvalScalar>(
     }
 }
 
-/// Σ_k w_k · f_k(N_k(p)) for one packet of [`LANES`] entrance points, per output and lane.
+/// Σ_k (λ_k + s · (w_k − λ_k)) · f_k(N_k(p)) for one packet of [`LANES`] entrance points,
+/// per output and lane, with each lane's trust s in the outer zones
+/// ([`crate::zone_blend_evaluation`]).
 #[inline(always)]
 fn blend_one_packet<S: EvalScalar>(
     structure: &GhostStructure,
@@ -127,27 +131,77 @@ fn blend_one_packet<S: EvalScalar>(
     y_mm: Lanes<S>,
     scratch: &mut LaneScratch<S>,
 ) -> [Lanes<S>; OUTPUT_COUNT] {
-    let mut blended = [[S::ZERO; LANES]; OUTPUT_COUNT];
-    for term in terms {
-        // The zone's normalized coordinates, and the inputs (x_p, y_p, r_p, 1 − r_p).
-        let mut inputs = [[S::ZERO; LANES]; 4];
-        for lane in 0..LANES {
-            let x_p = (x_mm[lane] - term.origin_mm[0]) * term.scale[0] - S::ONE;
-            let y_p = (y_mm[lane] - term.origin_mm[1]) * term.scale[1] - S::ONE;
-            let r_p = (x_p * x_p + y_p * y_p).sqrt();
-            inputs[0][lane] = x_p;
-            inputs[1][lane] = y_p;
-            inputs[2][lane] = r_p;
-            inputs[3][lane] = S::ONE - r_p;
+    // A blend names four zones at most; were there more, the rest would be evaluated again.
+    let mut per_zone = [[[S::ZERO; LANES]; OUTPUT_COUNT]; 4];
+    let mut trust = [S::ONE; LANES];
+    let cubic = is_cubic_blend(terms);
+    for (index, term) in terms.iter().enumerate() {
+        let (outputs, points) = zone_outputs_of_packet(structure, term, &x_mm, &y_mm, scratch);
+        if cubic {
+            for (lane, lane_trust) in trust.iter_mut().enumerate() {
+                let this_zone = zone_trust(
+                    term,
+                    cubic,
+                    points[lane],
+                    &std::array::from_fn(|o| outputs[o][lane]),
+                );
+                if this_zone < *lane_trust {
+                    *lane_trust = this_zone;
+                }
+            }
         }
-        let outputs = outputs_of_packet::<S>(structure, &term.coefficients, &inputs, scratch);
-        for (sum, value) in blended.iter_mut().zip(&outputs) {
-            for lane in 0..LANES {
-                sum[lane] = sum[lane] + term.weight * value[lane];
+        if let Some(slot) = per_zone.get_mut(index) {
+            *slot = outputs;
+        }
+    }
+    let mut blended = [[S::ZERO; LANES]; OUTPUT_COUNT];
+    for (index, term) in terms.iter().enumerate() {
+        let outputs = match per_zone.get(index) {
+            Some(&outputs) => outputs,
+            None => zone_outputs_of_packet(structure, term, &x_mm, &y_mm, scratch).0,
+        };
+        let weights: Lanes<S> = std::array::from_fn(|lane| trusted_weight(term, trust[lane]));
+        for (output, (sum, value)) in blended.iter_mut().zip(&outputs).enumerate() {
+            if is_cubic_output(output) {
+                for lane in 0..LANES {
+                    sum[lane] = sum[lane] + weights[lane] * value[lane];
+                }
+            } else {
+                for lane in 0..LANES {
+                    sum[lane] = sum[lane] + term.fallback_weight * value[lane];
+                }
             }
         }
     }
     blended
+}
+
+/// One zone's own outputs at one packet of entrance points, in its normalization, and each
+/// lane's normalized point.
+#[inline(always)]
+fn zone_outputs_of_packet<S: EvalScalar>(
+    structure: &GhostStructure,
+    term: &ZoneTerm<S>,
+    x_mm: &Lanes<S>,
+    y_mm: &Lanes<S>,
+    scratch: &mut LaneScratch<S>,
+) -> ([Lanes<S>; OUTPUT_COUNT], [[S; 2]; LANES]) {
+    // The zone's normalized coordinates, and the inputs (x_p, y_p, r_p, 1 − r_p).
+    let mut inputs = [[S::ZERO; LANES]; 4];
+    let mut points = [[S::ZERO; 2]; LANES];
+    for lane in 0..LANES {
+        let [x_p, y_p] = normalized_point(term, [x_mm[lane], y_mm[lane]]);
+        points[lane] = [x_p, y_p];
+        let r_p = (x_p * x_p + y_p * y_p).sqrt();
+        inputs[0][lane] = x_p;
+        inputs[1][lane] = y_p;
+        inputs[2][lane] = r_p;
+        inputs[3][lane] = S::ONE - r_p;
+    }
+    (
+        outputs_of_packet::<S>(structure, &term.coefficients, &inputs, scratch),
+        points,
+    )
 }
 
 /// One zone's outputs at one packet of inputs: powers once per input, each distinct

@@ -11,14 +11,18 @@
 //! evaluated at the same entrance point in its own normalized coordinates, as before.
 //!
 //! The weights are folded into the coefficients of every group (a single zone's included),
-//! so a ray's outputs are the sum of its groups' polynomials. Blended coefficients are
+//! so a ray's outputs are the sum of its groups' polynomials. A cubic blend weighs zone k by
+//! λ_k + s · (w_k − λ_k) with a per-ray trust s, so each group folds the linear weights λ and,
+//! beside them, the corrections w − λ; the outer zones keep their own coefficients, whose
+//! rim ratios give s (`zone_blend_evaluation`), and a ray's outputs are the linear sum plus s
+//! times the correction sum. Blended coefficients are
 //! summed in f64 in the blend's order and rounded once to f32: an error of at most
 //! 2⁻²⁴ · Σ_k |w_k c_k|, within what [`crate::precision_bound::f32_error_bound`] allows a
 //! blended coefficient.
 
 use flarefit_schemas::coefficient_table::GhostTable;
 
-use crate::zone_blend_evaluation::weighted_zones;
+use crate::zone_blend_evaluation::{is_dark, weighted_zones};
 use crate::zone_interpolation::ZoneWeights;
 
 /// The affine map from entrance-plane millimetres to one group's normalized coordinates:
@@ -34,13 +38,27 @@ pub struct Normalization {
 
 /// The blend of one ghost at one light and wavelength as groups of zones that share a
 /// normalization.
+///
+/// A cubic blend is Σ_k (λ_k + s · (w_k − λ_k)) · f_k with a per-ray trust s
+/// ([`crate::zone_blend_evaluation`]): `coefficients` fold the linear weights λ,
+/// `cubic_corrections` fold w − λ, and the outer zones keep their own coefficients, from
+/// which a ray's s is found. A linear blend (w = λ) has no corrections and no outer zones.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct NormalizationGroups {
     /// One per group, in the order the blend first names a zone of it.
     pub normalizations: Vec<Normalization>,
-    /// Σ_k w_k · c_k over the zones of each group, group-major: group `g` owns
+    /// Σ_k λ_k · c_k over the zones of each group, group-major: group `g` owns
     /// `coefficients[g · T..(g + 1) · T]` (T terms in storage order).
     pub coefficients: Vec<f32>,
+    /// Σ_k (w_k − λ_k) · c_k, laid out as `coefficients`; empty where the blend is linear.
+    pub cubic_corrections: Vec<f32>,
+    /// The group of each outer zone of the blend, in the blend's order.
+    pub outer_zone_groups: Vec<usize>,
+    /// Each outer zone's own coefficients, T per zone, in the order of `outer_zone_groups`.
+    pub outer_zone_coefficients: Vec<f32>,
+    /// Per group: whether some zone of it has a linear weight (a group of outer zones alone
+    /// has none, and its linear coefficients are all 0).
+    pub has_linear_part: Vec<bool>,
 }
 
 impl NormalizationGroups {
@@ -62,9 +80,25 @@ pub fn group_zones_by_normalization(
 ) {
     out.normalizations.clear();
     out.coefficients.clear();
+    out.cubic_corrections.clear();
+    out.outer_zone_groups.clear();
+    out.outer_zone_coefficients.clear();
+    out.has_linear_part.clear();
     sums.clear();
     let total_terms = ghost.total_terms();
-    for (_, weight, domain, coefficients) in weighted_zones(ghost, weights, wavelength) {
+    // A dark outer zone is trusted nowhere: the blend is then the linear one at every ray.
+    let cubic = weighted_zones(ghost, weights, wavelength)
+        .any(|zone| zone.weight != zone.fallback_weight)
+        && !weighted_zones(ghost, weights, wavelength).any(|zone| {
+            zone.fallback_weight == 0.0 && zone.weight != 0.0 && is_dark(ghost, zone.coefficients)
+        });
+    // Per group: T sums of λ c, then (cubic blends) T sums of (w − λ) c.
+    let per_group = if cubic { 2 * total_terms } else { total_terms };
+    for zone in weighted_zones(ghost, weights, wavelength) {
+        if !cubic && zone.fallback_weight == 0.0 {
+            continue;
+        }
+        let domain = zone.domain;
         let normalization = Normalization {
             origin_mm: [domain.x_min_mm, domain.y_min_mm],
             scale: [
@@ -76,16 +110,38 @@ pub fn group_zones_by_normalization(
             Some(group) => group,
             None => {
                 out.normalizations.push(normalization);
-                sums.resize(sums.len() + total_terms, 0.0);
+                out.has_linear_part.push(false);
+                sums.resize(sums.len() + per_group, 0.0);
                 out.normalizations.len() - 1
             }
         };
-        let group_sums = &mut sums[group * total_terms..(group + 1) * total_terms];
-        for (sum, &c) in group_sums.iter_mut().zip(coefficients) {
-            *sum += weight * c as f64;
+        out.has_linear_part[group] |= zone.fallback_weight != 0.0;
+        let group_sums = &mut sums[group * per_group..(group + 1) * per_group];
+        let (linear, correction) = group_sums.split_at_mut(total_terms);
+        for (sum, &c) in linear.iter_mut().zip(zone.coefficients) {
+            *sum += zone.fallback_weight * c as f64;
+        }
+        if cubic {
+            let difference = zone.weight - zone.fallback_weight;
+            for (sum, &c) in correction.iter_mut().zip(zone.coefficients) {
+                *sum += difference * c as f64;
+            }
+        }
+        if cubic && zone.fallback_weight == 0.0 && zone.weight != 0.0 {
+            out.outer_zone_groups.push(group);
+            out.outer_zone_coefficients
+                .extend_from_slice(zone.coefficients);
         }
     }
-    out.coefficients.extend(sums.iter().map(|&sum| sum as f32));
+    for group in sums.chunks_exact(per_group.max(1)) {
+        let (linear, correction) = group.split_at(total_terms.min(group.len()));
+        out.coefficients
+            .extend(linear.iter().map(|&sum| sum as f32));
+        if cubic {
+            out.cubic_corrections
+                .extend(correction.iter().map(|&sum| sum as f32));
+        }
+    }
 }
 
 #[cfg(test)]
@@ -133,15 +189,54 @@ mod tests {
             let mut groups = NormalizationGroups::default();
             group_zones_by_normalization(&ghost, &weights, 0, &mut groups, &mut Vec::new());
             assert_eq!(groups.group_count(), 1, "{mode:?}");
+            let folded = |of: &dyn Fn(usize) -> f64, t: usize| -> f32 {
+                (0..4)
+                    .map(|k| {
+                        of(k) * ghost.coefficients[weights.zones[k] as usize * total + t] as f64
+                    })
+                    .sum::<f64>() as f32
+            };
             for t in 0..total {
-                let expected: f64 = weights
-                    .zones
-                    .iter()
-                    .zip(&weights.weights)
-                    .map(|(&zone, &w)| w * ghost.coefficients[zone as usize * total + t] as f64)
-                    .sum();
-                assert_eq!(groups.coefficients[t], expected as f32, "{mode:?} term {t}");
+                let linear = folded(&|k| weights.fallback_weights[k], t);
+                assert_eq!(groups.coefficients[t], linear, "{mode:?} term {t}");
+                if mode == InterpolationMode::CatmullRom {
+                    let correction =
+                        folded(&|k| weights.weights[k] - weights.fallback_weights[k], t);
+                    assert_eq!(groups.cubic_corrections[t], correction, "term {t}");
+                }
+            }
+            if mode == InterpolationMode::Linear {
+                assert!(groups.cubic_corrections.is_empty());
+                assert!(groups.outer_zone_groups.is_empty());
+            } else {
+                // At 0.2 the one outer zone is zone 2: zone 0, named again for the missing
+                // centre before it, has weight 0 there (a one-sided tangent).
+                assert_eq!(weights.weights[0], 0.0);
+                assert_eq!(groups.outer_zone_groups, vec![0]);
+                assert_eq!(groups.outer_zone_coefficients.len(), total);
             }
         }
+    }
+
+    /// A dark outer zone (τ coefficients 0) makes the blend the linear one: no corrections.
+    #[test]
+    fn a_dark_outer_zone_leaves_the_linear_blend() {
+        let mut ghost = ghost_table_with_moving_domains();
+        let total = ghost.total_terms();
+        let tau_start: usize = ghost.output_terms.iter().take(4).map(Vec::len).sum();
+        let tau_count = ghost.output_terms[4].len();
+        assert!(tau_count > 0);
+        ghost.coefficients[2 * total + tau_start..2 * total + tau_start + tau_count]
+            .iter_mut()
+            .for_each(|c| *c = 0.0);
+        let weights = zone_weights(&[0.0, 1.0, 2.0], 0.2, InterpolationMode::CatmullRom);
+        let mut groups = NormalizationGroups::default();
+        group_zones_by_normalization(&ghost, &weights, 0, &mut groups, &mut Vec::new());
+        assert!(groups.cubic_corrections.is_empty());
+        assert!(groups.outer_zone_groups.is_empty());
+        let linear = zone_weights(&[0.0, 1.0, 2.0], 0.2, InterpolationMode::Linear);
+        let mut linear_groups = NormalizationGroups::default();
+        group_zones_by_normalization(&ghost, &linear, 0, &mut linear_groups, &mut Vec::new());
+        assert_eq!(groups.coefficients, linear_groups.coefficients);
     }
 }

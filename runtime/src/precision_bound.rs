@@ -25,13 +25,28 @@
 //! coefficient once, within its 4u·Σ_k |w_k c_k|, and its groups' sums are added as the
 //! output blend adds zones. The tests hold each path against f64 within it.
 //!
+//! A cubic blend weighs zone k by λ_k + s · (w_k − λ_k) at each ray (`zone_blend_evaluation`),
+//! so |λ_k| + |w_k − λ_k| stands for |w_k| above, and the trust s itself differs between the
+//! precisions: it is (1 + B − ρ²)/B clamped, from an outer zone's own largest squared rim
+//! ratio, which f32 misses by at most that zone's bound E alone, so s is off by at most
+//! min(1, E/B + 2u) (plus the inputs' error over M for every zone's domain trust, (1 + M −
+//! max(|x_p|, |y_p|))/M), and that multiplies the cubic correction Σ_k (w_k − λ_k) f_k, bounded by
+//! C = Σ_t Σ_k |w_k − λ_k|·|c_t(zone_k)|·M_kt: the bound of the sensor position (the cubic's
+//! outputs) adds (min(1, E/B + 2u) + 4u) · C.
+//! A dark outer zone is trusted nowhere in either precision, and adds nothing.
+//!
 //! Until both were counted the bound took s_kj = √2 and a_k = 4 for every zone; a 13-ghost
 //! heliar table with 20-term sensor outputs broke it (ghost (4,1), y_s: 5.2e-4 mm measured,
 //! the one-ray f32 evaluator as much as the fused one, against 4.5e-4 mm).
 
-use flarefit_schemas::coefficient_table::{GhostTable, SamplingDomain, OUTPUT_COUNT};
+use flarefit_schemas::coefficient_table::{
+    GhostTable, SamplingDomain, FIRST_RIM_RATIO_OUTPUT, OUTPUT_COUNT,
+};
 
 use crate::flare_table::GhostStructure;
+use crate::zone_blend_evaluation::{
+    is_dark, CUBIC_OUTPUTS, OUTER_ZONE_DOMAIN_MARGIN, OUTER_ZONE_TRUST_BAND,
+};
 use crate::zone_interpolation::ZoneWeights;
 
 /// f32 unit roundoff, 2⁻²⁴.
@@ -46,17 +61,114 @@ pub fn f32_error_bound(
     weights: &ZoneWeights,
     wavelength: usize,
 ) -> [f64; OUTPUT_COUNT] {
+    let grid = blended_rectangle(ghost, weights);
+    let slots = || {
+        weights
+            .zones
+            .iter()
+            .zip(weights.weights)
+            .zip(weights.fallback_weights)
+            .map(|((&zone, weight), fallback)| (zone, weight, fallback))
+    };
+    // A ray weighs each zone λ + s · (w − λ), s ∈ [0, 1]; |λ| + |w − λ| bounds it and
+    // covers the fused path's two folded sums.
+    let (mut bound, _) = zone_sum_bound(
+        ghost,
+        structure,
+        grid,
+        wavelength,
+        slots().map(|(zone, weight, fallback)| (zone, fallback.abs() + (weight - fallback).abs())),
+    );
+    let outer: Vec<u32> = slots()
+        .filter(|&(zone, weight, fallback)| {
+            fallback == 0.0 && weight != 0.0 && !zone_is_dark(ghost, zone, wavelength)
+        })
+        .map(|(zone, _, _)| zone)
+        .collect();
+    if outer.is_empty() {
+        // A linear blend, or a cubic one with a dark outer zone: the linear weights at
+        // every ray, in both precisions.
+        return bound;
+    }
+    // The trust s = (1 + B − ρ²) / B, clamped to [0, 1], from an outer zone's own largest
+    // squared rim ratio: f32 misses that ratio by at most its own bound, and the
+    // subtraction and the product round once each (|1 + B − ρ²| ≤ B on the ramp).
+    // The domain trust of every zone, (1 + M − max(|x_p|, |y_p|)) / M clamped, is off by the
+    // inputs' own error over M.
+    let input_error = slots()
+        .filter(|&(_, weight, fallback)| weight != 0.0 || fallback != 0.0)
+        .filter_map(|(zone, _, _)| ghost.domains.get(zone as usize))
+        .map(|domain| {
+            let reach = input_reach(domain, grid);
+            input_error_amplification(domain, grid, reach) * reach[0].max(reach[1])
+        })
+        .fold(0.0f64, f64::max)
+        * F32_UNIT_ROUNDOFF;
+    let ratio_error = outer
+        .iter()
+        .map(|&zone| {
+            let (own, _) = zone_sum_bound(
+                ghost,
+                structure,
+                grid,
+                wavelength,
+                [(zone, 1.0)].into_iter(),
+            );
+            own[FIRST_RIM_RATIO_OUTPUT..]
+                .iter()
+                .fold(0.0f64, |a, &b| a.max(b))
+        })
+        .fold(0.0f64, f64::max);
+    let trust_error = (ratio_error / OUTER_ZONE_TRUST_BAND
+        + input_error / OUTER_ZONE_DOMAIN_MARGIN
+        + 2.0 * F32_UNIT_ROUNDOFF)
+        .min(1.0);
+    // s multiplies the cubic correction Σ_k (w_k − λ_k) f_k, at most C per output; the
+    // weights λ + s · (w − λ) round twice more.
+    let (_, correction) = zone_sum_bound(
+        ghost,
+        structure,
+        grid,
+        wavelength,
+        slots().map(|(zone, weight, fallback)| (zone, (weight - fallback).abs())),
+    );
+    for output in CUBIC_OUTPUTS {
+        bound[output] += (trust_error + 4.0 * F32_UNIT_ROUNDOFF) * correction[output];
+    }
+    bound
+}
+
+/// Whether zone `zone` of `ghost` is dark at `wavelength` (every τ coefficient 0); a zone
+/// missing from the table is not.
+fn zone_is_dark(ghost: &GhostTable, zone: u32, wavelength: usize) -> bool {
+    let total_terms = ghost.total_terms();
+    let start = (zone as usize * ghost.wavelength_count() + wavelength) * total_terms;
+    ghost
+        .coefficients
+        .get(start..start + total_terms)
+        .is_some_and(|coefficients| is_dark(ghost, coefficients))
+}
+
+/// For the zones `zones` (zone, weight magnitude), per output: the module's f32 error bound
+/// of Σ_k |w_k| f_k over the grid `grid`, and the bound of its magnitude,
+/// Σ_t Σ_k |w_k|·|c_t(zone_k)|·M_kt.
+fn zone_sum_bound(
+    ghost: &GhostTable,
+    structure: &GhostStructure,
+    grid: [f64; 4],
+    wavelength: usize,
+    zones: impl Iterator<Item = (u32, f64)>,
+) -> ([f64; OUTPUT_COUNT], [f64; OUTPUT_COUNT]) {
     let total_terms = ghost.total_terms();
     let wavelengths = ghost.wavelength_count();
-    let grid = blended_rectangle(ghost, weights);
     // Per term: Σ_k |w_k c_k| M_k (what the sum and the coefficient cost) and the same with
     // each zone's input-error amplification (what the monomial's inputs cost).
     let mut magnitude = vec![0.0f64; total_terms];
     let mut amplified = vec![0.0f64; total_terms];
-    for (zone, weight) in weights.zones.iter().zip(weights.weights) {
-        let start = (*zone as usize * wavelengths + wavelength) * total_terms;
+    for (zone, weight) in zones {
+        let start = (zone as usize * wavelengths + wavelength) * total_terms;
         let (Some(domain), Some(coefficients)) = (
-            ghost.domains.get(*zone as usize),
+            ghost.domains.get(zone as usize),
             ghost.coefficients.get(start..start + total_terms),
         ) else {
             continue;
@@ -75,21 +187,24 @@ pub fn f32_error_bound(
             amplified[term] += size * amplification;
         }
     }
-    std::array::from_fn(|output| {
-        let terms = structure.output_term_starts[output]..structure.output_term_starts[output + 1];
-        let count = terms.len() as f64;
-        terms
-            .map(|term| {
-                let degree: f64 = structure.monomials[structure.term_monomials[term] as usize]
-                    .iter()
-                    .map(|&e| e as f64)
-                    .sum();
-                amplified[term] * degree + magnitude[term] * (count + 5.0)
-            })
-            .sum::<f64>()
-            * 2.0
-            * F32_UNIT_ROUNDOFF
-    })
+    // Per output: Σ over its terms of `value(term, term count)`.
+    let per_output = |value: &dyn Fn(usize, f64) -> f64| -> [f64; OUTPUT_COUNT] {
+        std::array::from_fn(|output| {
+            let terms =
+                structure.output_term_starts[output]..structure.output_term_starts[output + 1];
+            let count = terms.len() as f64;
+            terms.map(|term| value(term, count)).sum::<f64>()
+        })
+    };
+    let bound = per_output(&|term, count| {
+        let degree: f64 = structure.monomials[structure.term_monomials[term] as usize]
+            .iter()
+            .map(|&e| e as f64)
+            .sum();
+        (amplified[term] * degree + magnitude[term] * (count + 5.0)) * 2.0 * F32_UNIT_ROUNDOFF
+    });
+    let size = per_output(&|term, _| magnitude[term]);
+    (bound, size)
 }
 
 /// The error of one monomial factor, in units of u times the factor's reach:

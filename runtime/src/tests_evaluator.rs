@@ -12,6 +12,7 @@ use crate::prepared_light::{prepare_lights, PreparedLight};
 use crate::ray_grid::{grid_coordinate, RaySample};
 use crate::scalar::EvalScalar;
 use crate::test_tables::{header, random_ghost, table};
+use crate::zone_blend_evaluation::{OUTER_ZONE_DOMAIN_MARGIN, OUTER_ZONE_TRUST_BAND};
 use crate::zone_interpolation::InterpolationMode;
 
 const MODES: [InterpolationMode; 2] = [InterpolationMode::Linear, InterpolationMode::CatmullRom];
@@ -156,20 +157,51 @@ fn the_f64_evaluator_matches_direct_summation() {
             for (ray, sample) in grid.grid(slot_index).iter().enumerate() {
                 let (x_p, y_p) = (grid_coordinate(ray % 9, 9), grid_coordinate(ray / 9, 9));
                 let [x_mm, y_mm] = domain.denormalize(x_p, y_p);
+                let zone_outputs: Vec<[f64; OUTPUT_COUNT]> = (0..4)
+                    .map(|k| {
+                        let zone = weights.zones[k] as usize;
+                        let [u, v, _, _] = ghost.domains[zone].normalized_inputs(x_mm, y_mm);
+                        std::array::from_fn(|output| {
+                            direct_value(&table, slot.ghost, &zone_coefficients(zone), output, u, v)
+                        })
+                    })
+                    .collect();
+                // The trust: every zone's 1 inside its domain, 0 from the margin past it on;
+                // the outer zones' also 1 up to ρ² = 1, 0 from 1 + band on.
+                let cubic = (0..4).any(|k| weights.weights[k] != weights.fallback_weights[k]);
+                let inside = |k: usize| {
+                    let zone = weights.zones[k] as usize;
+                    let [u, v, _, _] = ghost.domains[zone].normalized_inputs(x_mm, y_mm);
+                    (1.0 + OUTER_ZONE_DOMAIN_MARGIN - u.abs().max(v.abs()))
+                        / OUTER_ZONE_DOMAIN_MARGIN
+                };
+                let every_zone = (0..4)
+                    .filter(|&k| {
+                        cubic && (weights.weights[k] != 0.0 || weights.fallback_weights[k] != 0.0)
+                    })
+                    .map(|k| inside(k).clamp(0.0, 1.0))
+                    .fold(1.0f64, f64::min);
+                let trust = (0..4)
+                    .filter(|&k| weights.fallback_weights[k] == 0.0 && weights.weights[k] != 0.0)
+                    .map(|k| {
+                        let largest = zone_outputs[k][5..]
+                            .iter()
+                            .fold(f64::NEG_INFINITY, |a, &b| a.max(b));
+                        ((1.0 + OUTER_ZONE_TRUST_BAND - largest) / OUTER_ZONE_TRUST_BAND)
+                            .clamp(0.0, 1.0)
+                    })
+                    .fold(every_zone, f64::min);
+                // The cubic blends the sensor position (outputs 2 and 3), the rest linearly.
                 let direct: [f64; OUTPUT_COUNT] = std::array::from_fn(|output| {
                     (0..4)
                         .map(|k| {
-                            let zone = weights.zones[k] as usize;
-                            let [u, v, _, _] = ghost.domains[zone].normalized_inputs(x_mm, y_mm);
-                            weights.weights[k]
-                                * direct_value(
-                                    &table,
-                                    slot.ghost,
-                                    &zone_coefficients(zone),
-                                    output,
-                                    u,
-                                    v,
-                                )
+                            let (w, l) = (weights.weights[k], weights.fallback_weights[k]);
+                            let weight = if output == 2 || output == 3 {
+                                l + trust * (w - l)
+                            } else {
+                                l
+                            };
+                            weight * zone_outputs[k][output]
                         })
                         .sum()
                 });

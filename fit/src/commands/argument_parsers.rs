@@ -2,9 +2,19 @@
 //! `--iris` syntax). Each refuses what it cannot use with the value echoed.
 
 use anyhow::{anyhow, Result};
-use flarefit_runtime::Iris;
+use flarefit_runtime::{InterpolationMode, Iris};
 use flarefit_schemas::error_text::echo_value;
 use flarefit_schemas::input_limits::MAX_SHEET_FRAMES;
+
+/// The zone blend of a command's `--linear` switch: linear with it, the default cubic
+/// without.
+pub fn interpolation_mode(linear: bool) -> InterpolationMode {
+    if linear {
+        InterpolationMode::Linear
+    } else {
+        InterpolationMode::default()
+    }
+}
 
 /// Parses `1920x1080`.
 pub fn parse_resolution(text: &str) -> Result<[u32; 2], String> {

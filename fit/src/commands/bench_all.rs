@@ -99,7 +99,15 @@ fn bench_lens(
     let flare = FlareTable::new(table)?;
     let range = flare.header().zone_range_deg;
     let light = Light::white(0.5 * (range[0] + range[1]) as f64, 30.0, 1.0);
-    let timing = time_evaluation(lens, &flare, &light, arguments.grid, arguments.repeats, gpu)?;
+    let timing = time_evaluation(
+        lens,
+        &flare,
+        &light,
+        InterpolationMode::default(),
+        arguments.grid,
+        arguments.repeats,
+        gpu,
+    )?;
     let traced = TracedSource::new(
         ResolvedLens {
             file: lens.file.clone(),
@@ -108,7 +116,7 @@ fn bench_lens(
         },
         Some(flare.clone()),
     )?;
-    let prepared = traced.prepare(&light, InterpolationMode::Linear)?;
+    let prepared = traced.prepare(&light, InterpolationMode::default())?;
     let rays = (ghosts * flare.wavelength_count() * arguments.grid * arguments.grid) as f64;
     let tracer_all_ns = mean(&run_seconds(arguments.repeats, WarmUp::OneRun, || {
         traced.ray_grid(&prepared, arguments.grid).map(drop)
@@ -134,7 +142,7 @@ fn bench_lens(
             render_on_cpu(
                 source,
                 &light,
-                InterpolationMode::Linear,
+                InterpolationMode::default(),
                 arguments.grid,
                 &settings,
                 &RasterMethod::PerGhost,

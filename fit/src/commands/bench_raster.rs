@@ -147,7 +147,7 @@ pub fn run(arguments: &BenchRasterArguments) -> Result<()> {
         };
         let [first, last] = source.sweep_range_deg(Some(20.0));
         let light = Light::white(0.5 * (first + last), 30.0, 1.0);
-        let prepared = source.prepare(&light, InterpolationMode::Linear)?;
+        let prepared = source.prepare(&light, InterpolationMode::default())?;
         let settings = RenderSettings::new(width, height, source.sensor_mm());
         let spectral = SpectralWeights::new(&source.wavelengths_nm());
         let lights = std::slice::from_ref(&prepared);

@@ -5,8 +5,8 @@
 //! rays, single thread: f32 as a game gets it (fused multiply-adds where the CPU has FMA),
 //! f32 unfused (the one-ray evaluator's bits), f32 into one grid reused from frame to
 //! frame (no allocation, as a game's frame loop calls it) and the same with the light
-//! halfway between the two zone centres nearest it (every ray blends two zones), measured
-//! alternately in the same run, and f64. The light is at the middle of the table's angle
+//! halfway between the two zone centres nearest it, with the default cubic blend (four
+//! zones) and the linear one (two), measured alternately in the same run, and f64. The light is at the middle of the table's angle
 //! range, a zone centre wherever the table has an odd number of zones (the timing tables
 //! and the reference tables do); the tracer is timed at that light.
 //! Grids beyond the device's storage binding limit are drawn in batches (column `batches`).
@@ -30,6 +30,7 @@ use crate::lens_argument::{resolve_lens_argument, ResolvedLens};
 use crate::rendering::frame_timing::{mean, median, run_seconds, GpuFrameTimer, WarmUp};
 use crate::rendering::timing_table::{loaded_or_timing_table, BENCH_LENSES};
 use crate::rendering::{RayGridSource, TracedSource};
+use crate::validation::evaluation_timing::between_zone_centres_deg;
 
 /// Runs the benchmark over `tables` (matched to the lenses by lens name and position) and
 /// `frames` frames per measurement.
@@ -95,7 +96,10 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
             );
         }
         let between = Light::white(
-            0.5 * (range[0] + range[1]) as f64 + 0.5 * table.header().zone_spacing_deg as f64,
+            between_zone_centres_deg(
+                &table.header().zone_angles_deg,
+                0.5 * (range[0] + range[1]) as f64,
+            ),
             30.0,
             1.0,
         );
@@ -114,12 +118,14 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
         }
     );
     println!(
-        "{:<18} {:>14} {:>18} {:>17} {:>18} {:>14} {:>14} {:>17} {:>22} {:>21} {:>22}",
+        "{:<18} {:>14} {:>18} {:>17} {:>18} {:>25} {:>20} {:>14} {:>14} {:>17} {:>22} {:>21} {:>22}",
         "lens",
         "CPU f32 ns/ray",
         "f32 unfused ns/ray",
         "f32 reused ns/ray",
         "f32 between ns/ray",
+        "f32 between linear ns/ray",
+        "cubic / linear blend",
         "CPU f64 ns/ray",
         "tracer ns/ray",
         "tracer / CPU f32",
@@ -129,12 +135,14 @@ pub fn run(tables: &[PathBuf], frames: usize, no_gpu: bool) -> Result<()> {
     );
     for (lens_name, timing) in cpu_rows {
         println!(
-            "{:<18} {:>14.1} {:>18.1} {:>17.1} {:>18.1} {:>14.1} {:>14.1} {:>17.1} {:>22.1} {:>21.1} {:>22.1}",
+            "{:<18} {:>14.1} {:>18.1} {:>17.1} {:>18.1} {:>25.1} {:>20.2} {:>14.1} {:>14.1} {:>17.1} {:>22.1} {:>21.1} {:>22.1}",
             lens_name,
             timing.f32_ns,
             timing.f32_unfused_ns,
             timing.f32_reused_ns,
             timing.f32_between_ns,
+            timing.f32_between_linear_ns,
+            timing.f32_between_ns / timing.f32_between_linear_ns,
             timing.f64_ns,
             timing.tracer_ns,
             timing.tracer_ns / timing.f32_ns,
@@ -185,8 +193,11 @@ struct CpuTiming {
     /// f32 packets as `f32_ns`, into one grid reused from frame to frame
     /// ([`evaluate_ray_grids_into`]): no allocation.
     f32_reused_ns: f64,
-    /// `f32_reused_ns` with the light halfway between two zone centres.
+    /// `f32_reused_ns` with the light halfway between two zone centres (the default cubic
+    /// blend: four zones).
     f32_between_ns: f64,
+    /// `f32_between_ns` with the linear blend (two zones).
+    f32_between_linear_ns: f64,
     /// f64 packets.
     f64_ns: f64,
     /// The exact tracer over the same domains and grid.
@@ -204,16 +215,10 @@ fn time_cpu(
     frames: usize,
 ) -> Result<CpuTiming> {
     let grid = 64;
-    let prepared = PreparedLight::new(
-        light,
-        &table.header().zone_angles_deg,
-        InterpolationMode::Linear,
-    )?;
-    let between = PreparedLight::new(
-        between,
-        &table.header().zone_angles_deg,
-        InterpolationMode::Linear,
-    )?;
+    let zones = &table.header().zone_angles_deg;
+    let prepared = PreparedLight::new(light, zones, InterpolationMode::default())?;
+    let between_linear = PreparedLight::new(between, zones, InterpolationMode::Linear)?;
+    let between = PreparedLight::new(between, zones, InterpolationMode::default())?;
     let rays = (table.ghosts().len() * table.wavelength_count() * grid * grid) as f64;
     let lights = std::slice::from_ref(&prepared);
     let f32_run = |method: RowEvaluation| -> Result<f64> {
@@ -232,14 +237,15 @@ fn time_cpu(
         })?;
         Ok(seconds[0] * 1e9 / rays)
     };
-    let (mut fused, mut unfused, mut reused, mut reused_between) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut fused, mut unfused, mut reused, mut reused_between, mut reused_between_linear) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
     f32_run(RowEvaluation::Packets)?;
     for _ in 0..frames {
         unfused.push(f32_run(RowEvaluation::UnfusedPackets)?);
         fused.push(f32_run(RowEvaluation::Packets)?);
         reused.push(reused_run(lights)?);
         reused_between.push(reused_run(std::slice::from_ref(&between))?);
+        reused_between_linear.push(reused_run(std::slice::from_ref(&between_linear))?);
     }
     let ns_per_ray = |f: &dyn Fn() -> Result<()>| -> Result<f64> {
         let seconds = run_seconds(frames, WarmUp::None, f)?;
@@ -259,6 +265,7 @@ fn time_cpu(
         f32_unfused_ns: median(&unfused),
         f32_reused_ns: median(&reused),
         f32_between_ns: median(&reused_between),
+        f32_between_linear_ns: median(&reused_between_linear),
         f64_ns,
         tracer_ns,
     })

@@ -17,12 +17,11 @@ use anyhow::{anyhow, bail, Result};
 use clap::Args;
 use flarefit_runtime::gpu::request_headless_gpu;
 use flarefit_runtime::tiled::TiledReport;
-use flarefit_runtime::{
-    HdrImage, InterpolationMode, Light, RasterMethod, RenderSettings, TiledSettings,
-};
+use flarefit_runtime::{HdrImage, Light, RasterMethod, RenderSettings, TiledSettings};
 
 use super::argument_parsers::{
-    parse_exposure, parse_finite, parse_intensity, parse_iris, parse_resolution, parse_sheet_count,
+    interpolation_mode, parse_exposure, parse_finite, parse_intensity, parse_iris,
+    parse_resolution, parse_sheet_count,
 };
 use super::fit_command::fit_inputs;
 use crate::output_guard::refuse_output_over_inputs;
@@ -73,9 +72,9 @@ pub struct RenderArguments {
     /// Iris: `round`, or `BLADES[,ROTATION_DEG[,ROUNDNESS]]` for a polygon.
     #[arg(long, default_value = "round")]
     pub iris: String,
-    /// Blend coefficients between zones with Catmull-Rom instead of linearly.
+    /// Blend zones linearly instead of with the default cubic.
     #[arg(long)]
-    pub cubic: bool,
+    pub linear: bool,
     /// Light intensity (irradiance normal to the beam, per mm²), finite and ≥ 0.
     #[arg(long, default_value_t = 1.0, value_parser = parse_intensity)]
     pub intensity: f32,
@@ -121,11 +120,7 @@ pub fn run(arguments: &RenderArguments) -> Result<()> {
     }
     refuse_output_over_inputs("--out", &arguments.out, &inputs)?;
     let source = source_from_arguments(arguments.table.as_deref(), arguments.traced.as_deref())?;
-    let mode = if arguments.cubic {
-        InterpolationMode::CatmullRom
-    } else {
-        InterpolationMode::Linear
-    };
+    let mode = interpolation_mode(arguments.linear);
     let angles: Vec<f64> = if arguments.sheet {
         sweep_angles(
             source.sweep_range_deg(arguments.angle),

@@ -17,11 +17,11 @@ use flarefit_schemas::atomic_write::write_atomically;
 use flarefit_schemas::fit_config::FitConfig;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::argument_parsers::parse_resolution;
+use super::argument_parsers::{interpolation_mode, parse_resolution};
 use super::fit_command::Preset;
 use crate::lens_argument::resolve_lens_argument;
 use crate::rendering::tone_mapping::{automatic_exposure, png_bytes};
-use crate::validation::evaluation_timing::time_evaluation;
+use crate::validation::evaluation_timing::{between_zone_centres_deg, time_evaluation};
 use crate::validation::held_out_error::HeldOutOptions;
 use crate::validation::held_out_summary::HeldOutSummary;
 use crate::validation::held_out_validation::{
@@ -67,10 +67,10 @@ pub struct ValidateArguments {
     /// Print a JSON summary on stdout (the human-readable tables go to stderr).
     #[arg(long)]
     pub json: bool,
-    /// Blend coefficients with Catmull-Rom between zones (the runtime's `--cubic`) instead of
-    /// linearly.
+    /// Blend zones linearly (the runtime's `InterpolationMode::Linear`) instead of with the
+    /// default cubic.
     #[arg(long)]
-    pub cubic: bool,
+    pub linear: bool,
     /// Zone centres held out at off-grid pupil positions, for the between/centre ratio.
     #[arg(long, default_value_t = 48)]
     pub centre_angles: usize,
@@ -224,11 +224,7 @@ fn held_out_validation_options(arguments: &ValidateArguments) -> HeldOutValidati
         pupil_samples_per_axis: arguments.pupil,
         seed: arguments.seed,
         resolution: arguments.resolution,
-        mode: if arguments.cubic {
-            flarefit_runtime::InterpolationMode::CatmullRom
-        } else {
-            flarefit_runtime::InterpolationMode::Linear
-        },
+        mode: interpolation_mode(arguments.linear),
     }
 }
 
@@ -410,6 +406,7 @@ fn validate_table(
         &lens,
         &flare,
         &image_angles,
+        interpolation_mode(arguments.linear),
         arguments.image_resolution,
         arguments.grid,
     )?;
@@ -456,10 +453,20 @@ fn validate_table(
     let range = table.header.zone_range_deg;
     // Timed between two zone centres, where the runtime evaluates both zones' polynomials
     // (at a centre it evaluates one).
-    let timed_angle = (0.5 * (range[0] + range[1]) + 0.5 * table.header.zone_spacing_deg)
-        .clamp(range[0], range[1]) as f64;
+    let timed_angle = between_zone_centres_deg(
+        &table.header.zone_angles_deg,
+        0.5 * (range[0] + range[1]) as f64,
+    );
     let light = Light::white(timed_angle, 0.0, 1.0);
-    let table_timing = time_evaluation(&lens, &flare, &light, arguments.grid, 3, gpu.as_ref())?;
+    let table_timing = time_evaluation(
+        &lens,
+        &flare,
+        &light,
+        interpolation_mode(arguments.linear),
+        arguments.grid,
+        3,
+        gpu.as_ref(),
+    )?;
     say!(arguments, "run time at {timed_angle:.3}° (between zone centres): CPU f64 {:.1} ns/ray, CPU f32 {:.1} ns/ray ({:.1} one ray at a time), GPU {}, tracer {:.1} ns/ray (tracer / f32 = {:.1}×)", table_timing.cpu_f64_ns, table_timing.cpu_f32_ns, table_timing.cpu_f32_one_ray_ns, table_timing.gpu_ns.map_or("-".into(), |g| format!("{g:.2} ns/ray")), table_timing.tracer_ns, table_timing.tracer_over_f32());
     let sweep_ghosts: Vec<[u16; 2]> = ghosts
         .iter()

@@ -101,7 +101,7 @@ pub fn measure_against_full_table(
             PreparedLight::new(
                 &Light::white(angle, 0.0, 1.0),
                 &asset.header.zone_angles_deg,
-                InterpolationMode::Linear,
+                InterpolationMode::default(),
             )
         })
         .collect::<Result<Vec<_>, _>>()?;

@@ -1,6 +1,6 @@
 //! Leaving out the zones a scene cannot reach and the wavelengths its colour mode does not
 //! use: a table restricted to a contiguous run of zones (the zones inside the scene's angle
-//! range plus one neighbour on each side, for interpolation) and to a subset of its
+//! range plus the cubic blend's neighbours on each side) and to a subset of its
 //! wavelengths.
 
 use anyhow::{bail, Result};
@@ -10,7 +10,8 @@ use flarefit_schemas::coefficient_table::{CoefficientTable, GhostTable, ZoneFlag
 const ANGLE_TOLERANCE_DEG: f64 = 1e-4;
 
 /// The zones `first..=last` to keep for `range_deg` over `zone_angles_deg` (increasing):
-/// every centre inside the range and one neighbour beyond each end where there is one.
+/// every zone the runtime's cubic blend weighs at a light in the range (the centres inside
+/// it, the nearest centre at or beyond each end, and one more beyond that where there is one).
 /// An error when the range leaves the table's zones.
 pub fn kept_zone_range(zone_angles_deg: &[f32], range_deg: [f64; 2]) -> Result<(usize, usize)> {
     let (Some(&first_angle), Some(&last_angle)) = (zone_angles_deg.first(), zone_angles_deg.last())
@@ -28,26 +29,17 @@ pub fn kept_zone_range(zone_angles_deg: &[f32], range_deg: [f64; 2]) -> Result<(
         );
     }
     let count = zone_angles_deg.len();
-    // The last zone at or below the range's start, and the first at or above its end.
+    // The last zone at or below the range's start and the first at or above its end bracket
+    // every light of the range; the cubic blend also weighs one zone beyond each.
     let first = zone_angles_deg
         .iter()
         .rposition(|&angle| angle as f64 <= range_deg[0] + ANGLE_TOLERANCE_DEG)
-        .unwrap_or(0);
+        .unwrap_or(0)
+        .saturating_sub(1);
     let last = zone_angles_deg
         .iter()
         .position(|&angle| angle as f64 >= range_deg[1] - ANGLE_TOLERANCE_DEG)
-        .unwrap_or(count - 1);
-    // One more neighbour beyond a zone that sits exactly on an end of the range.
-    let first = if (zone_angles_deg[first] as f64 - range_deg[0]).abs() <= ANGLE_TOLERANCE_DEG {
-        first.saturating_sub(1)
-    } else {
-        first
-    };
-    let last = if (zone_angles_deg[last] as f64 - range_deg[1]).abs() <= ANGLE_TOLERANCE_DEG {
-        (last + 1).min(count - 1)
-    } else {
-        last
-    };
+        .map_or(count - 1, |zone| (zone + 1).min(count - 1));
     Ok((first, last))
 }
 
@@ -148,12 +140,35 @@ mod tests {
     const ANGLES: [f32; 6] = [0.0, 2.0, 4.0, 6.0, 8.0, 10.0];
 
     #[test]
-    fn the_range_keeps_one_neighbour_beyond_each_end() {
-        assert_eq!(kept_zone_range(&ANGLES, [3.0, 5.0]).unwrap(), (1, 3));
+    fn the_range_keeps_the_cubic_blends_zones_beyond_each_end() {
+        assert_eq!(kept_zone_range(&ANGLES, [3.0, 5.0]).unwrap(), (0, 4));
         assert_eq!(kept_zone_range(&ANGLES, [4.0, 6.0]).unwrap(), (1, 4));
         assert_eq!(kept_zone_range(&ANGLES, [0.0, 10.0]).unwrap(), (0, 5));
         assert_eq!(kept_zone_range(&ANGLES, [0.0, 0.0]).unwrap(), (0, 1));
-        assert_eq!(kept_zone_range(&ANGLES, [4.5, 4.5]).unwrap(), (2, 3));
+        assert_eq!(kept_zone_range(&ANGLES, [4.5, 4.5]).unwrap(), (1, 4));
+    }
+
+    /// Every zone the cubic blend weighs at any light of the range is kept.
+    #[test]
+    fn every_zone_a_light_of_the_range_blends_is_kept() {
+        use flarefit_runtime::zone_interpolation::zone_weights;
+        use flarefit_runtime::InterpolationMode;
+        for range in [[3.0, 5.0], [4.0, 6.0], [0.5, 1.5], [8.5, 10.0], [4.5, 4.5]] {
+            let (first, last) = kept_zone_range(&ANGLES, range).unwrap();
+            for step in 0..=40 {
+                let angle = range[0] + (range[1] - range[0]) * step as f64 / 40.0;
+                let weights = zone_weights(&ANGLES, angle, InterpolationMode::CatmullRom);
+                for k in 0..4 {
+                    if weights.weights[k] != 0.0 || weights.fallback_weights[k] != 0.0 {
+                        let zone = weights.zones[k] as usize;
+                        assert!(
+                            (first..=last).contains(&zone),
+                            "{range:?} at {angle}°: zone {zone}"
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]

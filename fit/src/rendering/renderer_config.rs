@@ -22,7 +22,7 @@ impl RendererConfigBuilder {
         RendererConfigBuilder {
             grid_size,
             max_lights: 1,
-            interpolation: InterpolationMode::Linear,
+            interpolation: InterpolationMode::default(),
             max_ray_buffer_bytes: None,
         }
     }
@@ -79,12 +79,12 @@ mod tests {
         );
         let tuned = RendererConfigBuilder::new(32)
             .max_lights(3)
-            .interpolation(InterpolationMode::CatmullRom)
+            .interpolation(InterpolationMode::Linear)
             .max_ray_buffer_bytes(1 << 20)
             .for_format(wgpu::TextureFormat::Rgba32Float);
         assert_eq!(tuned.grid_size, 32);
         assert_eq!(tuned.max_lights, 3);
-        assert_eq!(tuned.interpolation, InterpolationMode::CatmullRom);
+        assert_eq!(tuned.interpolation, InterpolationMode::Linear);
         assert_eq!(tuned.max_ray_buffer_bytes, Some(1 << 20));
         assert_eq!(tuned.target_format, wgpu::TextureFormat::Rgba32Float);
     }

@@ -44,22 +44,35 @@ impl EvaluationTiming {
     }
 }
 
-/// Times every evaluator on `grid`² rays per ghost and wavelength of `table` for `light`,
-/// `repeats` times each after one warm-up.
+/// The angle halfway between the two zone centres of `zone_angles_deg` (increasing) around
+/// `near_deg`, degrees: where the runtime blends zones (at a centre it evaluates one). The
+/// even spacing alone does not find it on a refined table, whose added zones sit at the
+/// even grid's midpoints. One zone: its centre; none: `near_deg`.
+pub fn between_zone_centres_deg(zone_angles_deg: &[f32], near_deg: f64) -> f64 {
+    match zone_angles_deg.len() {
+        0 => near_deg,
+        1 => zone_angles_deg[0] as f64,
+        count => {
+            let above = zone_angles_deg.partition_point(|&centre| (centre as f64) <= near_deg);
+            let upper = above.clamp(1, count - 1);
+            0.5 * (zone_angles_deg[upper - 1] as f64 + zone_angles_deg[upper] as f64)
+        }
+    }
+}
+
+/// Times every evaluator on `grid`² rays per ghost and wavelength of `table` for `light`
+/// under the zone blend `mode`, `repeats` times each after one warm-up.
 pub fn time_evaluation(
     lens: &ResolvedLens,
     table: &FlareTable,
     light: &Light,
+    mode: InterpolationMode,
     grid: usize,
     repeats: usize,
     gpu: Option<&HeadlessGpu>,
 ) -> Result<EvaluationTiming> {
     let repeats = repeats.max(1);
-    let prepared = PreparedLight::new(
-        light,
-        &table.header().zone_angles_deg,
-        InterpolationMode::Linear,
-    )?;
+    let prepared = PreparedLight::new(light, &table.header().zone_angles_deg, mode)?;
     let rays = (table.ghosts().len() * table.wavelength_count() * grid * grid).max(1) as f64;
     let single = rayon::ThreadPoolBuilder::new().num_threads(1).build()?;
     let ns_per_ray = |f: &(dyn Fn() -> Result<()> + Sync)| -> Result<f64> {
@@ -135,4 +148,23 @@ pub fn time_gpu_frame(
     let timer = GpuFrameTimer::new(gpu, table, light, grid, settings)?;
     let milliseconds = repeat_measurement(repeats, WarmUp::OneRun, || timer.frame_ms())?;
     Ok(mean(&milliseconds))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::between_zone_centres_deg;
+
+    /// The midpoint of the gap around the angle, refined gaps included; one zone is its
+    /// own centre; past the ends, the end gap.
+    #[test]
+    fn the_timed_angle_lies_between_two_centres() {
+        let zones = [0.0f32, 0.25, 0.375, 0.5, 1.0];
+        assert_eq!(between_zone_centres_deg(&zones, 0.3), 0.3125);
+        assert_eq!(between_zone_centres_deg(&zones, 0.375), 0.4375);
+        assert_eq!(between_zone_centres_deg(&zones, 0.1), 0.125);
+        assert_eq!(between_zone_centres_deg(&zones, 7.0), 0.75);
+        assert_eq!(between_zone_centres_deg(&zones, -1.0), 0.125);
+        assert_eq!(between_zone_centres_deg(&[3.0], 9.0), 3.0);
+        assert_eq!(between_zone_centres_deg(&[], 9.0), 9.0);
+    }
 }

@@ -176,14 +176,14 @@ impl WorstRay {
 /// domain's half size (normalized coordinates in [−1.25, 1.25]²).
 pub const DOMAIN_RING_SCALE: f64 = 1.25;
 
-/// Measures every ghost of `table` against the exact tracer of `system`, with linear zone
-/// blending (the runtime's default).
+/// Measures every ghost of `table` against the exact tracer of `system`, with the runtime's
+/// default zone blend (the cubic).
 pub fn measure_held_out_error(
     system: &OpticalSystem,
     table: &CoefficientTable,
     options: &HeldOutOptions,
 ) -> Result<Vec<GhostHeldOutError>> {
-    measure_held_out_error_with(system, table, options, InterpolationMode::Linear)
+    measure_held_out_error_with(system, table, options, InterpolationMode::default())
 }
 
 /// [`measure_held_out_error`] with a chosen zone blend.

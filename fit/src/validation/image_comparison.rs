@@ -81,12 +81,13 @@ pub struct RenderedPair {
 }
 
 /// Renders a white light of unit intensity at each of `angles_deg` (azimuth 0) from `table`
-/// and from `lens`'s exact tracer over the table's ghosts, wavelengths and blended domains,
-/// `grid` rays per side, at `resolution`, and compares them.
+/// (zones blended with `mode`) and from `lens`'s exact tracer over the table's ghosts,
+/// wavelengths and blended domains, `grid` rays per side, at `resolution`, and compares them.
 pub fn render_and_compare(
     lens: &ResolvedLens,
     table: &FlareTable,
     angles_deg: &[f64],
+    mode: InterpolationMode,
     resolution: [u32; 2],
     grid: usize,
 ) -> Result<Vec<RenderedPair>> {
@@ -105,7 +106,6 @@ pub fn render_and_compare(
         .iter()
         .map(|&angle_deg| {
             let light = Light::white(angle_deg, 0.0, 1.0);
-            let mode = InterpolationMode::Linear;
             let per_ghost = RasterMethod::PerGhost;
             let polynomial = render_on_cpu(
                 &polynomial_source,

@@ -154,6 +154,7 @@ fn sweep_point(
         lens,
         &flare,
         &light,
+        flarefit_runtime::InterpolationMode::default(),
         options.timing_grid,
         options.timing_repeats,
         gpu,

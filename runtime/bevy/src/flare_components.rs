@@ -39,7 +39,7 @@ impl LensFlare {
             grid_size: 64,
             max_lights: 4,
             iris: Iris::Round,
-            interpolation: InterpolationMode::Linear,
+            interpolation: InterpolationMode::default(),
         }
     }
 }

@@ -20,12 +20,13 @@ pub(crate) struct FrameUniform {
     pub padding: [u32; 2],
 }
 
-/// `LightParameters` (80 bytes).
+/// `LightParameters` (96 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 pub(crate) struct LightParameters {
     pub zones: [u32; 4],
     pub weights: [f32; 4],
+    pub fallback_weights: [f32; 4],
     pub domain_zones: [u32; 2],
     pub domain_weights: [f32; 2],
     pub rotation: [f32; 2],
@@ -60,7 +61,7 @@ mod tests {
     #[test]
     fn sizes_match_the_wgsl_layouts() {
         assert_eq!(std::mem::size_of::<FrameUniform>(), 48);
-        assert_eq!(std::mem::size_of::<LightParameters>(), 80);
+        assert_eq!(std::mem::size_of::<LightParameters>(), 96);
         assert_eq!(std::mem::size_of::<RasterUniform>(), 48);
     }
 }

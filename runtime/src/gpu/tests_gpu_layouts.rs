@@ -75,6 +75,7 @@ fn shared_layouts_match_their_rust_structs() {
     let lights = [
         offset_of!(LightParameters, zones),
         offset_of!(LightParameters, weights),
+        offset_of!(LightParameters, fallback_weights),
         offset_of!(LightParameters, domain_zones),
         offset_of!(LightParameters, domain_weights),
         offset_of!(LightParameters, rotation),

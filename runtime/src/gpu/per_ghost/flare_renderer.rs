@@ -49,7 +49,7 @@ impl GpuRendererConfig {
             grid_size,
             max_lights,
             target_format,
-            interpolation: InterpolationMode::Linear,
+            interpolation: InterpolationMode::default(),
             max_ray_buffer_bytes: None,
         }
     }
@@ -149,6 +149,7 @@ impl GpuFlareRenderer {
                 LightParameters {
                     zones: light.weights.zones,
                     weights: light.weights.weights.map(|w| w as f32),
+                    fallback_weights: light.weights.fallback_weights.map(|w| w as f32),
                     domain_zones: light.weights.domain_zones,
                     domain_weights: light.weights.domain_weights.map(|w| w as f32),
                     rotation: [cos as f32, sin as f32],
