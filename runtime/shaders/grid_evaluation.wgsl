@@ -4,7 +4,7 @@
 // a non-zero weight evaluates its own polynomials in its own normalized coordinates (the
 // powers of each input once, each distinct monomial once from them, every output's terms
 // reusing them) and the outputs are blended with the zone weights, a cubic blend's weighed
-// by the ray's trust in its outer zones; positions are rotated by the light's azimuth. One invocation per (ray, slot, light).
+// by the ray's trust in its zones (the outer zones' rims, every zone's domain); positions are rotated by the light's azimuth. One invocation per (ray, slot, light).
 
 // Largest exponent + 1 (the table format's bound is 15).
 const POWER_SLOTS: u32 = 16u;
@@ -27,7 +27,14 @@ const OUTER_ZONE_TRUST_BAND: f32 = 0.03125;
 // An outer zone's trust at a ray from its own outputs (`outer_zone_trust`):
 // (1 + band − largest ρ²) / band within [0, 1].
 fn outer_zone_trust(outputs: array<f32, OUTPUT_COUNT>) -> f32 {
-    let largest = max(max(outputs[5], outputs[6]), max(outputs[7], outputs[8]));
+    // The largest ratio as `largest_rim_ratio_squared` chooses it: a NaN ratio replaces the
+    // largest so far (WGSL's max leaves NaN to the implementation), and then gives trust 0.
+    var largest = outputs[5];
+    for (var ratio = 6u; ratio < OUTPUT_COUNT; ratio = ratio + 1u) {
+        if (outputs[ratio] > largest || outputs[ratio] != outputs[ratio]) {
+            largest = outputs[ratio];
+        }
+    }
     return unit_clamped(((1.0 + OUTER_ZONE_TRUST_BAND) - largest) * (1.0 / OUTER_ZONE_TRUST_BAND));
 }
 
@@ -37,7 +44,11 @@ const OUTER_ZONE_DOMAIN_MARGIN: f32 = 0.0625;
 
 // The trust in a zone at a ray from its normalized coordinates (`outer_zone_domain_trust`).
 fn outer_zone_domain_trust(x_p: f32, y_p: f32) -> f32 {
-    let farther = max(abs(x_p), abs(y_p));
+    // |y_p| where it is the larger, else |x_p| (NaN included), as the CPU rule chooses.
+    var farther = abs(x_p);
+    if (abs(y_p) > farther) {
+        farther = abs(y_p);
+    }
     return unit_clamped(((1.0 + OUTER_ZONE_DOMAIN_MARGIN) - farther) * (1.0 / OUTER_ZONE_DOMAIN_MARGIN));
 }
 

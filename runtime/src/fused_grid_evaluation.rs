@@ -452,7 +452,9 @@ fn outer_zone_trust(outputs: [__m256; OUTPUT_COUNT]) -> __m256 {
 fn outer_zone_domain_trust(x_p: __m256, y_p: __m256) -> __m256 {
     use crate::zone_blend_evaluation::OUTER_ZONE_DOMAIN_MARGIN;
     let sign = _mm256_set1_ps(-0.0);
-    let farther = _mm256_max_ps(_mm256_andnot_ps(sign, x_p), _mm256_andnot_ps(sign, y_p));
+    let (x, y) = (_mm256_andnot_ps(sign, x_p), _mm256_andnot_ps(sign, y_p));
+    // |y| where it is the larger, else |x| (NaN included), as the scalar rule chooses.
+    let farther = _mm256_blendv_ps(x, y, _mm256_cmp_ps(y, x, _CMP_GT_OQ));
     let trust = _mm256_mul_ps(
         _mm256_sub_ps(
             _mm256_set1_ps((1.0 + OUTER_ZONE_DOMAIN_MARGIN) as f32),

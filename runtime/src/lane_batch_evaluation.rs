@@ -121,8 +121,8 @@ fn evaluate_lanes_portable<S: EvalScalar>(
 }
 
 /// Σ_k (λ_k + s · (w_k − λ_k)) · f_k(N_k(p)) for one packet of [`LANES`] entrance points,
-/// per output and lane, with each lane's trust s in the outer zones
-/// ([`crate::zone_blend_evaluation`]).
+/// per output and lane (the cubic weights for the sensor position only), with each lane's
+/// trust s in the blend's zones ([`crate::zone_blend_evaluation`]).
 #[inline(always)]
 fn blend_one_packet<S: EvalScalar>(
     structure: &GhostStructure,

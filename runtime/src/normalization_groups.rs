@@ -17,8 +17,8 @@
 //! rim ratios give s (`zone_blend_evaluation`), and a ray's outputs are the linear sum plus s
 //! times the correction sum. Blended coefficients are
 //! summed in f64 in the blend's order and rounded once to f32: an error of at most
-//! 2⁻²⁴ · Σ_k |w_k c_k|, within what [`crate::precision_bound::f32_error_bound`] allows a
-//! blended coefficient.
+//! 2⁻²⁴ · Σ_k |λ_k c_k| (and 2⁻²⁴ · Σ_k |(w_k − λ_k) c_k| for a correction), within what
+//! [`crate::precision_bound::f32_error_bound`] allows a blended coefficient.
 
 use flarefit_schemas::coefficient_table::GhostTable;
 
@@ -68,9 +68,10 @@ impl NormalizationGroups {
     }
 }
 
-/// Groups the zones of `weights` with a non-zero weight by normalization (the zones of
-/// [`weighted_zones`], as [`crate::zone_blend_evaluation::zone_terms`] takes them), into
-/// `out`. `sums` is reusable f64 storage.
+/// Groups the zones of `weights` with a non-zero weight or fallback weight by normalization
+/// (the zones of [`weighted_zones`], as [`crate::zone_blend_evaluation::zone_terms`] takes
+/// them; a linear blend, or a cubic one with a dark outer zone, only those with a fallback
+/// weight), into `out`. `sums` is reusable f64 storage.
 pub fn group_zones_by_normalization(
     ghost: &GhostTable,
     weights: &ZoneWeights,
@@ -174,7 +175,7 @@ mod tests {
     }
 
     /// Zones with the same domain are one group whose coefficients are the blend of theirs;
-    /// a zone named twice (Catmull-Rom at the ends) is summed twice.
+    /// at the ends the cubic names a zone twice, with weight 0 in the repeated slot.
     #[test]
     fn zones_with_the_same_domain_share_one_group() {
         let mut ghost = ghost_table_with_moving_domains();

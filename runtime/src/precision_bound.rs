@@ -28,11 +28,11 @@
 //! A cubic blend weighs zone k by λ_k + s · (w_k − λ_k) at each ray (`zone_blend_evaluation`),
 //! so |λ_k| + |w_k − λ_k| stands for |w_k| above, and the trust s itself differs between the
 //! precisions: it is (1 + B − ρ²)/B clamped, from an outer zone's own largest squared rim
-//! ratio, which f32 misses by at most that zone's bound E alone, so s is off by at most
-//! min(1, E/B + 2u) (plus the inputs' error over M for every zone's domain trust, (1 + M −
-//! max(|x_p|, |y_p|))/M), and that multiplies the cubic correction Σ_k (w_k − λ_k) f_k, bounded by
-//! C = Σ_t Σ_k |w_k − λ_k|·|c_t(zone_k)|·M_kt: the bound of the sensor position (the cubic's
-//! outputs) adds (min(1, E/B + 2u) + 4u) · C.
+//! ratio, which f32 misses by at most that zone's bound E alone, and every zone's domain
+//! trust (1 + M − max(|x_p|, |y_p|))/M, whose inputs f32 misses by at most I, so s is off by
+//! at most min(1, E/B + I/M + 2u), and that multiplies the cubic correction
+//! Σ_k (w_k − λ_k) f_k, bounded by C = Σ_t Σ_k |w_k − λ_k|·|c_t(zone_k)|·M_kt: the bound of
+//! the sensor position (the cubic's outputs) adds (min(1, E/B + I/M + 2u) + 4u) · C.
 //! A dark outer zone is trusted nowhere in either precision, and adds nothing.
 //!
 //! Until both were counted the bound took s_kj = √2 and a_k = 4 for every zone; a 13-ghost

@@ -150,9 +150,10 @@ pub struct WeightedZone<'a> {
     pub coefficients: &'a [f32],
 }
 
-/// The zones of `weights` with a non-zero weight, in the blend's order (a zone named twice,
-/// as Catmull-Rom does at the ends, is evaluated twice, as on the GPU), each with its
-/// normalization and its coefficients at `wavelength`, into `out`.
+/// The zones of `weights` with a non-zero weight or fallback weight ([`weighted_zones`]), in
+/// the blend's order, each with both weights, its normalization, its coefficients at
+/// `wavelength` and whether it is dark, into `out`. (The end zone the cubic names twice has
+/// weight 0 in its repeated slot, and is left out there, as on the GPU.)
 pub fn zone_terms<S: EvalScalar>(
     ghost: &GhostTable,
     weights: &ZoneWeights,
@@ -227,6 +228,7 @@ pub const OUTER_ZONE_DOMAIN_MARGIN: f64 = 1.0 / 16.0;
 pub fn outer_zone_domain_trust<S: EvalScalar>(x_p: S, y_p: S) -> S {
     let magnitude = |v: S| if v < S::ZERO { S::ZERO - v } else { v };
     let (x, y) = (magnitude(x_p), magnitude(y_p));
+    // A NaN x_p gives NaN here (and trust 0); the fused and GPU paths choose alike.
     let farther = if y > x { y } else { x };
     clamped_to_unit(
         (S::from_f64(1.0 + OUTER_ZONE_DOMAIN_MARGIN) - farther)

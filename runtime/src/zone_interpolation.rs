@@ -10,9 +10,10 @@
 //! 0.138 px linear. With each tangent the derivative of the parabola through a centre and its
 //! neighbours ([`catmull_rom_weights_at`]) the cubic reproduces quadratics in θ on any gaps:
 //! (4,0) 0.059 px, and the blend between zone centres as good as at them (between/centre
-//! 2.36 → 1.06). The evaluators weigh the cubic by each ray's trust in the two outer zones
-//! (`zone_blend_evaluation`), and fall back to [`ZoneWeights::fallback_weights`], the linear
-//! weights, where the outer zones' polynomials do not hold.
+//! 2.36 → 1.06). The evaluators weigh the cubic by each ray's trust in its zones (the two
+//! outer zones' rim ratios, every zone's domain; `zone_blend_evaluation`), and fall back to
+//! [`ZoneWeights::fallback_weights`], the linear weights, where a zone's polynomials do not
+//! hold.
 
 /// How zone outputs are blended between neighbouring zones.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

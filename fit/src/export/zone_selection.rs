@@ -30,15 +30,17 @@ pub fn kept_zone_range(zone_angles_deg: &[f32], range_deg: [f64; 2]) -> Result<(
     }
     let count = zone_angles_deg.len();
     // The last zone at or below the range's start and the first at or above its end bracket
-    // every light of the range; the cubic blend also weighs one zone beyond each.
+    // every light of the range; the cubic blend also weighs one zone beyond each. Compared
+    // exactly: a centre just past an end (within the tolerance) brackets nothing there, and
+    // the light at the end still weighs the zone beyond the one below it.
     let first = zone_angles_deg
         .iter()
-        .rposition(|&angle| angle as f64 <= range_deg[0] + ANGLE_TOLERANCE_DEG)
+        .rposition(|&angle| angle as f64 <= range_deg[0])
         .unwrap_or(0)
         .saturating_sub(1);
     let last = zone_angles_deg
         .iter()
-        .position(|&angle| angle as f64 >= range_deg[1] - ANGLE_TOLERANCE_DEG)
+        .position(|&angle| angle as f64 >= range_deg[1])
         .map_or(count - 1, |zone| (zone + 1).min(count - 1));
     Ok((first, last))
 }
@@ -153,7 +155,14 @@ mod tests {
     fn every_zone_a_light_of_the_range_blends_is_kept() {
         use flarefit_runtime::zone_interpolation::zone_weights;
         use flarefit_runtime::InterpolationMode;
-        for range in [[3.0, 5.0], [4.0, 6.0], [0.5, 1.5], [8.5, 10.0], [4.5, 4.5]] {
+        for range in [
+            [3.0, 5.0],
+            [4.0, 6.0],
+            [0.5, 1.5],
+            [8.5, 10.0],
+            [4.5, 4.5],
+            [3.99995, 6.00005],
+        ] {
             let (first, last) = kept_zone_range(&ANGLES, range).unwrap();
             for step in 0..=40 {
                 let angle = range[0] + (range[1] - range[0]) * step as f64 / 40.0;
