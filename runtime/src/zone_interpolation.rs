@@ -285,6 +285,18 @@ mod tests {
         );
     }
 
+    /// On even gaps the weights from the centre angles are the uniform Catmull-Rom ones.
+    #[test]
+    fn even_gaps_give_the_uniform_catmull_rom_weights() {
+        for u in [0.0, 0.1, 0.5, 0.77, 1.0] {
+            let at = catmull_rom_weights_at([4.0, 6.0, 8.0, 10.0], u);
+            let uniform = catmull_rom_weights(u);
+            for k in 0..4 {
+                assert!((at[k] - uniform[k]).abs() < 1e-12, "u {u} weight {k}");
+            }
+        }
+    }
+
     #[test]
     fn zone_centres_select_exactly_one_zone() {
         for mode in [InterpolationMode::Linear, InterpolationMode::CatmullRom] {
